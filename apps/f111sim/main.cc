@@ -1,0 +1,62 @@
+// f111sim: command-line front end to the f111sim library.
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "f111/build_config.h"
+#include "f111/common/error.h"
+
+namespace {
+
+bool is_subcommand(const CLI::App& app, const std::string& name) {
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == name) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace f111::app;
+  CLI::App app{
+      "f111sim: F-111C flight dynamics and manoeuvre controller (after DSTO-RR-0129).\n"
+      "Exit status: 0 success, 2 bad usage or input, 1 failure during a run."};
+  app.set_version_flag("--version", std::string("f111sim ") + f111::build_config::kVersion);
+  app.require_subcommand(1);
+
+  int exit_status = kExitOk;
+  add_atmosphere_command(app, &exit_status);
+  add_trim_command(app, &exit_status);
+  add_run_commands(app, &exit_status);
+
+  if (argc > 1 && argv[1][0] != '-' && !is_subcommand(app, argv[1])) {
+    std::cerr << "f111sim: unknown command '" << argv[1]
+              << "'; commands: atmosphere, trim, run, validate (see f111sim --help)\n";
+    return kExitBadInput;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message and usage hint to stderr
+    return kExitBadInput;
+  } catch (const f111::InputError& e) {
+    std::cerr << "f111sim: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "f111sim: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return exit_status;
+}

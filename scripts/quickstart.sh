@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds f111sim and runs the main job on the
+# default scenario. The README's first quick-start command.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash scripts/setup-deps.sh
+jobs="${F111_JOBS:-$(nproc)}"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j "$jobs" --target f111sim_app
+
+# The default scenario is the report's Appendix E flight: trim at
+# 30 000 kg, 26 deg sweep, Mach 0.7, 400 ft on the wind-tunnel database.
+build/bin/f111sim trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs f111sim's build and test dependencies from Debian packages.
+# Idempotent: packages already present are skipped, and `apt-get update`
+# runs at most once, only when something is missing.
+set -euo pipefail
+
+packages=(
+  cmake g++ make            # toolchain (normally preinstalled)
+  libeigen3-dev             # linear algebra: trim Jacobians, linearisation, splines
+  libfmt-dev                # formatting of reports and messages
+  nlohmann-json3-dev        # scenario, table and summary JSON
+  catch2                    # unit tests (v2 on Debian 12)
+  libcli11-dev              # command-line parsing for the f111sim app
+  libbenchmark-dev          # bench/ (Google Benchmark)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup-deps: all dependencies present"
+  exit 0
+fi
+
+echo "setup-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,8 @@
+# The f111sim command-line contract (tests/app/cli_test.sh).
+set(F111_CLI_CASES atmosphere_json atmosphere_tas atmosphere_text atmosphere_out_of_range
+  atmosphere_negative atmosphere_both_speeds atmosphere_missing_altitude atmosphere_not_a_number
+  no_subcommand unknown_subcommand help version)
+foreach(cli_case ${F111_CLI_CASES})
+  add_test(NAME "app: cli ${cli_case}"
+    COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli_test.sh $<TARGET_FILE:f111sim_app> ${cli_case})
+endforeach()
