@@ -48,26 +48,26 @@ struct SurfaceDeflections {
 // exist here.
 struct FcsState {
   // Pitch command augmentation (C10–C24).
-  double x15 = 0.0;  // stick lag
+  double x15 = 0.0;                                   // stick lag
   double x16 = 0.0, x17 = 0.0, x18 = 0.0, x19 = 0.0;  // structural notch
-  double x20 = 0.0, x21 = 0.0;  // pitch damper servo
-  double x22 = 0.0, x23 = 0.0;  // series trim actuator
-  double x24 = 0.0;             // elevator actuator, delta_e = 20 x24 (deg)
+  double x20 = 0.0, x21 = 0.0;                        // pitch damper servo
+  double x22 = 0.0, x23 = 0.0;                        // series trim actuator
+  double x24 = 0.0;                                   // elevator actuator, delta_e = 20 x24 (deg)
   double x25 = 0.0, x26 = 0.0, x27 = 0.0, x28 = 0.0;  // inverse model
   // Roll command augmentation (C25–C37).
-  double x29 = 0.0;  // lateral stick lag
+  double x29 = 0.0;                                   // lateral stick lag
   double x30 = 0.0, x31 = 0.0, x32 = 0.0, x33 = 0.0;  // structural notch
-  double x34 = 0.0, x35 = 0.0;  // roll damper servo
-  double x36 = 0.0;             // aileron actuator, delta_a = 20 x36 (deg)
-  double x37 = 0.0, x38 = 0.0, x39 = 0.0;  // inverse model
+  double x34 = 0.0, x35 = 0.0;                        // roll damper servo
+  double x36 = 0.0;                                   // aileron actuator, delta_a = 20 x36 (deg)
+  double x37 = 0.0, x38 = 0.0, x39 = 0.0;             // inverse model
   // Yaw damper (C38–C45).
-  double x40 = 0.0;             // yaw-rate washout
+  double x40 = 0.0;                        // yaw-rate washout
   double x43 = 0.0, x44 = 0.0, x45 = 0.0;  // lateral-acceleration network
-  double x47 = 0.0, x48 = 0.0;  // yaw damper servo
-  double x49 = 0.0;             // rudder actuator, delta_r = 20 x49 (deg)
-  double x50 = 0.0;             // spoiler actuator, delta_s = 20 x50 (deg)
+  double x47 = 0.0, x48 = 0.0;             // yaw damper servo
+  double x49 = 0.0;                        // rudder actuator, delta_r = 20 x49 (deg)
+  double x50 = 0.0;                        // spoiler actuator, delta_s = 20 x50 (deg)
   // Engine (C46).
-  double x51 = 1.0;             // lagged throttle, throttle units 1..15
+  double x51 = 1.0;  // lagged throttle, throttle units 1..15
 };
 
 }  // namespace f111

@@ -1,0 +1,326 @@
+#include "f111/airframe/airframe_dynamics.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "f111/common/error.h"
+#include "f111/common/units.h"
+
+namespace f111 {
+namespace {
+
+// Below this |cos| an Euler-angle set (A16–A18, A25–A27) or the 1/cos β of
+// A3 is singular; below this |1 + ...| the implicit α̇/β̇ equations are.
+constexpr double kSingularCosine = 1e-9;
+constexpr double kSingularImplicitFactor = 1e-9;
+
+struct SinCos {
+  double s;
+  double c;
+};
+
+SinCos sin_cos(double angle_rad) { return {std::sin(angle_rad), std::cos(angle_rad)}; }
+
+struct StateTrig {
+  SinCos alpha, beta, phi, theta, psi, phiw, gammaw, psiw;
+};
+
+StateTrig state_trig(const AirframeState& x) {
+  return {sin_cos(x.alpha_rad), sin_cos(x.beta_rad), sin_cos(x.phi_rad),    sin_cos(x.theta_rad),
+          sin_cos(x.psi_rad),   sin_cos(x.phiw_rad), sin_cos(x.gammaw_rad), sin_cos(x.psiw_rad)};
+}
+
+// Earth-axes velocity relative to the air mass. The position rates are this
+// plus the wind, which is zero in the report's still air (see the header).
+struct NedVelocity {
+  double north_mps;
+  double east_mps;
+  double down_mps;
+};
+
+// Body-axes air velocity V(cα cβ, sβ, sα cβ) rotated to Earth axes with the
+// body Euler angles (A19–A21).
+NedVelocity air_velocity_from_body(double tas_mps, const StateTrig& t) {
+  const double u = t.alpha.c * t.beta.c;
+  const double v = t.beta.s;
+  const double w = t.alpha.s * t.beta.c;
+  const SinCos& f = t.phi;
+  const SinCos& h = t.theta;
+  const SinCos& y = t.psi;
+  return {tas_mps * (u * h.c * y.c + v * (f.s * h.s * y.c - f.c * y.s) +
+                     w * (f.c * h.s * y.c + f.s * y.s)),
+          // A20: the OCR prints "− cφ cψ"; the DCM row (and a level sideslip
+          // with ψ = 0 moving East) needs "+".
+          tas_mps * (u * h.c * y.s + v * (f.s * h.s * y.s + f.c * y.c) +
+                     w * (f.c * h.s * y.s - f.s * y.c)),
+          tas_mps * (-u * h.s + v * f.s * h.c + w * f.c * h.c)};
+}
+
+// The air velocity along x_w with the air-path angles (A28–A30).
+NedVelocity air_velocity_from_air_path(double tas_mps, const StateTrig& t) {
+  return {tas_mps * t.gammaw.c * t.psiw.c, tas_mps * t.gammaw.c * t.psiw.s, -tas_mps * t.gammaw.s};
+}
+
+// Gravity per unit mass on x_w (A5), y_w (A4) and z_s (A3, before 1/cos β).
+struct GravityComponents {
+  double along_xw;
+  double along_yw;
+  double along_zs;
+};
+
+GravityComponents gravity_components(const StateTrig& t) {
+  const SinCos& a = t.alpha;
+  const SinCos& b = t.beta;
+  const double gx = -t.theta.s;  // gravity direction in body axes
+  const double gy = t.phi.s * t.theta.c;
+  const double gz = t.phi.c * t.theta.c;
+  // A4: the OCR prints "− cos x1 sin x2 sin x8" and "sin x7" in the last term;
+  // the projection on y_w = (−sβ cα, cβ, −sβ sα) gives "+" and cos φ.
+  return {kGravity_mps2 * (a.c * b.c * gx + b.s * gy + a.s * b.c * gz),
+          kGravity_mps2 * (-a.c * b.s * gx + b.c * gy - a.s * b.s * gz),
+          kGravity_mps2 * (-a.s * gx + a.c * gz)};
+}
+
+void require_nonsingular(const AirframeState& x, const StateTrig& t) {
+  auto check = [](bool ok, const char* what, double value) {
+    if (!ok) {
+      throw ComputationError(fmt::format("airframe equations of motion: {} ({})", what, value));
+    }
+  };
+  check(x.tas_mps > 0.0, "true airspeed is not positive, m/s", x.tas_mps);
+  check(x.mass_kg > 0.0, "mass is not positive, kg", x.mass_kg);
+  check(t.beta.c > kSingularCosine, "|sideslip| reaches 90 deg, rad", x.beta_rad);
+  check(std::abs(t.theta.c) > kSingularCosine, "pitch attitude at +-90 deg, rad", x.theta_rad);
+  check(std::abs(t.gammaw.c) > kSingularCosine, "air-path climb angle at +-90 deg, rad",
+        x.gammaw_rad);
+}
+
+void require_valid_inertia(const MassProperties& mp) {
+  const double c0 = mp.ixx_kgm2 * mp.izz_kgm2 - mp.ixz_kgm2 * mp.ixz_kgm2;
+  if (mp.ixx_kgm2 > 0.0 && mp.iyy_kgm2 > 0.0 && mp.izz_kgm2 > 0.0 && c0 > 0.0) {
+    return;
+  }
+  throw InputError(InputErrorDetail{
+      "mass properties", "ixx_kgm2, iyy_kgm2, izz_kgm2, ixz_kgm2",
+      fmt::format("{}, {}, {}, {}", mp.ixx_kgm2, mp.iyy_kgm2, mp.izz_kgm2, mp.ixz_kgm2),
+      "Ixx, Iyy, Izz > 0 and Ixx Izz - Ixz^2 > 0", "the inertia matrix must be positive definite"});
+}
+
+double solve_linear(double explicit_part, double implicit_factor, const char* what) {
+  if (!(std::abs(implicit_factor) > kSingularImplicitFactor)) {
+    throw ComputationError(
+        fmt::format("airframe equations of motion: the implicit {} equation is singular "
+                    "(factor {})",
+                    what, implicit_factor));
+  }
+  return explicit_part / implicit_factor;
+}
+
+struct BodyAngularAcceleration {
+  double p_dot, q_dot, r_dot;
+};
+
+// A6–A15: Euler's equations with Ixz = ∫ x z dm, solved for ṗ and ṙ.
+BodyAngularAcceleration angular_acceleration(const AirframeState& x, const MassProperties& mp,
+                                             const AeroForceMomentCoefficients& c, double qs,
+                                             const AirframeGeometry& geometry) {
+  const double ixx = mp.ixx_kgm2, iyy = mp.iyy_kgm2, izz = mp.izz_kgm2, ixz = mp.ixz_kgm2;
+  const double p = x.p_radps, q = x.q_radps, r = x.r_radps;
+  const double c0 = ixx * izz - ixz * ixz;                                  // A11
+  const double c1 = ixx / c0, c2 = iyy / c0, c3 = izz / c0, c4 = ixz / c0;  // A12–A15
+  const double roll =
+      c4 * p * q + (c2 - c3) * q * r + qs * geometry.wing_span_m * c.rolling_moment / c0;  // A9
+  const double yaw =
+      -c4 * q * r + (c1 - c2) * p * q + qs * geometry.wing_span_m * c.yawing_moment / c0;  // A10
+  return {izz * roll + ixz * yaw,                                                          // A6
+          (ixz * (r * r - p * p) + (izz - ixx) * p * r +
+           qs * geometry.mean_chord_m * c.pitching_moment) /
+              iyy,                  // A7
+          ixx * yaw + ixz * roll};  // A8
+}
+
+// The thrust vector (cos δti, 0, sin δti) T in stability axes (A3–A5, A34).
+struct ThrustComponents {
+  double along_xs;  // T cos(α − δti)
+  double along_zs;  // −T sin(α − δti)
+  double along_zb;  // T sin δti
+};
+
+ThrustComponents thrust_components(double thrust_N, const StateTrig& t,
+                                   const AirframeGeometry& geometry) {
+  // δti = 0 on the F-111C: skip its trigonometry on the hot path.
+  const SinCos offset =
+      geometry.thrust_offset_rad == 0.0 ? SinCos{0.0, 1.0} : sin_cos(geometry.thrust_offset_rad);
+  const double cos_alpha_minus_offset = t.alpha.c * offset.c + t.alpha.s * offset.s;
+  const double sin_alpha_minus_offset = t.alpha.s * offset.c - t.alpha.c * offset.s;
+  return {thrust_N * cos_alpha_minus_offset, -thrust_N * sin_alpha_minus_offset,
+          thrust_N * offset.s};
+}
+
+// A3–A5 with their coefficients. A3 has α̇ on both sides through
+// Cz = Cz(α̇ = 0) + (∂Cz/∂α̇) α̇ and A4 has β̇ through Cy; both are linear and
+// uncoupled (Cx holds neither), so each is solved exactly, not lagged a step.
+void set_flow_rates(const AirframeState& x, const AirframeForcesInput& in,
+                    const AirframeGeometry& geometry, const StateTrig& t,
+                    const ThrustComponents& thrust, AirframeDerivatives& d) {
+  const double v = x.tas_mps;
+  const double m = x.mass_kg;
+  const double qs = in.dynamic_pressure_Pa * geometry.wing_area_m2;
+  const double p = x.p_radps, q = x.q_radps, r = x.r_radps;
+  const SinCos& a = t.alpha;
+  const SinCos& b = t.beta;
+  const GravityComponents g = gravity_components(t);
+
+  const AeroMotion quasi_steady_motion{v, x.beta_rad, p, q, r, 0.0, 0.0};
+  const AeroForceMomentCoefficients c0 =
+      aero_build_up(in.aero, in.surfaces, quasi_steady_motion, in.weapons_drag_index, geometry);
+  const UnsteadyAeroSlopes slopes = unsteady_aero_slopes(in.aero, v, geometry);
+
+  const double alpha_force_scale = 1.0 / (m * v * b.c);
+  d.alpha_dot_radps = solve_linear(
+      g.along_zs / (v * b.c) + (qs * c0.z_force + thrust.along_zs) * alpha_force_scale + q -
+          (p * a.c + r * a.s) * (b.s / b.c),
+      1.0 - qs * slopes.z_force_per_alpha_dot_s * alpha_force_scale, "alpha-dot (A3)");
+  // Thrust projects on y_w as −T cos(α − δti) sin β (the OCR lost the sin β).
+  const double beta_force_scale = 1.0 / (m * v);
+  d.beta_dot_radps = solve_linear(
+      g.along_yw / v + (p * a.s - r * a.c) +
+          (qs * (c0.y_force * b.c - c0.x_force * b.s) - thrust.along_xs * b.s) * beta_force_scale,
+      1.0 - qs * slopes.y_force_per_beta_dot_s * b.c * beta_force_scale, "beta-dot (A4)");
+
+  d.coefficients = with_unsteady_terms(c0, slopes, d.alpha_dot_radps, d.beta_dot_radps);
+  const AeroForceMomentCoefficients& c = d.coefficients;
+  d.tas_dot_mps2 =
+      g.along_xw + (qs * (c.x_force * b.c + c.y_force * b.s) + thrust.along_xs * b.c) / m;  // A5
+}
+
+// A16–A21: body Euler angles and the Earth position they imply.
+void set_body_kinematics(const AirframeState& x, const StateTrig& t, AirframeState& rate) {
+  const double q_sin_phi_r_cos_phi = x.q_radps * t.phi.s + x.r_radps * t.phi.c;
+  rate.phi_rad = x.p_radps + q_sin_phi_r_cos_phi * (t.theta.s / t.theta.c);  // A16
+  rate.theta_rad = x.q_radps * t.phi.c - x.r_radps * t.phi.s;                // A17
+  rate.psi_rad = q_sin_phi_r_cos_phi / t.theta.c;                            // A18
+  const NedVelocity air = air_velocity_from_body(x.tas_mps, t);
+  rate.xe_m = air.north_mps;  // A19 (+ wind north, were there wind)
+  rate.ye_m = air.east_mps;   // A20
+  rate.ze_m = air.down_mps;   // A21
+}
+
+// A22–A24: ω_w = C_ws C_sb (ω_b − α̇ y_b) + β̇ z_w.
+AirPathRates air_path_rates(const AirframeState& x, const StateTrig& t, double alpha_dot_radps,
+                            double beta_dot_radps) {
+  const SinCos& a = t.alpha;
+  const SinCos& b = t.beta;
+  const double p = x.p_radps, r = x.r_radps;
+  const double q_minus_alpha_dot = x.q_radps - alpha_dot_radps;
+  return {p * a.c * b.c + q_minus_alpha_dot * b.s + r * a.s * b.c,
+          q_minus_alpha_dot * b.c - p * a.c * b.s - r * a.s * b.s,
+          beta_dot_radps - p * a.s + r * a.c};
+}
+
+// A25–A30: air-path angles and the Earth position along the air velocity.
+void set_air_path_kinematics(const AirframeState& x, const StateTrig& t, const AirPathRates& w,
+                             AirframeState& rate) {
+  const double qw_sin_rw_cos = w.qw_radps * t.phiw.s + w.rw_radps * t.phiw.c;
+  rate.phiw_rad = w.pw_radps + qw_sin_rw_cos * (t.gammaw.s / t.gammaw.c);  // A25
+  rate.gammaw_rad = w.qw_radps * t.phiw.c - w.rw_radps * t.phiw.s;         // A26
+  rate.psiw_rad = qw_sin_rw_cos / t.gammaw.c;                              // A27
+  const NedVelocity air = air_velocity_from_air_path(x.tas_mps, t);
+  rate.xew_m = air.north_mps;       // A28 (+ wind north, were there wind)
+  rate.yew_m = air.east_mps;        // A29
+  rate.altitude_m = -air.down_mps;  // A30, m/s (the report integrates ft/s)
+}
+
+// A31–A35 and C39, read from the rates already computed.
+void set_report_outputs(const AirframeState& x, const AirframeForcesInput& in,
+                        const AirframeGeometry& geometry, const StateTrig& t,
+                        const ThrustComponents& thrust, AirframeDerivatives& d) {
+  const double m = x.mass_kg;
+  const double qs = in.dynamic_pressure_Pa * geometry.wing_area_m2;
+  const AeroForceMomentCoefficients& c = d.coefficients;
+  const SinCos& a = t.alpha;
+  const SinCos& b = t.beta;
+
+  // A31–A33; A33's thrust sign follows A3 (the OCR prints "+ T sin").
+  const double path_scale = 1.0 / (m * b.c);
+  d.air_path_accelerations = {-(qs * c.x_force + thrust.along_xs) * path_scale,
+                              -qs * c.y_force * path_scale,
+                              -(qs * c.z_force + thrust.along_zs) * path_scale};
+  // A34: body z-force (the OCR's second "Cz" is Cx) over m g cos β, as printed.
+  d.normal_accel_g =
+      -(qs * (c.z_force * a.c + c.x_force * a.s) + thrust.along_zb) / (m * kGravity_mps2 * b.c);
+  d.climb_angle_approx_rad = x.theta_rad - x.alpha_rad * t.phi.c - x.beta_rad * t.phi.s;  // A35
+  d.climb_angle_rad = std::asin(std::clamp(-d.rates.ze_m / x.tas_mps, -1.0, 1.0));
+  // C39 with "x6 cos x1" for the OCR's "+ x6": V times the stability-axis
+  // lateral acceleration, the offset accelerometer's ω̇ × r term, less gravity.
+  const double stability_lateral_rate = d.beta_dot_radps - x.p_radps * a.s + x.r_radps * a.c;
+  d.lateral_accel_g =
+      (x.tas_mps * stability_lateral_rate - geometry.accelerometer_z_m * d.p_dot_radps2 +
+       geometry.accelerometer_x_m * d.r_dot_radps2) /
+          kGravity_mps2 -
+      t.theta.c * t.phi.s;
+  d.aero_forces = {qs * c.lift, qs * c.drag.total, qs * c.y_force};
+}
+
+}  // namespace
+
+AirframeDerivatives airframe_derivatives(const AirframeState& state,
+                                         const AirframeForcesInput& input,
+                                         const AirframeGeometry& geometry) {
+  const StateTrig t = state_trig(state);
+  require_nonsingular(state, t);
+  require_valid_inertia(input.mass_properties);
+  const ThrustComponents thrust = thrust_components(input.propulsion.thrust_N, t, geometry);
+
+  AirframeDerivatives d;
+  set_flow_rates(state, input, geometry, t, thrust, d);
+  const double qs = input.dynamic_pressure_Pa * geometry.wing_area_m2;
+  const BodyAngularAcceleration omega_dot =
+      angular_acceleration(state, input.mass_properties, d.coefficients, qs, geometry);
+  d.p_dot_radps2 = omega_dot.p_dot;
+  d.q_dot_radps2 = omega_dot.q_dot;
+  d.r_dot_radps2 = omega_dot.r_dot;
+
+  AirframeState& rate = d.rates;
+  rate.alpha_rad = d.alpha_dot_radps;
+  rate.beta_rad = d.beta_dot_radps;
+  rate.tas_mps = d.tas_dot_mps2;
+  rate.p_radps = d.p_dot_radps2;
+  rate.q_radps = d.q_dot_radps2;
+  rate.r_radps = d.r_dot_radps2;
+  set_body_kinematics(state, t, rate);
+  d.air_path_rates = air_path_rates(state, t, d.alpha_dot_radps, d.beta_dot_radps);
+  set_air_path_kinematics(state, t, d.air_path_rates, rate);
+  rate.mass_kg = -lbph_to_kgps(input.propulsion.fuel_flow_lbph);  // A36
+
+  set_report_outputs(state, input, geometry, t, thrust, d);
+  return d;
+}
+
+AirframeState add_scaled(const AirframeState& state, double h, const AirframeState& rate) {
+  AirframeState y;
+  y.alpha_rad = state.alpha_rad + h * rate.alpha_rad;
+  y.beta_rad = state.beta_rad + h * rate.beta_rad;
+  y.tas_mps = state.tas_mps + h * rate.tas_mps;
+  y.p_radps = state.p_radps + h * rate.p_radps;
+  y.q_radps = state.q_radps + h * rate.q_radps;
+  y.r_radps = state.r_radps + h * rate.r_radps;
+  y.phi_rad = state.phi_rad + h * rate.phi_rad;
+  y.theta_rad = state.theta_rad + h * rate.theta_rad;
+  y.psi_rad = state.psi_rad + h * rate.psi_rad;
+  y.xe_m = state.xe_m + h * rate.xe_m;
+  y.ye_m = state.ye_m + h * rate.ye_m;
+  y.ze_m = state.ze_m + h * rate.ze_m;
+  y.phiw_rad = state.phiw_rad + h * rate.phiw_rad;
+  y.gammaw_rad = state.gammaw_rad + h * rate.gammaw_rad;
+  y.psiw_rad = state.psiw_rad + h * rate.psiw_rad;
+  y.xew_m = state.xew_m + h * rate.xew_m;
+  y.yew_m = state.yew_m + h * rate.yew_m;
+  y.altitude_m = state.altitude_m + h * rate.altitude_m;
+  y.mass_kg = state.mass_kg + h * rate.mass_kg;
+  return y;
+}
+
+}  // namespace f111

@@ -1,0 +1,68 @@
+#include "f111/fcs/gain_schedule.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "f111/common/error.h"
+#include "f111/common/units.h"
+
+namespace f111 {
+
+namespace {
+
+// The lower breakpoint index and the fraction towards the next one, with
+// the value held at the first and last breakpoints.
+struct Bracket {
+  std::size_t index;
+  double fraction;
+};
+
+template <std::size_t N>
+Bracket bracket(const std::array<double, N>& axis, double value) {
+  const double held = std::clamp(value, axis.front(), axis.back());
+  std::size_t index = 0;
+  while (index + 2 < N && held > axis[index + 1]) {
+    ++index;
+  }
+  const double fraction = (held - axis[index]) / (axis[index + 1] - axis[index]);
+  return {index, fraction};
+}
+
+double lerp(double a, double b, double fraction) { return a + fraction * (b - a); }
+
+void require_finite(double value, const char* name) {
+  if (!std::isfinite(value)) {
+    throw ComputationError(std::string("gain schedule: non-finite ") + name);
+  }
+}
+
+}  // namespace
+
+double interpolate_gain(const GainTable& table, double mach, double altitude_ft) {
+  require_finite(mach, "Mach number");
+  require_finite(altitude_ft, "altitude");
+  const Bracket m = bracket(kGainScheduleMach, mach);
+  const Bracket h = bracket(kGainScheduleAltitude_ft, altitude_ft);
+  const double low = lerp(table[h.index][m.index], table[h.index][m.index + 1], m.fraction);
+  const double high =
+      lerp(table[h.index + 1][m.index], table[h.index + 1][m.index + 1], m.fraction);
+  return lerp(low, high, h.fraction);
+}
+
+double pitch_gain(double mach, double altitude_m) {
+  return interpolate_gain(kPitchGainTable, mach, m_to_ft(altitude_m));
+}
+
+double roll_gain(double mach, double altitude_m) {
+  return interpolate_gain(kRollGainTable, mach, m_to_ft(altitude_m));
+}
+
+FcsConfig schedule_gains(const FcsConfig& config, double mach, double altitude_m) {
+  FcsConfig scheduled = config;
+  scheduled.pitch_gain = pitch_gain(mach, altitude_m);
+  scheduled.roll_gain = roll_gain(mach, altitude_m);
+  return scheduled;
+}
+
+}  // namespace f111
