@@ -1,0 +1,36 @@
+#pragma once
+
+// Reading and writing TableSets as "f111sim-tables/1" JSON files (format in
+// docs/tables.md). Reading is strict: every problem is an InputError naming
+// the file, the table, the axis or data index and what is wrong. Writing is
+// deterministic (fixed key order, shortest round-trip numbers, one row of
+// the last axis per line), so generated files can be diffed against
+// committed ones.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+#include "f111/database/table.h"
+
+namespace f111 {
+
+inline constexpr std::string_view kTableFormat = "f111sim-tables/1";
+
+// Reads and validates a file; rejects duplicate keys in any object.
+TableSet load_table_set(const std::filesystem::path& file);
+
+// Validates an already-parsed document; source_name names it in errors.
+TableSet parse_table_set(const nlohmann::json& j, const std::string& source_name);
+
+// The document as JSON (same content as the text save_table_set writes).
+nlohmann::json to_json(const TableSet& set);
+
+// The exact text save_table_set writes.
+std::string format_table_set(const TableSet& set);
+
+// Throws InputError if the file cannot be written.
+void save_table_set(const TableSet& set, const std::filesystem::path& file);
+
+}  // namespace f111
