@@ -5,6 +5,13 @@ include(Catch)
 add_library(f111_catch_main OBJECT catch_main.cc)
 target_link_libraries(f111_catch_main PUBLIC Catch2::Catch2)
 
+# Helpers shared by the tests that fly the full model (tests/support/).
+file(GLOB F111_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc)
+add_library(f111_test_support OBJECT ${F111_TEST_SUPPORT_SOURCES})
+target_link_libraries(f111_test_support PUBLIC f111sim Catch2::Catch2)
+target_compile_definitions(f111_test_support PRIVATE F111_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+f111_set_warnings(f111_test_support)
+
 # One test executable per component folder: tests/<component>/*_test.cc.
 file(GLOB F111_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(test_dir ${F111_TEST_DIRS})
@@ -13,7 +20,8 @@ foreach(test_dir ${F111_TEST_DIRS})
     file(GLOB component_tests CONFIGURE_DEPENDS ${test_dir}/*_test.cc)
     if(component_tests)
       set(test_target test_${component})
-      add_executable(${test_target} ${component_tests} $<TARGET_OBJECTS:f111_catch_main>)
+      add_executable(${test_target} ${component_tests} $<TARGET_OBJECTS:f111_catch_main>
+        $<TARGET_OBJECTS:f111_test_support>)
       target_link_libraries(${test_target} PRIVATE f111sim Catch2::Catch2)
       target_include_directories(${test_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       target_compile_definitions(${test_target} PRIVATE

@@ -1,0 +1,103 @@
+#pragma once
+
+// The full F-111C model: x' = f(x, u) composed from the atmosphere
+// (Appendix B), the database (Appendix D), the flight control system and
+// engine (Appendix C) and the airframe (Appendix A).
+//
+// AircraftModel is the const definition (database sliced at the run's wing
+// sweep, geometry, weapons drag); AircraftScratch is caller-owned working
+// memory (table look-up hints and out-of-range counters) that never changes
+// a result. `evaluate` is the single derivative entry point shared by trim,
+// linearisation and integration.
+
+#include <memory>
+
+#include "f111/airframe/airframe_dynamics.h"
+#include "f111/airframe/airframe_geometry.h"
+#include "f111/airframe/airframe_types.h"
+#include "f111/atmosphere/atmosphere.h"
+#include "f111/database/aero_data.h"
+#include "f111/database/aircraft_database.h"
+#include "f111/fcs/fcs_config.h"
+#include "f111/fcs/fcs_dynamics.h"
+#include "f111/fcs/fcs_types.h"
+
+namespace f111 {
+
+// The 53 integrated states: x1..x12 and x52..x57 with the mass, and the FCS
+// and engine states x15..x51 (docs/state_map.md).
+struct AircraftState {
+  AirframeState airframe;
+  FcsState fcs;
+};
+
+struct AircraftConfig {
+  double sweep_deg = 26.0;           // fixed for a run (§2.2), 16 to 72.5
+  double weapons_drag_index = 0.0;   // Idw; Cdw = 1e-4 Idw (Appendix D)
+  AirframeGeometry geometry;         // Table 1
+  // A36 on (the report) or off: with the mass frozen a trimmed aircraft
+  // stays exactly trimmed, which isolates trim and integrator accuracy from
+  // the slow climb that burning fuel causes.
+  bool burn_fuel = true;
+};
+
+// Everything computed on the way to the derivative at one instant, for
+// outputs, controllers and tests.
+struct AircraftOutputs {
+  AtmosphereSample air;
+  double mach = 0.0;
+  double dynamic_pressure_Pa = 0.0;
+  FlightCondition condition;
+  AeroCoefficients aero;
+  PropulsionOutput propulsion;
+  MassProperties mass_properties;
+  SurfaceDeflections surfaces;
+  FcsConfig fcs_config;  // with the gains scheduled for this instant
+  FcsSignals fcs;
+  AirframeDerivatives airframe;
+};
+
+struct AircraftDerivative {
+  AircraftState rates;  // d/dt of every state, field by field
+  AircraftOutputs outputs;
+};
+
+class AircraftModel {
+ public:
+  // Throws InputError for a sweep outside 16..72.5 deg or a negative or
+  // non-finite drag index.
+  AircraftModel(std::shared_ptr<const AircraftDatabase> database, AircraftConfig config);
+
+  const AircraftConfig& config() const { return config_; }
+  const SweptDatabase& database() const { return swept_; }
+  const AircraftDatabase& full_database() const { return *database_; }
+
+ private:
+  std::shared_ptr<const AircraftDatabase> database_;
+  AircraftConfig config_;
+  SweptDatabase swept_;
+};
+
+// Caller-owned working memory for evaluate(); one per simulation thread.
+struct AircraftScratch {
+  LookupScratch lookup;
+};
+
+// The derivative of every state and the intermediate outputs. Throws
+// ComputationError when the state leaves the model's domain (altitude
+// outside the atmosphere, V <= 0, non-finite values).
+void evaluate(const AircraftModel& model, const AircraftState& state, const PilotInputs& inputs,
+              AircraftScratch& scratch, AircraftDerivative& out);
+
+// Convenience: the derivative alone.
+AircraftState derivatives(const AircraftModel& model, const AircraftState& state,
+                          const PilotInputs& inputs, AircraftScratch& scratch);
+
+// state + h * rate, field by field.
+AircraftState add_scaled(const AircraftState& state, double h, const AircraftState& rate);
+
+// One fourth-order Runge–Kutta step with the inputs held over the step.
+AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
+                       const PilotInputs& inputs, double dt_s, AircraftScratch& scratch);
+
+}  // namespace f111

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <optional>
+
+#include "f111/control/controller_elements.h"
+#include "f111/control/controller_gains.h"
+
+// The altitude controller (§3.2.2, Fig. 8): PD on the altitude error plus
+// climb-angle feedback, amplified for the bank angle,
+//   δlon = sat(min(1/cos φ_ref, 4) (Khp e + Khd ė + Khγ γ), [-1, 0.64])
+// with e = h_ref - h in metres, ė in m/s and γ in degrees (the unit choice
+// is argued in docs/controllers.md). No integrator, so no anti-windup
+// (§3.2.2); the price is a steady droop in turns, e.g. about 16 m (52 ft)
+// in a 2 g level turn, where the stick of eq. 20 must come from the error.
+
+namespace f111 {
+
+// The report validated the 1/cos φ_ref amplification up to a 75.5° (4 g)
+// reference bank and caps it there (§3.2.2).
+inline constexpr double kAltitudeBankCompensationMax = 4.0;
+
+// min(1/cos φ_ref, 4); 4 also for |φ_ref| >= 90°, where 1/cos is not a gain.
+double altitude_bank_compensation(double bank_ref_rad);
+
+struct AltitudeControllerInput {
+  double altitude_ref_m = 0.0;
+  double altitude_m = 0.0;
+  double climb_rate_mps = 0.0;   // ḣ, the model's altitude rate (A30)
+  double climb_angle_rad = 0.0;  // γ (x53)
+  double bank_ref_rad = 0.0;     // φ_ref, not the aircraft's bank (§3.2.2)
+  // ḣ_ref from the generator; if absent the reference is differenced.
+  std::optional<double> climb_rate_ref_mps;
+};
+
+class AltitudeController {
+ public:
+  explicit AltitudeController(const AltitudeGains& gains);
+
+  // Throws InputError unless dt_s > 0.
+  double step(const AltitudeControllerInput& input, double dt_s, const StickLonBounds& bounds = {});
+
+  // A manoeuvre boundary: forgets the previous reference sample.
+  void reset();
+
+  const AltitudeGains& gains() const { return gains_; }
+
+ private:
+  AltitudeGains gains_;
+  ReferenceRate reference_rate_;
+};
+
+}  // namespace f111

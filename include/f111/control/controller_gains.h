@@ -1,0 +1,146 @@
+#pragma once
+
+#include <optional>
+
+// The gains of the five state-variable controllers (§3.2) and their default
+// schedule, Table 6 (§3.3). The gains keep the report's numbers, with the
+// unit each applies to named in its field: the controllers work on angles
+// in degrees, altitude in metres and speed in m/s, and convert the
+// library's SI radian measurements at their inputs. docs/controllers.md
+// records how the damaged Table 6 was read, and why the altitude gains are
+// per metre although the report's altitude h is in feet.
+//
+// The schedule is evaluated once, for the flight condition at the start of
+// a manoeuvre, and the gains are then held for the whole manoeuvre (§3.3).
+// After trim the report's program let the user replace any controller's
+// gains (§6.4, Appendix E "CONTROL CONSTANTS SELECTION"): that is
+// ControllerGainOverrides, applied over the schedule.
+
+namespace f111 {
+
+// Angle of attack (Fig. 7): PI on the α error plus α̇ feedback.
+struct AlphaGains {
+  double proportional_per_deg = 0.0;  // Kαp, stick per deg of error
+  double integral_per_deg_s = 0.0;    // Kαi, stick per deg·s of integrated error
+  double alpha_rate_per_degps = 0.0;  // Kαd, stick per deg/s of α̇
+};
+
+// Altitude (Fig. 8): PD on the altitude error plus climb-angle feedback.
+// Per metre: read per foot, Table 6's gains give a loop that is unstable
+// below about 30 kPa and a 3 g turn droop of 19 ft where the report shows
+// about 60 ft (docs/controllers.md).
+struct AltitudeGains {
+  double proportional_per_m = 0.0;   // Khp, stick per m of error
+  double derivative_per_mps = 0.0;   // Khd, stick per m/s of error rate
+  double climb_angle_per_deg = 0.0;  // Khγ, stick per deg of γ
+};
+
+// Climb angle (Fig. 9): PI on the γ error plus γ̇ feedback.
+struct ClimbAngleGains {
+  double proportional_per_deg = 0.0;  // Kγp
+  double integral_per_deg_s = 0.0;    // Kγi
+  double climb_rate_per_degps = 0.0;  // Kγd, on γ̇
+};
+
+// Bank angle (Fig. 10): PID on the bank error. Lateral stick is positive
+// left, so a positive (right) error needs negative gains.
+struct BankGains {
+  double proportional_per_deg = 0.0;  // Kφp
+  double integral_per_deg_s = 0.0;    // Kφi
+  double derivative_per_degps = 0.0;  // Kφd
+};
+
+// True airspeed (Fig. 11): PID on the speed error to a throttle lever
+// demand (lever units 1..15).
+struct VelocityGains {
+  double proportional_per_mps = 0.0;  // KVp, lever per m/s of error
+  double integral_per_m = 0.0;        // KVi, lever per m of integrated error
+  double derivative_per_mps2 = 0.0;   // KVd, lever per m/s² of error rate
+};
+
+struct ControllerGains {
+  AlphaGains alpha;
+  AltitudeGains altitude;
+  ClimbAngleGains climb_angle;
+  BankGains bank;
+  VelocityGains velocity;
+};
+
+// Table 6, unscheduled entries.
+inline constexpr AlphaGains kTable6AlphaGains = {-0.306, -1.358, 0.086};
+inline constexpr double kTable6AltitudeProportional_per_m = -0.004;  // for q̄ > q̂
+inline constexpr double kTable6AltitudeDerivative_per_mps = -0.0104;
+inline constexpr double kTable6AltitudeClimbAngle_per_deg = 0.012;  // for q̄ > q̂
+inline constexpr double kTable6BankProportional_per_deg = -0.025;
+inline constexpr double kTable6BankIntegralMach_per_deg_s = -0.004;  // Kφi = this / M
+inline constexpr double kTable6BankDerivative_per_degps = -0.01;
+inline constexpr VelocityGains kTable6VelocityGains = {0.5, 0.2, 0.0001};
+
+// Table 6's dynamic-pressure threshold q̂ = 522 Λ Pa (Λ in degrees): below
+// it the airframe is more sluggish and the altitude gains scale by q̄/q̂.
+inline constexpr double kAltitudeGainThreshold_Pa_per_deg = 522.0;
+
+// The flight condition the schedule reads: Table 6's criteria and formulas
+// use Λ in degrees, M, h in thousands of feet and q̄ in Pa.
+struct GainScheduleCondition {
+  double sweep_deg = 26.0;
+  double mach = 0.7;
+  double altitude_ft = 400.0;
+  double dynamic_pressure_Pa = 0.0;
+};
+
+// q̂ = 522 Λ (Table 6).
+double altitude_gain_threshold_Pa(double sweep_deg);
+
+// Table 6's criterion for the two climb-angle branches:
+// Λ < 35° and M > 0.49 + 0.01 Λ.
+bool climb_angle_high_speed_branch(double sweep_deg, double mach);
+
+// The default gains of Table 6 at a flight condition. Throws InputError
+// for a sweep outside 16..72.5°, a Mach number or dynamic pressure that is
+// not finite and positive, or a non-finite altitude.
+ControllerGains schedule_controller_gains(const GainScheduleCondition& condition);
+ControllerGains schedule_controller_gains(double sweep_deg, double mach, double altitude_ft,
+                                          double dynamic_pressure_Pa);
+
+// Per-gain replacements; an empty optional keeps the scheduled value.
+struct AlphaGainOverrides {
+  std::optional<double> proportional_per_deg;
+  std::optional<double> integral_per_deg_s;
+  std::optional<double> alpha_rate_per_degps;
+};
+struct AltitudeGainOverrides {
+  std::optional<double> proportional_per_m;
+  std::optional<double> derivative_per_mps;
+  std::optional<double> climb_angle_per_deg;
+};
+struct ClimbAngleGainOverrides {
+  std::optional<double> proportional_per_deg;
+  std::optional<double> integral_per_deg_s;
+  std::optional<double> climb_rate_per_degps;
+};
+struct BankGainOverrides {
+  std::optional<double> proportional_per_deg;
+  std::optional<double> integral_per_deg_s;
+  std::optional<double> derivative_per_degps;
+};
+struct VelocityGainOverrides {
+  std::optional<double> proportional_per_mps;
+  std::optional<double> integral_per_m;
+  std::optional<double> derivative_per_mps2;
+};
+
+struct ControllerGainOverrides {
+  AlphaGainOverrides alpha;
+  AltitudeGainOverrides altitude;
+  ClimbAngleGainOverrides climb_angle;
+  BankGainOverrides bank;
+  VelocityGainOverrides velocity;
+};
+
+// The scheduled gains with every present override put in their place.
+// Throws InputError for a non-finite override.
+ControllerGains apply_gain_overrides(const ControllerGains& scheduled,
+                                     const ControllerGainOverrides& overrides);
+
+}  // namespace f111

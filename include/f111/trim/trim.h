@@ -1,0 +1,109 @@
+#pragma once
+
+// Trim for steady, wings-level flight (report §2.4), in two stages:
+//   1. the flight dynamics: Newton–Raphson on (α, δe, lagged throttle x51)
+//      with θ = α, q = 0, γ = 0 so that the right-hand sides of A3, A5 and
+//      A7 vanish;
+//   2. the control system: every FCS state at its equilibrium for neutral
+//      stick at 1 g (series trim x23 carries the elevator, eq. C19) and the
+//      throttle lever equal to its lagged value (C46).
+// The result is a solver summary in the manner of Ceres: a converged flag,
+// the iterations, the residual of each equation, the full state and
+// controls, and brief and full reports.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "f111/aircraft/aircraft.h"
+#include "f111/fcs/fcs_types.h"
+
+namespace f111 {
+
+// The report's trim prompts (Appendix E) bound the request.
+struct TrimLimits {
+  static constexpr double kMinMass_kg = 22600.0;
+  static constexpr double kMaxMass_kg = 40800.0;
+  static constexpr double kMaxMach = 2.5;
+  static constexpr double kMinAltitude_ft = 10.0;
+  static constexpr double kMaxAltitude_ft = 50000.0;
+};
+
+struct TrimCondition {
+  double mass_kg = 30000.0;
+  double altitude_ft = 400.0;
+  // Exactly one of the two.
+  std::optional<double> mach;
+  std::optional<double> tas_mps;
+  double heading_rad = 0.0;  // ψ = ψw of the trimmed flight
+};
+
+struct TrimOptions {
+  int max_iterations = 40;
+  // Convergence when every stage-one residual is below its tolerance:
+  // α̇ and q̇ in rad/s and rad/s², V̇ in m/s².
+  double residual_tolerance = 1e-10;
+  double step_tolerance = 1e-12;  // on the scaled Newton step
+  double jacobian_step = 1e-6;    // central differences, per unknown (scaled)
+  // The whole FCS and engine derivative after stage two must be this small.
+  double equilibrium_tolerance = 1e-8;
+
+  bool IsValid(std::string* why) const;
+};
+
+enum class TrimStatus {
+  kConverged,
+  kOutOfRange,           // a requested condition outside the report's limits
+  kInsufficientThrust,   // drag exceeds maximum afterburner thrust
+  kLiftLimit,            // required lift beyond CLmax, or α beyond the table
+  kElevatorLimit,        // pitching moment cannot be balanced by the stabilator
+  kNoConvergence,
+};
+
+const char* to_string(TrimStatus status);
+
+struct TrimIteration {
+  int iteration = 0;
+  double alpha_deg = 0.0;
+  double elevator_deg = 0.0;
+  double throttle = 0.0;
+  double residual_norm = 0.0;
+  double step_scale = 1.0;
+};
+
+struct TrimSummary {
+  TrimStatus status = TrimStatus::kNoConvergence;
+  std::string message;  // why, with the numbers involved
+  bool converged() const { return status == TrimStatus::kConverged; }
+  int iterations = 0;
+  std::vector<TrimIteration> history;
+
+  // Stage-one residuals (A3, A5, A7) and the largest derivative of any
+  // state that should be at rest after stage two.
+  double alpha_dot_residual_radps = 0.0;
+  double tas_dot_residual_mps2 = 0.0;
+  double q_dot_residual_radps2 = 0.0;
+  double max_equilibrium_residual = 0.0;
+  std::string max_equilibrium_residual_state;
+
+  TrimCondition condition;
+  double sweep_deg = 0.0;
+  double weapons_drag_index = 0.0;
+  std::string database_variant;
+
+  AircraftState state;
+  PilotInputs inputs;
+  AircraftOutputs outputs;  // at the trimmed state
+
+  double max_residual() const;
+  std::string BriefReport() const;  // the report's Appendix E trim block
+  std::string FullReport() const;
+};
+
+// Trims `model` at `condition`. Never throws for a condition that cannot be
+// trimmed: the summary says why. Throws InputError only for options that
+// are not valid or a condition missing its speed.
+TrimSummary trim(const AircraftModel& model, const TrimCondition& condition,
+                 const TrimOptions& options = {});
+
+}  // namespace f111
