@@ -12,6 +12,7 @@ packages=(
   catch2                    # unit tests (v2 on Debian 12)
   libcli11-dev              # command-line parsing for the f111sim app
   libbenchmark-dev          # bench/ (Google Benchmark)
+  python3                   # the CLI contract tests parse JSON output with it
 )
 
 missing=()

@@ -40,6 +40,7 @@ struct Problem {
   double mach = 0.0;
   double altitude_m = 0.0;
   Bounds bounds;
+  double alpha_at_cl_max_rad = 0.0;  // the stall with the elevator neutral
   mutable AircraftScratch scratch;
 };
 
@@ -202,7 +203,37 @@ struct NewtonResult {
   std::vector<TrimIteration> history;
 };
 
+// One damped Newton step: the full step, halved until the residual falls
+// enough (Armijo) or the step is too small to matter.
+struct LineSearch {
+  Vector3 unknowns;
+  Vector3 residual;
+  double lambda = 1.0;
+  bool accepted = false;
+};
+
+LineSearch damped_step(const Problem& problem, const Vector3& z, const Vector3& r,
+                       const Matrix3& j) {
+  const Vector3 step = -j.colPivHouseholderQr().solve(r);
+  LineSearch search{z, r, 1.0, false};
+  while (search.lambda >= kMinLineSearchStep) {
+    search.unknowns = clamp_to_bounds(z + search.lambda * step, problem.bounds);
+    search.residual = stage_one_residual(problem, search.unknowns);
+    if (search.residual.norm() <= (1.0 - kArmijo * search.lambda) * r.norm()) {
+      search.accepted = true;
+      return search;
+    }
+    search.lambda *= 0.5;
+  }
+  return search;
+}
+
 NewtonResult solve_stage_one(const Problem& problem, Vector3 z, const TrimOptions& options) {
+  // The tables are multilinear, so the residual has kinks at breakpoints;
+  // when the local Jacobian leads nowhere, a wider difference step sees
+  // across the kink. kWiderJacobian steps of x100 are tried.
+  constexpr int kWiderJacobian = 2;
+  constexpr double kWidening = 100.0;
   NewtonResult result;
   Vector3 r = stage_one_residual(problem, z);
   for (int it = 1; it <= options.max_iterations; ++it) {
@@ -211,27 +242,18 @@ NewtonResult solve_stage_one(const Problem& problem, Vector3 z, const TrimOption
       result.converged = true;
       break;
     }
-    const Matrix3 j = jacobian(problem, z, options);
-    const Vector3 step = -j.colPivHouseholderQr().solve(r);
-    double lambda = 1.0;
-    Vector3 z_new = z;
-    Vector3 r_new = r;
-    bool accepted = false;
-    while (lambda >= kMinLineSearchStep) {
-      z_new = clamp_to_bounds(z + lambda * step, problem.bounds);
-      r_new = stage_one_residual(problem, z_new);
-      if (r_new.norm() <= (1.0 - kArmijo * lambda) * r.norm()) {
-        accepted = true;
-        break;
-      }
-      lambda *= 0.5;
+    TrimOptions widened = options;
+    LineSearch search = damped_step(problem, z, r, jacobian(problem, z, widened));
+    for (int w = 0; w < kWiderJacobian && !search.accepted; ++w) {
+      widened.jacobian_step *= kWidening;
+      search = damped_step(problem, z, r, jacobian(problem, z, widened));
     }
-    result.history.push_back({it, rad_to_deg(z_new[0]), rad_to_deg(z_new[1]), z_new[2],
-                              r_new.norm(), lambda});
-    const double moved = scaled_norm(z_new - z);
-    z = z_new;
-    r = r_new;
-    if (!accepted || moved < options.step_tolerance) {
+    result.history.push_back({it, rad_to_deg(search.unknowns[0]), rad_to_deg(search.unknowns[1]),
+                              search.unknowns[2], search.residual.norm(), search.lambda});
+    const double moved = scaled_norm(search.unknowns - z);
+    z = search.unknowns;
+    r = search.residual;
+    if (!search.accepted || moved < options.step_tolerance) {
       result.converged = residual_small(r, options);
       break;
     }
@@ -276,6 +298,20 @@ void diagnose_failure(const Problem& problem, const NewtonResult& newton, TrimSu
         "(range {:.1f}° to {:.1f}°), q̇ residual {:.3g} rad/s²",
         rad_to_deg(z[1]), rad_to_deg(problem.bounds.lower[1]), rad_to_deg(problem.bounds.upper[1]),
         newton.residual[2]);
+    return;
+  }
+  // Stuck at the stall: the tail load needed to trim there takes away the
+  // last of the lift, so the weight cannot be carried (the trimmed CLmax is
+  // below the untrimmed one that the initial scan checked).
+  constexpr double kNearStall_rad = 1.0 * kRadPerDeg;
+  if (z[0] > problem.alpha_at_cl_max_rad - kNearStall_rad) {
+    summary.status = TrimStatus::kLiftLimit;
+    summary.message = fmt::format(
+        "the weight needs more lift than the trimmed aircraft has at the stall: the solve stopped "
+        "at α {:.2f}° (CLmax at α {:.1f}°) with δe {:.2f}°, lift coefficient {:.3f}, still "
+        "{:.3g} m/s² and {:.3g} rad/s² from equilibrium",
+        rad_to_deg(z[0]), rad_to_deg(problem.alpha_at_cl_max_rad), rad_to_deg(z[1]),
+        derivative.outputs.aero.lift, newton.residual[1], newton.residual[0]);
     return;
   }
   summary.status = TrimStatus::kNoConvergence;
@@ -463,6 +499,7 @@ TrimSummary trim(const AircraftModel& model, const TrimCondition& condition,
   const double cl_required =
       condition.mass_kg * kGravity_mps2 / (qbar_Pa * model.config().geometry.wing_area_m2);
   const LiftScan lift = scan_lift(problem, cl_required);
+  problem.alpha_at_cl_max_rad = lift.alpha_at_cl_max_rad;
   if (!lift.alpha_for_required_rad) {
     summary.status = TrimStatus::kLiftLimit;
     summary.message = fmt::format(

@@ -75,6 +75,71 @@ PY
     "$bin" --version > "$out" 2> "$err"; expect_status 0 $?
     expect_in "$out" "f111sim [0-9]"
     ;;
+  trim_json)
+    "$bin" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 --json > "$out" 2> "$err"
+    expect_status 0 $?
+    python3 - "$out" <<'PY' || exit 1
+import json, sys
+d = json.load(open(sys.argv[1]))
+for k in ["converged", "iterations", "alpha_deg", "beta_deg", "elevator_deg", "thrust_N", "throttle",
+          "tas_mps", "mach", "altitude_ft", "theta_deg", "stick_lon", "mass_kg", "sweep_deg",
+          "max_residual"]:
+    assert k in d, k
+assert d["converged"] is True
+# Appendix E within the calibration tolerances of the database issue.
+assert abs(d["alpha_deg"] - 2.35325) < 0.1, d["alpha_deg"]
+assert abs(d["elevator_deg"] - 0.60120) < 0.2, d["elevator_deg"]
+assert abs(d["thrust_N"] / 40120.492 - 1) < 0.03, d["thrust_N"]
+assert abs(d["throttle"] - 3.08215) < 0.1, d["throttle"]
+assert abs(d["tas_mps"] - 237.74) < 0.01, d["tas_mps"]
+assert abs(d["stick_lon"]) < 1e-4
+assert d["max_residual"] < 1e-8
+PY
+    ;;
+  trim_text)
+    "$bin" trim --mass-kg 30000 --sweep-deg 26 --tas-mps 237.74 --altitude-ft 400 > "$out" 2> "$err"
+    expect_status 0 $?
+    expect_in "$out" "Longitudinal Stick"
+    expect_in "$out" "Thrust (N)"
+    expect_in "$out" "Alt (ft)"
+    ;;
+  trim_mass_out_of_range)
+    "$bin" trim --mass-kg 20000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 > "$out" 2> "$err"
+    expect_status 2 $?
+    expect_in "$err" "mass 20000 kg is outside 22600 to 40800 kg"
+    ;;
+  trim_sweep_out_of_range)
+    "$bin" trim --mass-kg 30000 --sweep-deg 80 --mach 0.7 --altitude-ft 400 > "$out" 2> "$err"
+    expect_status 2 $?
+    expect_in "$err" "sweep_deg = 80"
+    expect_in "$err" "16 to 72.5"
+    ;;
+  trim_insufficient_thrust)
+    "$bin" trim --mass-kg 40800 --sweep-deg 16 --mach 0.9 --altitude-ft 100 --drag-index 1500 > "$out" 2> "$err"
+    expect_status 2 $?
+    expect_in "$err" "not enough thrust"
+    ;;
+  trim_lift_limit)
+    "$bin" trim --mass-kg 40800 --sweep-deg 72.5 --mach 0.3 --altitude-ft 45000 > "$out" 2> "$err"
+    expect_status 2 $?
+    expect_in "$err" "lift"
+    ;;
+  trim_missing_speed)
+    "$bin" trim --mass-kg 30000 --sweep-deg 26 --altitude-ft 400 > "$out" 2> "$err"
+    expect_status 2 $?
+    expect_in "$err" "--mach or --tas-mps"
+    ;;
+  trim_unknown_database)
+    "$bin" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 --database real > "$out" 2> "$err"
+    expect_status 2 $?
+    expect_in "$err" "real"
+    expect_in "$err" "windtunnel"
+    ;;
+  trim_negative_drag_index)
+    "$bin" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 --drag-index -3 > "$out" 2> "$err"
+    expect_status 2 $?
+    expect_in "$err" "drag_index = -3"
+    ;;
   *) echo "unknown case $case_name"; exit 1 ;;
 esac
 echo "ok $case_name"
