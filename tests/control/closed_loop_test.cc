@@ -503,9 +503,10 @@ TEST_CASE("closed loop: climb angle step and ramp", "[control][closed_loop][clim
 }
 
 // Known limitation, kept visible: at full sweep the Table 6 climb-angle
-// gains leave this model's climb-angle loop unstable (a growing 1.3 rad/s
-// oscillation, stick well inside its travel). More γ̇ feedback (Kγd 0.06)
-// or less integral (Kγi -0.02) stabilises it; docs/controllers.md.
+// gains leave this model's climb-angle loop barely damped (117 % overshoot,
+// still moving after 60 s; unstable with an earlier database). More γ̇
+// feedback (Kγd 0.06) or less integral (Kγi -0.02) damps it;
+// docs/controllers.md.
 TEST_CASE("closed loop: climb angle at full sweep", "[control][closed_loop][climb][!mayfail]") {
   climb_angle_step_and_ramp(kConditions.back());
 }
