@@ -1,9 +1,9 @@
 // Full-model speed: derivative evaluations per second and 60 Hz RK4 steps
 // per second (simulated seconds per wall second = steps per second / 60),
 // and the time of one trim. Run: build/bin/aircraft_bench
-#include <memory>
-
 #include <benchmark/benchmark.h>
+
+#include <memory>
 
 #include "f111/aircraft/aircraft.h"
 #include "f111/common/data_path.h"
@@ -70,8 +70,8 @@ void BM_Rk4Step60Hz(benchmark::State& state) {
     benchmark::DoNotOptimize(x);
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["realtime_factor"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) / 60.0, benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) / 60.0, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Rk4Step60Hz);
 

@@ -2,12 +2,12 @@
 // fits depart from the 1976 US Standard Atmosphere, 0 to 50 000 ft.
 //   atmosphere_report            print the table
 //   atmosphere_report --check F  exit 1 unless file F contains the table verbatim
+#include <fmt/format.h>
+
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "f111/atmosphere/atmosphere.h"
 #include "f111/atmosphere/us1976.h"
@@ -26,7 +26,8 @@ std::string departure_table() {
     const f111::AtmosphereSample fit = f111::standard_atmosphere(h_ft);
     const f111::AtmosphereSample ref = f111::us1976_atmosphere_m(f111::ft_to_m(h_ft));
     table += fmt::format(
-        "| {} | {:.1f} | {:.1f} | {:+.3f} | {:.2f} | {:.2f} | {:+.3f} | {:.5f} | {:.5f} | {:+.3f} |\n",
+        "| {} | {:.1f} | {:.1f} | {:+.3f} | {:.2f} | {:.2f} | {:+.3f} | {:.5f} | {:.5f} | {:+.3f} "
+        "|\n",
         h_ft, fit.pressure_Pa, ref.pressure_Pa, percent(fit.pressure_Pa, ref.pressure_Pa),
         fit.temperature_K, ref.temperature_K, percent(fit.temperature_K, ref.temperature_K),
         fit.density_kgpm3, ref.density_kgpm3, percent(fit.density_kgpm3, ref.density_kgpm3));

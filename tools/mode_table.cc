@@ -5,13 +5,13 @@
 //   mode_table --check FILE [DATA_DIR]  exit 1 unless FILE holds the table
 //                                       verbatim and every short-period,
 //                                       Dutch-roll and roll mode is stable
+#include <fmt/format.h>
+
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "f111/aircraft/linearize.h"
 #include "f111/common/data_path.h"
@@ -60,7 +60,8 @@ Survey survey(const std::filesystem::path& data_dir) {
           const std::string head =
               fmt::format("| {:g} | {:.1f} | {:.0f} | {:.0f} |", sweep, mach, altitude_ft, mass_kg);
           if (!trim.converged()) {
-            s.table += head + fmt::format(" not trimmed: {} | | | | | |\n", f111::to_string(trim.status));
+            s.table +=
+                head + fmt::format(" not trimmed: {} | | | | | |\n", f111::to_string(trim.status));
             continue;
           }
           ++s.trimmed;
@@ -70,11 +71,12 @@ Survey survey(const std::filesystem::path& data_dir) {
           if (!stable(modes.short_period) || !stable(modes.dutch_roll) || !stable(modes.roll)) {
             ++s.unstable;
           }
-          s.table += head + fmt::format(
-                                " {} | {} | {} | {} | {} | {:.4f}{:+.4f}i |\n",
-                                describe(modes.short_period, true), describe(modes.dutch_roll, true),
-                                describe(modes.roll, false), describe(modes.spiral, false),
-                                describe(modes.phugoid, true), closed_loop.real(), closed_loop.imag());
+          s.table +=
+              head + fmt::format(" {} | {} | {} | {} | {} | {:.4f}{:+.4f}i |\n",
+                                 describe(modes.short_period, true),
+                                 describe(modes.dutch_roll, true), describe(modes.roll, false),
+                                 describe(modes.spiral, false), describe(modes.phugoid, true),
+                                 closed_loop.real(), closed_loop.imag());
         }
       }
     }
@@ -91,9 +93,10 @@ int main(int argc, char** argv) {
       argc > data_arg ? std::filesystem::path(argv[data_arg]) : f111::default_data_dir();
   const Survey s = survey(data_dir);
   std::cout << s.table;
-  std::cout << fmt::format("{} conditions trimmed, {} with an unstable short-period, Dutch-roll "
-                           "or roll mode\n",
-                           s.trimmed, s.unstable);
+  std::cout << fmt::format(
+      "{} conditions trimmed, {} with an unstable short-period, Dutch-roll "
+      "or roll mode\n",
+      s.trimmed, s.unstable);
   if (!check) {
     return 0;
   }
@@ -101,7 +104,8 @@ int main(int argc, char** argv) {
   std::stringstream contents;
   contents << in.rdbuf();
   if (contents.str().find(s.table) == std::string::npos) {
-    std::cerr << argv[2] << ": the mode table is missing or out of date; regenerate with mode_table\n";
+    std::cerr << argv[2]
+              << ": the mode table is missing or out of date; regenerate with mode_table\n";
     return 1;
   }
   return s.unstable == 0 && s.trimmed > 0 ? 0 : 1;

@@ -3,13 +3,13 @@
 // trimmed.
 //   trim_envelope [DATA_DIR]               print the tables
 //   trim_envelope --check FILE [DATA_DIR]  exit 1 unless FILE holds them verbatim
+#include <fmt/format.h>
+
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "f111/common/data_path.h"
 #include "f111/trim/trim.h"
@@ -42,7 +42,8 @@ std::string envelope(const std::filesystem::path& data_dir, int* failures) {
     config.sweep_deg = sweep;
     const f111::AircraftModel model(database, config);
     out += fmt::format("\n### Sweep {:g}°\n\n", sweep);
-    out += "| Mach | altitude (ft) | 22 600 kg | 30 000 kg | 40 800 kg |\n|---:|---:|---|---|---|\n";
+    out +=
+        "| Mach | altitude (ft) | 22 600 kg | 30 000 kg | 40 800 kg |\n|---:|---:|---|---|---|\n";
     for (double mach : kMachs) {
       for (double altitude_ft : kAltitudes_ft) {
         out += fmt::format("| {:.1f} | {:g} |", mach, altitude_ft);

@@ -1,12 +1,12 @@
 #include "f111/trim/trim.h"
 
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Dense>
-#include <fmt/format.h>
 
 #include "f111/aircraft/flight_report.h"
 #include "f111/common/error.h"
@@ -90,8 +90,8 @@ Matrix3 jacobian(const Problem& problem, const Vector3& z, const TrimOptions& op
     Vector3 minus = z;
     plus[column] += h;
     minus[column] -= h;
-    j.col(column) = (stage_one_residual(problem, plus) - stage_one_residual(problem, minus)) /
-                    (2.0 * h);
+    j.col(column) =
+        (stage_one_residual(problem, plus) - stage_one_residual(problem, minus)) / (2.0 * h);
   }
   return j;
 }
@@ -186,8 +186,8 @@ double throttle_for_thrust(const Problem& problem, double required_N) {
     const double throttle = kMinThrottle + (kMaxThrottle - kMinThrottle) * i / kSamples;
     const double thrust = thrust_N(problem, throttle);
     if (thrust >= required_N) {
-      return previous + (throttle - previous) * (required_N - previous_thrust) /
-                            (thrust - previous_thrust);
+      return previous +
+             (throttle - previous) * (required_N - previous_thrust) / (thrust - previous_thrust);
     }
     previous = throttle;
     previous_thrust = thrust;
@@ -285,10 +285,9 @@ void diagnose_failure(const Problem& problem, const NewtonResult& newton, TrimSu
   }
   if (pinned(z[0], problem.bounds.lower[0], problem.bounds.upper[0])) {
     summary.status = TrimStatus::kLiftLimit;
-    summary.message =
-        fmt::format("α would leave the table ({:.1f}° to {:.1f}°): the trim stopped at α {:.2f}°",
-                    rad_to_deg(problem.bounds.lower[0]), rad_to_deg(problem.bounds.upper[0]),
-                    rad_to_deg(z[0]));
+    summary.message = fmt::format(
+        "α would leave the table ({:.1f}° to {:.1f}°): the trim stopped at α {:.2f}°",
+        rad_to_deg(problem.bounds.lower[0]), rad_to_deg(problem.bounds.upper[0]), rad_to_deg(z[0]));
     return;
   }
   if (pinned(z[1], problem.bounds.lower[1], problem.bounds.upper[1])) {
@@ -334,10 +333,10 @@ void check_equilibrium(const Problem& problem, TrimSummary& summary) {
   };
   // Positions, heading and mass move in steady flight; everything else rests.
   const Named airframe_rates[] = {
-      {"alpha", a.alpha_rad}, {"beta", a.beta_rad},   {"tas", a.tas_mps},
-      {"p", a.p_radps},       {"q", a.q_radps},       {"r", a.r_radps},
-      {"phi", a.phi_rad},     {"theta", a.theta_rad}, {"psi", a.psi_rad},
-      {"phiw", a.phiw_rad},   {"gammaw", a.gammaw_rad}, {"psiw", a.psiw_rad},
+      {"alpha", a.alpha_rad},    {"beta", a.beta_rad},     {"tas", a.tas_mps},
+      {"p", a.p_radps},          {"q", a.q_radps},         {"r", a.r_radps},
+      {"phi", a.phi_rad},        {"theta", a.theta_rad},   {"psi", a.psi_rad},
+      {"phiw", a.phiw_rad},      {"gammaw", a.gammaw_rad}, {"psiw", a.psiw_rad},
       {"altitude", a.altitude_m}};
   summary.max_equilibrium_residual = 0.0;
   for (const Named& n : airframe_rates) {
@@ -474,9 +473,9 @@ TrimSummary trim(const AircraftModel& model, const TrimCondition& condition,
 
   if (!altitude_in_range_ft(condition.altitude_ft)) {
     summary.status = TrimStatus::kOutOfRange;
-    summary.message = fmt::format("altitude {:g} ft is outside {:g} to {:g} ft",
-                                  condition.altitude_ft, TrimLimits::kMinAltitude_ft,
-                                  TrimLimits::kMaxAltitude_ft);
+    summary.message =
+        fmt::format("altitude {:g} ft is outside {:g} to {:g} ft", condition.altitude_ft,
+                    TrimLimits::kMinAltitude_ft, TrimLimits::kMaxAltitude_ft);
     return summary;
   }
   const AtmosphereSample air = standard_atmosphere(condition.altitude_ft);
@@ -505,8 +504,8 @@ TrimSummary trim(const AircraftModel& model, const TrimCondition& condition,
     summary.message = fmt::format(
         "required lift coefficient {:.3f} exceeds CLmax {:.3f} (at α {:.1f}°) at Mach {:.3f}, "
         "{:g} ft, {:g} kg",
-        cl_required, lift.cl_max, rad_to_deg(lift.alpha_at_cl_max_rad), mach,
-        condition.altitude_ft, condition.mass_kg);
+        cl_required, lift.cl_max, rad_to_deg(lift.alpha_at_cl_max_rad), mach, condition.altitude_ft,
+        condition.mass_kg);
     return summary;
   }
   Vector3 guess{*lift.alpha_for_required_rad, 0.0, 1.0};
@@ -541,10 +540,10 @@ TrimSummary trim(const AircraftModel& model, const TrimCondition& condition,
   check_equilibrium(problem, summary);
   if (summary.max_equilibrium_residual > options.equilibrium_tolerance) {
     summary.status = TrimStatus::kNoConvergence;
-    summary.message = fmt::format(
-        "stage two left state {} moving at {:.3e} per second (tolerance {:.1e})",
-        summary.max_equilibrium_residual_state, summary.max_equilibrium_residual,
-        options.equilibrium_tolerance);
+    summary.message =
+        fmt::format("stage two left state {} moving at {:.3e} per second (tolerance {:.1e})",
+                    summary.max_equilibrium_residual_state, summary.max_equilibrium_residual,
+                    options.equilibrium_tolerance);
     return summary;
   }
   summary.status = TrimStatus::kConverged;

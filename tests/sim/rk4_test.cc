@@ -1,8 +1,7 @@
 #include "f111/sim/rk4.h"
 
-#include <cmath>
-
 #include <catch2/catch.hpp>
+#include <cmath>
 
 namespace f111 {
 namespace {
@@ -38,7 +37,9 @@ TEST_CASE("RK4 is fourth order on an undamped oscillator") {
 
 TEST_CASE("RK4 integrates a quartic exactly") {
   // dx/dt = 4 t^3 written as an autonomous system with t as a state.
-  auto derivative = [](const Oscillator& x) { return Oscillator{1.0, 4.0 * std::pow(x.position, 3)}; };
+  auto derivative = [](const Oscillator& x) {
+    return Oscillator{1.0, 4.0 * std::pow(x.position, 3)};
+  };
   Oscillator x{0.0, 0.0};
   for (int i = 0; i < 60; ++i) {
     x = rk4_step(x, 1.0 / 60.0, derivative, add_scaled);

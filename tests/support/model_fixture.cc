@@ -1,9 +1,8 @@
 #include "model_fixture.h"
 
+#include <catch2/catch.hpp>
 #include <map>
 #include <mutex>
-
-#include <catch2/catch.hpp>
 
 namespace f111::test {
 

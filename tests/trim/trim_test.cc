@@ -1,10 +1,10 @@
 #include "f111/trim/trim.h"
 
-#include <cmath>
-#include <iostream>
+#include <fmt/format.h>
 
 #include <catch2/catch.hpp>
-#include <fmt/format.h>
+#include <cmath>
+#include <iostream>
 
 #include "f111/common/error.h"
 #include "f111/common/units.h"

@@ -32,9 +32,9 @@ struct AircraftState {
 };
 
 struct AircraftConfig {
-  double sweep_deg = 26.0;           // fixed for a run (§2.2), 16 to 72.5
-  double weapons_drag_index = 0.0;   // Idw; Cdw = 1e-4 Idw (Appendix D)
-  AirframeGeometry geometry;         // Table 1
+  double sweep_deg = 26.0;          // fixed for a run (§2.2), 16 to 72.5
+  double weapons_drag_index = 0.0;  // Idw; Cdw = 1e-4 Idw (Appendix D)
+  AirframeGeometry geometry;        // Table 1
   // A36 on (the report) or off: with the mass frozen a trimmed aircraft
   // stays exactly trimmed, which isolates trim and integrator accuracy from
   // the slow climb that burning fuel causes.

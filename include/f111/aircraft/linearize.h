@@ -4,11 +4,10 @@
 // classical modes of the result. Like Drake's Linearize(), it refuses a
 // state that is not an equilibrium rather than return a meaningless model.
 
+#include <Eigen/Core>
 #include <complex>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "f111/aircraft/aircraft.h"
 

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "f111/aircraft/aircraft.h"
 

@@ -53,10 +53,10 @@ struct TrimOptions {
 
 enum class TrimStatus {
   kConverged,
-  kOutOfRange,           // a requested condition outside the report's limits
-  kInsufficientThrust,   // drag exceeds maximum afterburner thrust
-  kLiftLimit,            // required lift beyond CLmax, or α beyond the table
-  kElevatorLimit,        // pitching moment cannot be balanced by the stabilator
+  kOutOfRange,          // a requested condition outside the report's limits
+  kInsufficientThrust,  // drag exceeds maximum afterburner thrust
+  kLiftLimit,           // required lift beyond CLmax, or α beyond the table
+  kElevatorLimit,       // pitching moment cannot be balanced by the stabilator
   kNoConvergence,
 };
 

@@ -1,0 +1,48 @@
+#pragma once
+
+// One output sample of a flight (issue 7's all.csv row) and the column
+// table that names, orders and extracts every field. The report's subset
+// files (§6.2: longitudinal, lateral, positional, mass, thrust/drag) are
+// lists of these column names.
+
+#include <array>
+#include <span>
+#include <string_view>
+
+#include "f111/aircraft/aircraft.h"
+#include "f111/manoeuvre/manoeuvre.h"
+
+namespace f111 {
+
+struct Sample {
+  double time_s = 0.0;
+  int manoeuvre = 0;  // 1-based index in the scenario; 0 before the first
+  AircraftState state;
+  PilotInputs inputs;
+  AircraftOutputs outputs;
+  ManoeuvreReferences references;
+};
+
+Sample make_sample(double time_s, int manoeuvre, const AircraftState& state,
+                   const PilotInputs& inputs, const AircraftOutputs& outputs,
+                   const ManoeuvreReferences& references);
+
+struct Column {
+  std::string_view name;
+  double (*value)(const Sample&);
+};
+
+// Every column of all.csv, in order (SI names, as issue 7 lists them).
+std::span<const Column> all_columns();
+
+// The value of a column by name; throws std::out_of_range for an unknown one.
+double column_value(const Sample& sample, std::string_view name);
+
+// The report's subset files (§6.2), each a file name and its columns.
+struct SubsetFile {
+  std::string_view file_name;
+  std::span<const std::string_view> columns;
+};
+std::span<const SubsetFile> subset_files();
+
+}  // namespace f111

@@ -1,0 +1,98 @@
+#pragma once
+
+// The simulation loop (report §6.1): trim, then fly a sequence of
+// manoeuvres at the simulation rate with RK4, each starting from the state
+// the previous one ended in and with the controller gains rescheduled at
+// its start (§3.3). Samples go to an observer at the output rate; a flight
+// that leaves the model's domain stops with the reason, the time and the
+// state, and everything recorded up to then is kept.
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "f111/aircraft/aircraft.h"
+#include "f111/control/controller_gains.h"
+#include "f111/database/table.h"
+#include "f111/io/sample.h"
+#include "f111/manoeuvre/manoeuvre.h"
+#include "f111/trim/trim.h"
+
+namespace f111 {
+
+struct FlightOptions {
+  double simulation_rate_hz = 60.0;
+  double output_rate_hz = 10.0;  // simulation_rate_hz / output_rate_hz must be whole
+  bool IsValid(std::string* why) const;
+};
+
+struct FlightPlan {
+  std::shared_ptr<const AircraftDatabase> database;
+  AircraftConfig aircraft;
+  TrimCondition trim;
+  ControllerGainOverrides gain_overrides;
+  std::vector<std::unique_ptr<Manoeuvre>> manoeuvres;
+  FlightOptions options;
+};
+
+struct ManoeuvreRecord {
+  int index = 0;  // 1-based
+  std::string type;
+  double start_time_s = 0.0;
+  double end_time_s = 0.0;
+  ControllerGains gains;  // as scheduled at the start, with overrides
+  Sample end;             // the state the manoeuvre ended in
+};
+
+struct FlightFailure {
+  std::string reason;
+  double time_s = 0.0;
+  int manoeuvre = 0;
+  Sample state;
+};
+
+struct FlightSummary {
+  bool ok() const { return !failure.has_value(); }
+  std::optional<FlightFailure> failure;
+  TrimSummary trim;
+  std::vector<ManoeuvreRecord> manoeuvres;
+  std::vector<OutOfRangeCount> out_of_range_lookups;
+  long steps = 0;
+  double wall_time_s = 0.0;
+
+  std::string BriefReport() const;
+  std::string FullReport() const;
+};
+
+// Receives the flight as it is flown; every method has a default that does
+// nothing.
+class FlightObserver {
+ public:
+  virtual ~FlightObserver() = default;
+  virtual void on_trim(const TrimSummary& /*trim*/) {}
+  virtual void on_manoeuvre_start(const ManoeuvreRecord& /*record*/) {}
+  virtual void on_sample(const Sample& /*sample*/) {}
+  virtual void on_progress(double /*time_s*/, const ManoeuvreRecord& /*current*/) {}
+  virtual void on_manoeuvre_end(const ManoeuvreRecord& /*record*/) {}
+  virtual void on_failure(const FlightFailure& /*failure*/) {}
+};
+
+// Flies the plan. Throws InputError only for invalid options or plan; a
+// trim that cannot be found or a flight that diverges is reported in the
+// summary (failure) rather than thrown.
+FlightSummary fly(FlightPlan& plan, FlightObserver& observer);
+
+// The report's end-of-manoeuvre flight-condition block for a sample.
+std::string flight_condition_report(const Sample& sample);
+
+// summary.json: status, failure, trim, manoeuvres (type, start_time_s,
+// end_time_s, end_state keyed like all.csv), out_of_range_lookups, and the
+// scenario echo when given.
+nlohmann::json to_json(const FlightSummary& summary, const nlohmann::json& scenario = nullptr);
+
+// A sample as an object keyed like all.csv (NaN references as null).
+nlohmann::json sample_to_json(const Sample& sample);
+
+}  // namespace f111
