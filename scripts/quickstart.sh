@@ -10,5 +10,6 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$jobs" --target f111sim_app
 
 # The default scenario is the report's Appendix E flight: trim at
-# 30 000 kg, 26 deg sweep, Mach 0.7, 400 ft on the wind-tunnel database.
-build/bin/f111sim trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400
+# 30 000 kg, 26 deg sweep, Mach 0.7, 400 ft on the wind-tunnel database,
+# then a 3 g right turn and a 2000 ft climb with a 2 g left turn.
+build/bin/f111sim run data/scenarios/appendix_e.json --out out/appendix_e

@@ -13,6 +13,7 @@ packages=(
   libcli11-dev              # command-line parsing for the f111sim app
   libbenchmark-dev          # bench/ (Google Benchmark)
   python3                   # the CLI contract tests parse JSON output with it
+  python3-jsonschema        # tests/scenario: shipped scenarios against docs/scenario.schema.json
 )
 
 missing=()

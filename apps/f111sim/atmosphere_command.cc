@@ -1,9 +1,9 @@
+#include <fmt/format.h>
+
 #include <cmath>
 #include <iostream>
-#include <optional>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.h"
 #include "f111/atmosphere/atmosphere.h"
@@ -37,12 +37,9 @@ int run_atmosphere(const AtmosphereOptions& options) {
   }
   if (options.json) {
     const nlohmann::json out = {
-        {"pressure_Pa", air.pressure_Pa},
-        {"temperature_K", air.temperature_K},
-        {"density_kgpm3", air.density_kgpm3},
-        {"sound_speed_mps", air.sound_speed_mps},
-        {"mach", number_or_null(mach)},
-        {"tas_mps", number_or_null(tas_mps)},
+        {"pressure_Pa", air.pressure_Pa},     {"temperature_K", air.temperature_K},
+        {"density_kgpm3", air.density_kgpm3}, {"sound_speed_mps", air.sound_speed_mps},
+        {"mach", number_or_null(mach)},       {"tas_mps", number_or_null(tas_mps)},
         {"qbar_Pa", number_or_null(qbar_Pa)},
     };
     std::cout << out.dump(2) << '\n';
@@ -71,8 +68,7 @@ void add_atmosphere_command(CLI::App& parent, int* exit_status) {
       "true airspeed also the other one and the dynamic pressure.");
   cmd->add_option("--altitude-ft", options->altitude_ft, "Altitude in feet (0 to 65000)")
       ->required();
-  auto* mach = cmd->add_option("--mach", options->mach, "Mach number")
-                   ->check(CLI::Range(0.0, 5.0));
+  auto* mach = cmd->add_option("--mach", options->mach, "Mach number")->check(CLI::Range(0.0, 5.0));
   auto* tas = cmd->add_option("--tas-mps", options->tas_mps, "True airspeed in m/s")
                   ->check(CLI::Range(0.0, 2000.0));
   mach->excludes(tas);

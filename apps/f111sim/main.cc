@@ -1,9 +1,8 @@
 // f111sim: command-line front end to the f111sim library.
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "f111/build_config.h"
@@ -34,6 +33,7 @@ int main(int argc, char** argv) {
   add_atmosphere_command(app, &exit_status);
   add_trim_command(app, &exit_status);
   add_run_commands(app, &exit_status);
+  add_validate_command(app, &exit_status);
 
   if (argc > 1 && argv[1][0] != '-' && !is_subcommand(app, argv[1])) {
     std::cerr << "f111sim: unknown command '" << argv[1]

@@ -1,7 +1,18 @@
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "commands.h"
+#include "f111/common/error.h"
+#include "f111/io/flight_recorder.h"
+#include "f111/scenario/scenario.h"
+#include "f111/sim/scenario_flight.h"
 
 namespace f111::app {
 namespace {
@@ -9,35 +20,99 @@ namespace {
 struct RunOptions {
   std::string scenario;
   std::string out_dir = "out";
-  double rate_hz = 60.0;
+  std::optional<double> rate_hz;
+  std::string data_dir;
 };
 
-int not_in_this_build(const std::string& command) {
-  std::cerr << "f111sim " << command
-            << ": scenarios are not in this build yet (the discrete manoeuvres land with the\n"
-               "scenario runner); use 'f111sim trim' and 'f111sim atmosphere'.\n";
-  return kExitFailure;
+void write_summary(const std::filesystem::path& file, const FlightSummary& summary,
+                   const nlohmann::json& scenario) {
+  std::ofstream out(file);
+  out << to_json(summary, scenario).dump(2) << '\n';
+}
+
+// Prints the run as the report's program did (§6.4): the trim, the
+// simulated time while flying, a flight-condition report at the end of
+// each manoeuvre; and records every sample.
+class ConsoleRun : public FlightObserver {
+ public:
+  explicit ConsoleRun(const std::filesystem::path& out_dir)
+      : recorder_(out_dir), terminal_(isatty(fileno(stderr)) != 0) {}
+
+  void on_trim(const TrimSummary& trim) override { std::cout << trim.BriefReport() << std::flush; }
+  void on_manoeuvre_start(const ManoeuvreRecord& record) override {
+    fmt::print("Manoeuvre {} ({}) from {:.4f} s\n", record.index, record.type,
+               record.start_time_s);
+  }
+  void on_sample(const Sample& sample) override { recorder_.write(sample); }
+  void on_progress(double time_s, const ManoeuvreRecord& current) override {
+    if (terminal_) {
+      fmt::print(stderr, "\rSimulation time {:8.1f} s  manoeuvre {} ({})   ", time_s,
+                 current.index, current.type);
+    }
+  }
+  void on_manoeuvre_end(const ManoeuvreRecord& record) override {
+    clear_progress();
+    fmt::print("Manoeuvre {} completed by flight time {:.4f} s\n{}", record.index,
+               record.end_time_s, flight_condition_report(record.end));
+    std::cout << std::flush;
+  }
+  void on_failure(const FlightFailure& failure) override {
+    clear_progress();
+    fmt::print(stderr, "f111sim run: flight failed at {:.3f} s (manoeuvre {}): {}\n",
+               failure.time_s, failure.manoeuvre, failure.reason);
+  }
+
+ private:
+  void clear_progress() {
+    if (terminal_) {
+      fmt::print(stderr, "\r{:60}\r", "");
+    }
+  }
+  FlightRecorder recorder_;
+  bool terminal_;
+};
+
+int run(const RunOptions& options) {
+  Scenario scenario = load_scenario(options.scenario);
+  if (options.rate_hz) {
+    if (!output_decimation(*options.rate_hz, scenario.output_rate_hz)) {
+      throw InputError({.source = "command line",
+                        .field = "--rate-hz",
+                        .value = fmt::format("{:g}", *options.rate_hz),
+                        .allowed = fmt::format("a whole multiple of the scenario's output rate "
+                                               "{:g} Hz, 10 to 1000 Hz",
+                                               scenario.output_rate_hz),
+                        .problem = "the output samples would not fall on simulation steps"});
+    }
+    scenario.simulation_rate_hz = *options.rate_hz;
+  }
+  FlightPlan plan = make_flight_plan(scenario, options.data_dir);
+  const std::filesystem::path out_dir = options.out_dir;
+  ConsoleRun console(out_dir);
+  const FlightSummary summary = fly(plan, console);
+  write_summary(out_dir / "summary.json", summary, scenario.raw);
+  std::cout << summary.BriefReport();
+  fmt::print("Outputs in {}\n", out_dir.string());
+  return summary.ok() ? kExitOk : kExitFailure;
 }
 
 }  // namespace
 
 void add_run_commands(CLI::App& parent, int* exit_status) {
-  auto run = std::make_shared<RunOptions>();
-  CLI::App* run_cmd = parent.add_subcommand(
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* cmd = parent.add_subcommand(
       "run",
       "Trim the aircraft and fly the scenario's manoeuvres; write time histories (all.csv and\n"
-      "the report's long/lat/xyz/mass/drag subsets) and summary.json into --out.");
-  run_cmd->add_option("scenario", run->scenario, "Scenario file (JSON)")->required();
-  run_cmd->add_option("--out", run->out_dir, "Output folder (created if missing)");
-  run_cmd->add_option("--rate-hz", run->rate_hz, "Simulation rate in Hz (default 60)")
+      "the report's long/lat/xyz/mass/drag subsets) and summary.json into --out.\n"
+      "Exit status 1 if the trim or the flight fails (the outputs so far are kept).");
+  cmd->add_option("scenario", options->scenario, "Scenario file (JSON)")->required();
+  cmd->add_option("--out", options->out_dir, "Output folder (created if missing; default out)");
+  cmd->add_option("--rate-hz", options->rate_hz,
+                  "Simulation rate in Hz (default: the scenario's, normally 60)")
       ->check(CLI::Range(10.0, 1000.0));
-  run_cmd->callback([exit_status] { *exit_status = not_in_this_build("run"); });
-
-  auto validate_file = std::make_shared<std::string>();
-  CLI::App* validate_cmd = parent.add_subcommand(
-      "validate", "Check a scenario file without flying it; report every problem at once.");
-  validate_cmd->add_option("scenario", *validate_file, "Scenario file (JSON)")->required();
-  validate_cmd->callback([exit_status] { *exit_status = not_in_this_build("validate"); });
+  cmd->add_option("--data-dir", options->data_dir,
+                  "Folder holding database/ (default: the shipped data)");
+  cmd->callback([options, exit_status] { *exit_status = run(*options); });
 }
 
 }  // namespace f111::app

@@ -6,6 +6,8 @@ bin="$1"
 case_name="$2"
 out="$(mktemp)"; err="$(mktemp)"
 trap 'rm -f "$out" "$err"' EXIT
+repo="$(cd "$(dirname "$0")/../.." && pwd)"
+fixtures="$repo/tests/scenario/fixtures"
 
 expect_status() {  # expected actual
   if [ "$1" != "$2" ]; then
@@ -139,6 +141,59 @@ PY
     "$bin" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 --drag-index -3 > "$out" 2> "$err"
     expect_status 2 $?
     expect_in "$err" "drag_index = -3"
+    ;;
+  validate_valid)
+    "$bin" validate "$repo/data/scenarios/appendix_e.json" > "$out" 2> "$err"; expect_status 0 $?
+    expect_in "$out" "appendix_e.json: valid (2 manoeuvres)"
+    ;;
+  validate_every_manoeuvre_type)
+    "$bin" validate "$fixtures/valid/every_manoeuvre.json" > "$out" 2> "$err"; expect_status 0 $?
+    expect_in "$out" "every_manoeuvre.json: valid (10 manoeuvres)"
+    ;;
+  validate_all_problems)
+    "$bin" validate "$fixtures/invalid/several_problems.json" > "$out" 2> "$err"; expect_status 2 $?
+    f="$fixtures/invalid/several_problems.json"
+    expect_in "$err" "^$f: /aircraft/mass_kg: 50000 kg is out of range; allowed: a number from 22600 to 40800 kg$"
+    expect_in "$err" "^$f: /aircraft/database: unknown value \"wind_tunnel\" (did you mean \"windtunnel\"?)"
+    expect_in "$err" "^$f: /trim/altitude_ft: missing required key \"altitude_ft\""
+    expect_in "$err" "^$f: /manoeuvres/0/delay: unknown key \"delay\" (did you mean \"delay_s\"?)"
+    expect_in "$err" "^$f: /manoeuvres/1/bank_deg: expected a number, got a string \"sixty\""
+    expect_in "$err" "^$f: /title: expected a string"
+    expect_in "$err" "invalid, 8 problems"
+    if [ "$(grep -c "^$f: /" "$err")" != 8 ]; then echo "expected 8 problem lines:"; cat "$err"; exit 1; fi
+    ;;
+  validate_ill_formed_manoeuvre)
+    "$bin" validate "$fixtures/invalid_semantic/fall_before_rise.json" > "$out" 2> "$err"
+    expect_status 2 $?
+    expect_in "$err" "fall_before_rise.json: /manoeuvres/0/fall_time_s: .*fall time.*; allowed: >= rise_time_s (3)"
+    ;;
+  validate_syntax_error)
+    "$bin" validate "$fixtures/invalid/syntax_error.json" > "$out" 2> "$err"; expect_status 2 $?
+    expect_in "$err" "syntax_error.json:3:10: JSON syntax error"
+    ;;
+  validate_missing_file)
+    "$bin" validate /no/such/scenario.json > "$out" 2> "$err"; expect_status 2 $?
+    expect_in "$err" "/no/such/scenario.json: (document): no such file"
+    ;;
+  validate_no_file)
+    "$bin" validate > "$out" 2> "$err"; expect_status 2 $?
+    expect_in "$err" "scenario file"
+    ;;
+  run_rejects_invalid_scenario)
+    "$bin" run "$fixtures/invalid/several_problems.json" --out "$(dirname "$out")/run_invalid" \
+      > "$out" 2> "$err"
+    expect_status 2 $?
+    expect_in "$err" "several_problems.json: /aircraft/mass_kg: 50000 kg is out of range"
+    expect_in "$err" "several_problems.json: /manoeuvres/1/bank_deg"
+    ;;
+  validate_schema)
+    "$bin" validate --schema > "$out" 2> "$err"; expect_status 0 $?
+    python3 - "$out" "$repo/docs/scenario.schema.json" <<'PY' || exit 1
+import json, sys
+printed, published = (json.load(open(p)) for p in sys.argv[1:3])
+assert printed["$schema"] == "https://json-schema.org/draft/2020-12/schema", printed["$schema"]
+assert printed == published, "docs/scenario.schema.json differs from f111sim validate --schema"
+PY
     ;;
   *) echo "unknown case $case_name"; exit 1 ;;
 esac

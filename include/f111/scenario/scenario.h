@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "f111/common/error.h"
 #include "f111/control/controller_gains.h"
 #include "f111/manoeuvre/specs.h"
 #include "f111/scenario/scenario_problem.h"
@@ -21,8 +22,12 @@ enum class UnitSystem { kSI, kBritish };
 struct AircraftSpec {
   double mass_kg = 30000.0;
   double sweep_deg = 26.0;
-  std::string database = "windtunnel";  // "windtunnel" | "flighttest" | a user variant
+  std::string database = "windtunnel";  // "windtunnel" | "flighttest" (kAeroVariants)
   double drag_index = 0.0;
+  // The folder holding database/ (as `f111sim trim --data-dir`); empty for
+  // the shipped data. parse_scenario resolves a relative "data_dir"
+  // against the scenario file's folder.
+  std::filesystem::path data_dir;
 };
 
 struct TrimSpec {
@@ -44,24 +49,61 @@ struct Scenario {
   nlohmann::json raw;  // the file as read, echoed into summary.json
 };
 
-// Every problem in the document at once (empty when valid).
+// The limits a scenario's values are checked against besides TrimLimits
+// (mass, Mach, altitude; docs/scenarios.md).
+struct ScenarioLimits {
+  // The wing sweep range (§2.2; Appendix E's trim prompt).
+  static constexpr double kMinSweep_deg = 16.0;
+  static constexpr double kMaxSweep_deg = 72.5;
+  // The simulation rates `f111sim run --rate-hz` accepts.
+  static constexpr double kMinSimulationRate_hz = 10.0;
+  static constexpr double kMaxSimulationRate_hz = 1000.0;
+};
+
+// Every problem in the document at once (empty when valid). The overload
+// with the scenario's path also checks the files the document names
+// ("data_dir"), relative to the scenario's folder.
 std::vector<ScenarioProblem> validate_scenario(const nlohmann::json& document);
+std::vector<ScenarioProblem> validate_scenario(const nlohmann::json& document,
+                                               const std::filesystem::path& source);
+
+// Simulation steps per output sample, when the output rate divides the
+// simulation rate into a whole number of steps; otherwise nothing.
+std::optional<int> output_decimation(double simulation_rate_hz, double output_rate_hz);
+
+// The JSON Schema (draft 2020-12) of scenario files, generated from the
+// same description the validator reads with; docs/scenario.schema.json
+// holds a copy (`f111sim validate --schema` prints it).
+nlohmann::json scenario_json_schema();
+
+// Parses JSON text read from `file`. A syntax error ends the parse: it is
+// thrown as a ScenarioError whose problem has the line and column. A key
+// given twice in one object is appended to `problems` with its JSON
+// pointer (the parse keeps the last value, which would hide the first).
+nlohmann::json parse_scenario_text(const std::string& text, const std::filesystem::path& file,
+                                   std::vector<ScenarioProblem>& problems);
 
 // Parses a valid document; throws ScenarioError listing every problem.
 Scenario parse_scenario(const nlohmann::json& document, const std::filesystem::path& source);
 
-// Reads and parses a file (JSON syntax errors name the line and column).
+// Reads and parses a file: JSON syntax errors name the line and column,
+// and every other problem (duplicate keys included) is thrown at once.
 Scenario load_scenario(const std::filesystem::path& file);
 
-class ScenarioError : public std::runtime_error {
+// A scenario with problems; what() has one format_scenario_problem line
+// per problem. It is an InputError (bad input, exit status 2) whose detail
+// describes the first problem; problems() has them all.
+class ScenarioError : public InputError {
  public:
   ScenarioError(std::filesystem::path file, std::vector<ScenarioProblem> problems);
+  const char* what() const noexcept override { return message_.c_str(); }
   const std::vector<ScenarioProblem>& problems() const { return problems_; }
   const std::filesystem::path& file() const { return file_; }
 
  private:
   std::filesystem::path file_;
   std::vector<ScenarioProblem> problems_;
+  std::string message_;
 };
 
 }  // namespace f111

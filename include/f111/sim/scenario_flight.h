@@ -1,0 +1,19 @@
+#pragma once
+
+// From a scenario file's contents to a flight plan: the database variant
+// loaded from the data folder, the aircraft configured, the trim condition,
+// the gain overrides and one generator per manoeuvre.
+
+#include <filesystem>
+
+#include "f111/scenario/scenario.h"
+#include "f111/sim/flight.h"
+
+namespace f111 {
+
+// `data_dir` holds database/; when empty, the scenario's data_dir, else
+// default_data_dir(). Throws
+// InputError for an unknown database variant or unreadable files.
+FlightPlan make_flight_plan(const Scenario& scenario, const std::filesystem::path& data_dir = {});
+
+}  // namespace f111

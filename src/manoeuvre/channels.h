@@ -1,0 +1,117 @@
+#pragma once
+
+// Pieces shared by the generators (private to src/manoeuvre): the aircraft
+// quantities the controllers read, the throttle channel (velocity
+// controller, a held lever or a scripted lever profile), bumpless
+// controller starts, and the common base of the generators.
+
+#include <optional>
+#include <string>
+
+#include "f111/control/alpha_controller.h"
+#include "f111/control/altitude_controller.h"
+#include "f111/control/bank_controller.h"
+#include "f111/control/climb_angle_controller.h"
+#include "f111/control/velocity_controller.h"
+#include "f111/fcs/throttle_profile.h"
+#include "f111/manoeuvre/manoeuvre.h"
+#include "f111/manoeuvre/reference_profiles.h"
+#include "f111/manoeuvre/specs.h"
+
+namespace f111::manoeuvre_detail {
+
+// The measurements of one instant, from the state and its derivative.
+struct Measured {
+  double alpha_rad = 0.0;
+  double alpha_dot_radps = 0.0;
+  double tas_mps = 0.0;
+  double tas_dot_mps2 = 0.0;
+  double altitude_m = 0.0;
+  double climb_rate_mps = 0.0;
+  double gamma_rad = 0.0;
+  double gamma_dot_radps = 0.0;
+  double bank_rad = 0.0;
+  double bank_rate_radps = 0.0;
+  double track_heading_rad = 0.0;
+  double mach = 0.0;
+};
+
+Measured measure(const AircraftState& state, const AircraftDerivative& derivative);
+inline Measured measure(const ManoeuvreContext& c) { return measure(c.state, c.derivative); }
+inline Measured measure(const ManoeuvreStart& s) { return measure(s.state, s.derivative); }
+
+// The throttle lever of a manoeuvre: the velocity controller holding a
+// speed reference, the start lever held, or a scripted demand through the
+// throttle profile.
+class ThrottleChannel {
+ public:
+  static ThrottleChannel speed_hold(const VelocityGains& gains, double start_lever,
+                                    double upper_limit);
+  static ThrottleChannel held(double start_lever);
+  static ThrottleChannel scripted(PiecewiseLinear demand, double start_lever, double upper_limit);
+
+  // The lever for [t, t + dt). tas_ref is read only when holding speed.
+  double step(double time_s, double dt_s, double tas_ref_mps, std::optional<double> tas_ref_rate,
+              const Measured& measured);
+  bool holds_speed() const { return velocity_.has_value(); }
+
+ private:
+  ThrottleChannel(double start_lever, PiecewiseLinear demand);
+
+  double start_lever_;
+  PiecewiseLinear demand_;
+  std::optional<VelocityController> velocity_;
+  std::optional<ThrottleProfile> profile_;
+};
+
+// The channel for a ThrottleSpec at a start lever.
+ThrottleChannel make_throttle_channel(const ThrottleSpec& spec, const VelocityGains& gains,
+                                      double start_lever);
+
+// The throttle upper limit of a spec (15 when absent).
+double throttle_upper_limit(const ThrottleSpec& spec);
+
+// Bumpless starts: integrators preloaded so that the first command, with
+// zero error and the measured rates, equals the start control.
+void start_bumpless(AlphaController& controller, double start_stick_lon, const Measured& m);
+void start_bumpless(BankController& controller, double start_stick_lat, const Measured& m,
+                    double bank_ref_rate_radps);
+void start_bumpless(ClimbAngleController& controller, double start_stick_lon);
+
+// Controller inputs from the measurements.
+AlphaControllerInput alpha_input(double alpha_ref_rad, const Measured& m);
+AltitudeControllerInput altitude_input(double altitude_ref_m, std::optional<double> rate_ref_mps,
+                                       double bank_ref_rad, const Measured& m);
+BankControllerInput bank_input(double bank_ref_rad, std::optional<double> rate_ref_radps,
+                               const Measured& m);
+ClimbAngleControllerInput climb_angle_input(double gamma_ref_rad, const Measured& m);
+
+// What every generator keeps: its type and duration, the start controls,
+// gains and measurements, and the step validity checks.
+class GeneratorBase : public Manoeuvre {
+ public:
+  GeneratorBase(std::string_view type, double duration_s) : type_(type), duration_s_(duration_s) {}
+  std::string type() const override { return type_; }
+  double duration_s() const override { return duration_s_; }
+
+ protected:
+  // Records the start; throws InputError for a start without a positive
+  // step or airspeed.
+  void record_start(const ManoeuvreStart& start);
+  // Throws ComputationError if step() is called before start().
+  void require_started() const;
+
+  const PilotInputs& start_inputs() const { return start_inputs_; }
+  const ControllerGains& gains() const { return gains_; }
+  const Measured& start_measured() const { return start_measured_; }
+
+ private:
+  std::string type_;
+  double duration_s_;
+  bool started_ = false;
+  PilotInputs start_inputs_;
+  ControllerGains gains_;
+  Measured start_measured_;
+};
+
+}  // namespace f111::manoeuvre_detail

@@ -1,0 +1,270 @@
+// Manoeuvres 7, 8 and 9 (report §4.7–4.9): the altitude change (and turn)
+// on a critically damped altitude reference whose ωn is the smaller of the
+// normal-acceleration and excess-thrust contenders (eqs. 37–41), and the
+// dive and climb on the climb-angle reference of eqs. 42–46. All bound the
+// stick by the normal-acceleration limits (eq. 25; eq. 47 when banked).
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "channels.h"
+#include "f111/common/error.h"
+#include "f111/common/units.h"
+#include "f111/control/normal_accel_control.h"
+#include "f111/manoeuvre/dive_climb_reference.h"
+#include "f111/manoeuvre/generators.h"
+#include "f111/manoeuvre/manoeuvre_design.h"
+#include "f111/manoeuvre/reference_filters.h"
+
+namespace f111 {
+namespace {
+
+using manoeuvre_detail::GeneratorBase;
+using manoeuvre_detail::Measured;
+using manoeuvre_detail::ThrottleChannel;
+
+double direction_sign(TurnDirection direction) {
+  return direction == TurnDirection::kRight ? 1.0 : -1.0;
+}
+
+// The turn of manoeuvre 9, as given.
+struct TurnPart {
+  double turn_start_altitude_m = 0.0;  // h0, relative, signed as Δh
+  TurnReferenceSpec reference;
+};
+
+struct AltitudeChangeParameters {
+  std::string_view type;
+  double duration_s = 0.0;
+  double altitude_change_m = 0.0;
+  double normal_accel_max_g = 4.0;
+  double normal_accel_min_g = 0.0;
+  ThrottleSpec throttle;
+  double delay_s = 0.0;
+  double k_an = kDefaultNormalAccelFactor;
+  std::optional<double> k_t;
+  std::optional<TurnPart> turn;
+};
+
+// Manoeuvres 7 and 9: h̃_ref steps by Δh at t0 and eq. 37 smooths it. The
+// turn of 9 starts when the altitude has changed by h0 and then follows the
+// level turn's references (§4.5).
+class AltitudeChange final : public GeneratorBase {
+ public:
+  explicit AltitudeChange(const AltitudeChangeParameters& p)
+      : GeneratorBase(p.type, p.duration_s), p_(p), altitude_filter_(1.0) {}
+
+  void start(const ManoeuvreStart& start) override {
+    record_start(start);
+    const Measured& m0 = start_measured();
+    design_ =
+        design_altitude_filter({p_.altitude_change_m, p_.normal_accel_max_g, p_.normal_accel_min_g,
+                                p_.k_an, p_.k_t, p_.throttle.mode == ThrottleMode::kConstantSpeed,
+                                manoeuvre_detail::throttle_upper_limit(p_.throttle)},
+                               start);
+    altitude_filter_.set_natural_frequency(design_.natural_frequency_radps);
+    altitude_filter_.reset(m0.altitude_m);
+    altitude_.emplace(start.gains.altitude);
+    throttle_.emplace(manoeuvre_detail::make_throttle_channel(p_.throttle, start.gains.velocity,
+                                                              start.inputs.throttle_lever));
+    if (p_.turn) {
+      turn_.emplace(p_.turn->reference, m0.bank_rad, m0.track_heading_rad);
+      bank_.emplace(start.gains.bank);
+      manoeuvre_detail::start_bumpless(*bank_, start.inputs.stick_lat, m0, 0.0);
+    }
+  }
+
+  ManoeuvreCommand step(const ManoeuvreContext& c) override {
+    require_started();
+    const Measured m = manoeuvre_detail::measure(c);
+    const Measured& m0 = start_measured();
+    const double preliminary =
+        m0.altitude_m + (c.time_s >= p_.delay_s ? p_.altitude_change_m : 0.0);
+    const ReferenceSample altitude_ref = altitude_filter_.step(preliminary, c.dt_s);  // eq. 37
+    ManoeuvreCommand command{start_inputs(), {}};
+    double bank_ref = 0.0;
+    double bank_for_limit = 0.0;
+    if (turn_) {
+      const double climbed_m =
+          std::copysign(1.0, p_.altitude_change_m) * (m.altitude_m - m0.altitude_m);
+      if (!turn_->begun() && climbed_m >= std::abs(p_.turn->turn_start_altitude_m)) {
+        turn_->begin(c.time_s);
+      }
+      const TurnReferenceOutput turn =
+          turn_->step(c.time_s, c.dt_s, {m.track_heading_rad, m.bank_rad, m.tas_mps});
+      bank_ref = turn.bank_rad;
+      bank_for_limit = m.bank_rad;  // eq. 47: the aircraft's bank
+      command.inputs.stick_lat =
+          bank_->step(manoeuvre_detail::bank_input(bank_ref, turn.bank_rate_radps, m), c.dt_s);
+      command.references.phi_rad = bank_ref;
+      if (turn.heading_rad) command.references.heading_rad = *turn.heading_rad;
+    }
+    // Eqs. 25 / 47: the stick that would settle at a_n,max and a_n,min.
+    const StickLonBounds bounds = normal_accel_stick_bounds(
+        p_.normal_accel_min_g, p_.normal_accel_max_g, m.gamma_rad, bank_for_limit, m.tas_mps);
+    command.inputs.stick_lon = altitude_->step(
+        manoeuvre_detail::altitude_input(altitude_ref.value, altitude_ref.rate, bank_ref, m),
+        c.dt_s, bounds);
+    command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m);
+    command.references.altitude_m = altitude_ref.value;
+    if (throttle_->holds_speed()) command.references.tas_mps = m0.tas_mps;
+    return command;
+  }
+
+ private:
+  AltitudeChangeParameters p_;
+  AltitudeFilterDesign design_;
+  CriticallyDampedFilter altitude_filter_;
+  std::optional<AltitudeController> altitude_;
+  std::optional<ThrottleChannel> throttle_;
+  std::optional<TurnReference> turn_;
+  std::optional<BankController> bank_;
+};
+
+// Manoeuvre 8: the climb angle controller on eq. 42's reference.
+class DiveClimb final : public GeneratorBase {
+ public:
+  explicit DiveClimb(const DiveClimbSpec& spec)
+      : GeneratorBase("dive_climb", spec.duration_s), spec_(spec) {}
+
+  void start(const ManoeuvreStart& start) override {
+    record_start(start);
+    const Measured& m0 = start_measured();
+    const DiveClimbPlan plan = make_plan();
+    require_reachable(plan, m0.altitude_m);
+    reference_.emplace(plan, m0.gamma_rad);
+    climb_.emplace(start.gains.climb_angle);
+    manoeuvre_detail::start_bumpless(*climb_, start.inputs.stick_lon);
+    throttle_.emplace(manoeuvre_detail::make_throttle_channel(spec_.throttle, start.gains.velocity,
+                                                              start.inputs.throttle_lever));
+  }
+
+  ManoeuvreCommand step(const ManoeuvreContext& c) override {
+    require_started();
+    const Measured m = manoeuvre_detail::measure(c);
+    const Measured& m0 = start_measured();
+    const ReferenceSample gamma_ref = reference_->step(c.time_s, c.dt_s, m.altitude_m, m.tas_mps);
+    const StickLonBounds bounds = normal_accel_stick_bounds(
+        spec_.normal_accel_min_g, spec_.normal_accel_max_g, m.gamma_rad, 0.0, m.tas_mps);  // eq. 25
+    ManoeuvreCommand command{start_inputs(), {}};
+    command.inputs.stick_lon =
+        climb_->step(manoeuvre_detail::climb_angle_input(gamma_ref.value, m), c.dt_s, bounds);
+    command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m);
+    command.references.gamma_rad = gamma_ref.value;
+    if (throttle_->holds_speed()) command.references.tas_mps = m0.tas_mps;
+    return command;
+  }
+
+ private:
+  DiveClimbPlan make_plan() const {
+    DiveClimbPlan plan;
+    plan.sequence = spec_.sequence;
+    plan.gamma_min_rad = deg_to_rad(spec_.gamma_min_deg.value_or(0.0));
+    plan.gamma_max_rad = deg_to_rad(spec_.gamma_max_deg.value_or(0.0));
+    plan.altitude_min_m = ft_to_m(spec_.altitude_min_ft.value_or(0.0));
+    plan.altitude_max_m = ft_to_m(spec_.altitude_max_ft.value_or(0.0));
+    plan.normal_accel_max_g = spec_.normal_accel_max_g;
+    plan.normal_accel_min_g = spec_.normal_accel_min_g;
+    plan.k_an = spec_.k_an;
+    plan.delay_s = spec_.delay_s;
+    return plan;
+  }
+
+  // The first segment must head for a bound on its side of the start.
+  static void require_reachable(const DiveClimbPlan& plan, double start_altitude_m) {
+    const DiveClimbSegment first = dive_climb_segments(plan).front();
+    const bool climbs = first.until == DiveClimbSegment::Until::kAltitudeAbove;
+    if (climbs ? first.bound_altitude_m > start_altitude_m
+               : first.bound_altitude_m < start_altitude_m) {
+      return;
+    }
+    throw InputError({"manoeuvre dive_climb", climbs ? "altitude_max_ft" : "altitude_min_ft",
+                      std::to_string(m_to_ft(first.bound_altitude_m)),
+                      std::string(climbs ? "above" : "below") + " the start altitude " +
+                          std::to_string(m_to_ft(start_altitude_m)) + " ft",
+                      "the first segment could not fly towards it"});
+  }
+
+  DiveClimbSpec spec_;
+  std::optional<DiveClimbReference> reference_;
+  std::optional<ClimbAngleController> climb_;
+  std::optional<ThrottleChannel> throttle_;
+};
+
+}  // namespace
+
+AltitudeFilterDesign design_altitude_filter(const AltitudeFilterRequest& request,
+                                            const ManoeuvreStart& start) {
+  const Measured m0 = manoeuvre_detail::measure(start);
+  const bool climb = request.altitude_change_m > 0.0;
+  AltitudeFilterDesign design;
+  design.normal_accel_frequency_radps = altitude_filter_frequency_for_normal_accel_radps(
+      request.k_an, climb ? request.normal_accel_max_g : request.normal_accel_min_g,
+      request.altitude_change_m);  // eq. 38
+  design.natural_frequency_radps = design.normal_accel_frequency_radps;
+  design.k_t = request.k_t.value_or(thrust_factor(m_to_ft(m0.altitude_m)));  // eq. 41
+  design.thrust_trim_N = start.derivative.outputs.propulsion.thrust_N;
+  AircraftScratch scratch;
+  design.thrust_max_N =
+      start.model.database()
+          .propulsion(m0.altitude_m, m0.mach,
+                      effective_throttle_upper_limit(request.throttle_upper_limit), scratch.lookup)
+          .thrust_N;
+  if (request.constant_speed && climb) {
+    design.thrust_frequency_radps = altitude_filter_frequency_for_thrust_radps(
+        design.k_t, design.thrust_max_N, design.thrust_trim_N, m0.tas_mps,
+        start.state.airframe.mass_kg, request.altitude_change_m);  // eq. 39
+    design.natural_frequency_radps =
+        std::min(design.natural_frequency_radps, *design.thrust_frequency_radps);
+  }
+  return design;
+}
+
+std::unique_ptr<Manoeuvre> make_altitude_change(const AltitudeChangeSpec& spec) {
+  AltitudeChangeParameters p;
+  p.type = "altitude_change";
+  p.duration_s = spec.duration_s;
+  p.altitude_change_m = ft_to_m(spec.altitude_change_ft);
+  p.normal_accel_max_g = spec.normal_accel_max_g;
+  p.normal_accel_min_g = spec.normal_accel_min_g;
+  p.throttle = spec.throttle;
+  p.delay_s = spec.delay_s;
+  p.k_an = spec.k_an;
+  p.k_t = spec.k_t;
+  return std::make_unique<AltitudeChange>(p);
+}
+
+std::unique_ptr<Manoeuvre> make_altitude_change_turn(const AltitudeChangeTurnSpec& spec,
+                                                     const TurnOptions& options) {
+  AltitudeChangeParameters p;
+  p.type = "altitude_change_turn";
+  p.duration_s = spec.duration_s;
+  p.altitude_change_m = ft_to_m(spec.altitude_change_ft);
+  p.normal_accel_max_g = spec.normal_accel_max_g;
+  p.normal_accel_min_g = spec.normal_accel_min_g;
+  p.throttle = spec.throttle;
+  p.delay_s = spec.delay_s;
+  p.k_an = spec.k_an;
+  p.k_t = spec.k_t;
+  TurnPart turn;
+  turn.turn_start_altitude_m = ft_to_m(spec.turn_start_altitude_ft);
+  turn.reference.direction = direction_sign(spec.direction);
+  turn.reference.bank_ss_rad = spec.specification == TurnSpecification::kBankAngle
+                                   ? deg_to_rad(spec.bank_deg.value_or(0.0))
+                                   : level_turn_bank_rad(spec.normal_accel_g.value_or(1.0));
+  if (spec.termination == TurnTermination::kHeadingChange) {
+    turn.reference.heading_change_rad = deg_to_rad(spec.heading_change_deg.value_or(0.0));
+  } else {
+    turn.reference.bank_duration_s = spec.bank_duration_s;
+  }
+  turn.reference.integrand = options.heading_integrand;
+  p.turn = turn;
+  return std::make_unique<AltitudeChange>(p);
+}
+
+std::unique_ptr<Manoeuvre> make_dive_climb(const DiveClimbSpec& spec) {
+  return std::make_unique<DiveClimb>(spec);
+}
+
+}  // namespace f111

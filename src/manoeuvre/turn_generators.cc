@@ -1,0 +1,218 @@
+// Manoeuvres 5, 6 and 10 (report §4.5, §4.6, §4.10): the level turns and
+// the hook turn. Speed is held by the velocity controller, the bank by the
+// bank controller; altitude by the altitude controller except in the α
+// turn, whose altitude is open loop (Table 7).
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "channels.h"
+#include "f111/common/error.h"
+#include "f111/common/units.h"
+#include "f111/manoeuvre/generators.h"
+#include "f111/manoeuvre/manoeuvre_design.h"
+#include "f111/manoeuvre/reference_filters.h"
+
+namespace f111 {
+namespace {
+
+using manoeuvre_detail::GeneratorBase;
+using manoeuvre_detail::Measured;
+using manoeuvre_detail::ThrottleChannel;
+
+double direction_sign(TurnDirection direction) {
+  return direction == TurnDirection::kRight ? 1.0 : -1.0;
+}
+
+// |φ_ss| of a turn given by bank or by normal acceleration (eq. 28).
+double steady_bank_rad(TurnSpecification specification, const std::optional<double>& bank_deg,
+                       const std::optional<double>& normal_accel_g) {
+  return specification == TurnSpecification::kBankAngle
+             ? deg_to_rad(bank_deg.value_or(0.0))
+             : level_turn_bank_rad(normal_accel_g.value_or(1.0));
+}
+
+TurnMeasurement turn_measurement(const Measured& m) {
+  return {m.track_heading_rad, m.bank_rad, m.tas_mps};
+}
+
+// Manoeuvre 5: a level turn at φ_ss, ended by a heading change (with the
+// heading reference and eq. 35) or after t_ss.
+class LevelTurn final : public GeneratorBase {
+ public:
+  LevelTurn(const LevelTurnSpec& spec, const TurnOptions& options)
+      : GeneratorBase("level_turn", spec.duration_s), spec_(spec), options_(options) {}
+
+  void start(const ManoeuvreStart& start) override {
+    record_start(start);
+    const Measured& m0 = start_measured();
+    TurnReferenceSpec turn;
+    turn.direction = direction_sign(spec_.direction);
+    turn.bank_ss_rad = steady_bank_rad(spec_.specification, spec_.bank_deg, spec_.normal_accel_g);
+    if (spec_.termination == TurnTermination::kHeadingChange) {
+      turn.heading_change_rad = deg_to_rad(spec_.heading_change_deg.value_or(0.0));
+    } else {
+      turn.bank_duration_s = spec_.bank_duration_s;
+    }
+    turn.integrand = options_.heading_integrand;
+    turn_.emplace(turn, m0.bank_rad, m0.track_heading_rad);
+    turn_->begin(spec_.delay_s);
+    altitude_.emplace(start.gains.altitude);
+    bank_.emplace(start.gains.bank);
+    manoeuvre_detail::start_bumpless(*bank_, start.inputs.stick_lat, m0, 0.0);
+    throttle_.emplace(ThrottleChannel::speed_hold(start.gains.velocity, start.inputs.throttle_lever,
+                                                  kThrottleLeverMax));
+  }
+
+  ManoeuvreCommand step(const ManoeuvreContext& c) override {
+    require_started();
+    const Measured m = manoeuvre_detail::measure(c);
+    const Measured& m0 = start_measured();
+    const TurnReferenceOutput turn = turn_->step(c.time_s, c.dt_s, turn_measurement(m));
+    ManoeuvreCommand command{start_inputs(), {}};
+    command.inputs.stick_lon = altitude_->step(
+        manoeuvre_detail::altitude_input(m0.altitude_m, 0.0, turn.bank_rad, m), c.dt_s);
+    command.inputs.stick_lat =
+        bank_->step(manoeuvre_detail::bank_input(turn.bank_rad, turn.bank_rate_radps, m), c.dt_s);
+    command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m);
+    command.references.altitude_m = m0.altitude_m;
+    command.references.phi_rad = turn.bank_rad;
+    command.references.tas_mps = m0.tas_mps;
+    if (turn.heading_rad) command.references.heading_rad = *turn.heading_rad;
+    if (spec_.specification == TurnSpecification::kNormalAccel) {
+      command.references.normal_accel_g = level_turn_normal_accel_g(turn.filtered_bank_rad);
+    }
+    return command;
+  }
+
+ private:
+  LevelTurnSpec spec_;
+  TurnOptions options_;
+  std::optional<TurnReference> turn_;
+  std::optional<AltitudeController> altitude_;
+  std::optional<BankController> bank_;
+  std::optional<ThrottleChannel> throttle_;
+};
+
+// Manoeuvre 6: α̃_ref a trapezoid (rise t_r, hold t_h, fall t_f) through
+// eq. 26; the bank reference from eq. 36; altitude open loop.
+class AlphaTurn final : public GeneratorBase {
+ public:
+  explicit AlphaTurn(const AlphaTurnSpec& spec)
+      : GeneratorBase("alpha_turn", spec.duration_s),
+        spec_(spec),
+        preliminary_(constant_profile(0.0)),
+        alpha_filter_(kAlphaReferenceCorner_radps) {}
+
+  void start(const ManoeuvreStart& start) override {
+    record_start(start);
+    const Measured& m0 = start_measured();
+    if (!(m0.alpha_rad > 0.0)) {
+      throw InputError({"manoeuvre alpha_turn", "start alpha_deg",
+                        std::to_string(rad_to_deg(m0.alpha_rad)), "> 0",
+                        "eq. 36 divides by the angle of attack at the start"});
+    }
+    preliminary_ =
+        trapezoid_profile(spec_.delay_s, m0.alpha_rad, deg_to_rad(spec_.alpha_change_deg),
+                          spec_.rise_time_s, spec_.hold_s, spec_.fall_time_s);
+    alpha_filter_.reset(m0.alpha_rad);
+    alpha_.emplace(start.gains.alpha);
+    manoeuvre_detail::start_bumpless(*alpha_, start.inputs.stick_lon, m0);
+    bank_.emplace(start.gains.bank);
+    manoeuvre_detail::start_bumpless(*bank_, start.inputs.stick_lat, m0, 0.0);
+    throttle_.emplace(ThrottleChannel::speed_hold(start.gains.velocity, start.inputs.throttle_lever,
+                                                  kThrottleLeverMax));
+  }
+
+  ManoeuvreCommand step(const ManoeuvreContext& c) override {
+    require_started();
+    const Measured m = manoeuvre_detail::measure(c);
+    const Measured& m0 = start_measured();
+    const double alpha_ref = alpha_filter_.step(preliminary_.value(c.time_s), c.dt_s);  // eq. 26
+    const double bank_ref =
+        direction_sign(spec_.direction) * alpha_turn_bank_rad(m0.alpha_rad, alpha_ref);  // eq. 36
+    ManoeuvreCommand command{start_inputs(), {}};
+    command.inputs.stick_lon = alpha_->step(manoeuvre_detail::alpha_input(alpha_ref, m), c.dt_s);
+    // A bank reference that starts from wings level; its rate by differencing.
+    command.inputs.stick_lat =
+        bank_->step(manoeuvre_detail::bank_input(bank_ref, std::nullopt, m), c.dt_s);
+    command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m);
+    command.references.alpha_rad = alpha_ref;
+    command.references.phi_rad = bank_ref;
+    command.references.tas_mps = m0.tas_mps;
+    return command;
+  }
+
+ private:
+  AlphaTurnSpec spec_;
+  PiecewiseLinear preliminary_;
+  FirstOrderLag alpha_filter_;
+  std::optional<AlphaController> alpha_;
+  std::optional<BankController> bank_;
+  std::optional<ThrottleChannel> throttle_;
+};
+
+// Manoeuvre 10: 90° one way, 270° the other, at φ_ss; altitude and speed
+// held.
+class HookTurn final : public GeneratorBase {
+ public:
+  explicit HookTurn(const HookTurnSpec& spec)
+      : GeneratorBase("hook_turn", spec.duration_s), spec_(spec) {}
+
+  void start(const ManoeuvreStart& start) override {
+    record_start(start);
+    const Measured& m0 = start_measured();
+    turn_.emplace(direction_sign(spec_.direction),
+                  steady_bank_rad(spec_.specification, spec_.bank_deg, spec_.normal_accel_g),
+                  m0.bank_rad, m0.track_heading_rad, spec_.delay_s);
+    altitude_.emplace(start.gains.altitude);
+    bank_.emplace(start.gains.bank);
+    manoeuvre_detail::start_bumpless(*bank_, start.inputs.stick_lat, m0, 0.0);
+    throttle_.emplace(ThrottleChannel::speed_hold(start.gains.velocity, start.inputs.throttle_lever,
+                                                  kThrottleLeverMax));
+  }
+
+  ManoeuvreCommand step(const ManoeuvreContext& c) override {
+    require_started();
+    const Measured m = manoeuvre_detail::measure(c);
+    const Measured& m0 = start_measured();
+    const ReferenceSample bank = turn_->step(c.time_s, c.dt_s, m.track_heading_rad);
+    ManoeuvreCommand command{start_inputs(), {}};
+    command.inputs.stick_lon = altitude_->step(
+        manoeuvre_detail::altitude_input(m0.altitude_m, 0.0, bank.value, m), c.dt_s);
+    command.inputs.stick_lat =
+        bank_->step(manoeuvre_detail::bank_input(bank.value, bank.rate, m), c.dt_s);
+    command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m);
+    command.references.altitude_m = m0.altitude_m;
+    command.references.phi_rad = bank.value;
+    command.references.tas_mps = m0.tas_mps;
+    if (spec_.specification == TurnSpecification::kNormalAccel) {
+      command.references.normal_accel_g = level_turn_normal_accel_g(bank.value);
+    }
+    return command;
+  }
+
+ private:
+  HookTurnSpec spec_;
+  std::optional<HookTurnReference> turn_;
+  std::optional<AltitudeController> altitude_;
+  std::optional<BankController> bank_;
+  std::optional<ThrottleChannel> throttle_;
+};
+
+}  // namespace
+
+std::unique_ptr<Manoeuvre> make_level_turn(const LevelTurnSpec& spec, const TurnOptions& options) {
+  return std::make_unique<LevelTurn>(spec, options);
+}
+
+std::unique_ptr<Manoeuvre> make_alpha_turn(const AlphaTurnSpec& spec) {
+  return std::make_unique<AlphaTurn>(spec);
+}
+
+std::unique_ptr<Manoeuvre> make_hook_turn(const HookTurnSpec& spec) {
+  return std::make_unique<HookTurn>(spec);
+}
+
+}  // namespace f111

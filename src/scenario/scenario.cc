@@ -1,0 +1,526 @@
+#include "f111/scenario/scenario.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include "f111/atmosphere/atmosphere.h"
+#include "f111/database/aircraft_database.h"
+#include "f111/scenario/manoeuvre_shapes.h"
+#include "f111/scenario/object_shape.h"
+#include "f111/trim/trim.h"
+
+namespace f111 {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kJsonSchemaDialect = "https://json-schema.org/draft/2020-12/schema";
+
+// Output every k-th step: the rates' quotient may differ from a whole
+// number by rounding in the file's decimal values only.
+constexpr double kDecimationTolerance = 1e-9;
+// How many of the admissible output rates a message lists.
+constexpr int kListedOutputRates = 6;
+
+void add_problem(std::vector<ScenarioProblem>& problems, std::string path, std::string message,
+                 std::string allowed) {
+  problems.push_back({std::move(path), std::move(message), std::move(allowed), 0, 0});
+}
+
+std::vector<std::pair<std::string, std::string>> database_names() {
+  std::vector<std::pair<std::string, std::string>> names;
+  for (const auto variant : kAeroVariants) {
+    names.emplace_back(std::string(variant), std::string(variant));
+  }
+  return names;
+}
+
+ObjectShape<AircraftSpec> aircraft_shape() {
+  using L = TrimLimits;
+  using S = ScenarioLimits;
+  ObjectShape<AircraftSpec> shape("The aircraft configuration (Appendix E's general data)");
+  shape
+      .number("mass_kg", &AircraftSpec::mass_kg,
+              NumberRange::between(L::kMinMass_kg, L::kMaxMass_kg), "kg", Presence::kRequired,
+              "gross mass at trim, kg")
+      .number("sweep_deg", &AircraftSpec::sweep_deg,
+              NumberRange::between(S::kMinSweep_deg, S::kMaxSweep_deg), "deg", Presence::kRequired,
+              "wing sweep, deg")
+      .choice("database", &AircraftSpec::database, database_names(), Presence::kOptional,
+              "aerodynamic database: \"windtunnel\" (General Dynamics wind-tunnel data) or "
+              "\"flighttest\" (flight-identified data)")
+      .field({"data_dir",
+              {ValueKind::kString, {}, {}, {}, {}, {}, 0},
+              Presence::kOptional,
+              "folder holding database/ (aero_<database>.json, propulsion.json, "
+              "mass_properties.json), relative to the scenario file; absent: the shipped data",
+              {}},
+             [](const json& value, const std::string&, AircraftSpec& out,
+                std::vector<ScenarioProblem>&) { out.data_dir = value.get<std::string>(); })
+      .number("drag_index", &AircraftSpec::drag_index, NumberRange::at_least(0.0), "",
+              Presence::kOptional, "weapons drag index (C_Dw = 1e-4 x index)");
+  return shape;
+}
+
+// A true airspeed above Mach 2.5 at the trim altitude (eq. B7).
+void check_trim_airspeed(const TrimSpec& trim, const std::string& pointer,
+                         std::vector<ScenarioProblem>& problems) {
+  if (!trim.tas_mps) {
+    return;
+  }
+  const AtmosphereSample air = standard_atmosphere(trim.altitude_ft);
+  const double mach = mach_number(air, *trim.tas_mps);
+  if (mach > TrimLimits::kMaxMach) {
+    add_problem(
+        problems, json_pointer_child(pointer, "tas_mps"),
+        fmt::format("{} m/s is Mach {:.3f} at {} ft", *trim.tas_mps, mach, trim.altitude_ft),
+        fmt::format("a number > 0 and <= {:.1f} m/s (Mach {} at {} ft)",
+                    true_airspeed_mps(air, TrimLimits::kMaxMach), TrimLimits::kMaxMach,
+                    trim.altitude_ft));
+  }
+}
+
+ObjectShape<TrimSpec> trim_shape() {
+  using L = TrimLimits;
+  ObjectShape<TrimSpec> shape(
+      "The trim condition: steady wings-level flight at a speed (Mach or true airspeed, "
+      "exactly one) and altitude");
+  shape
+      .number("mach", &TrimSpec::mach, NumberRange::above_up_to(0.0, L::kMaxMach), "",
+              "trim Mach number")
+      .number("tas_mps", &TrimSpec::tas_mps, NumberRange::above(0.0), "m/s",
+              "trim true airspeed, m/s (at most Mach 2.5 at the trim altitude)")
+      .number("altitude_ft", &TrimSpec::altitude_ft,
+              NumberRange::between(L::kMinAltitude_ft, L::kMaxAltitude_ft), "ft",
+              Presence::kRequired, "trim altitude, ft")
+      .exactly_one_of({"mach", "tas_mps"})
+      .check({"tas_mps", "altitude_ft"}, check_trim_airspeed);
+  return shape;
+}
+
+template <class Overrides>
+ObjectShape<Overrides> overrides_shape(
+    std::string description,
+    std::vector<std::pair<std::string, std::optional<double> Overrides::*>> gains,
+    std::vector<std::string> gain_descriptions) {
+  ObjectShape<Overrides> shape(std::move(description));
+  for (std::size_t i = 0; i < gains.size(); ++i) {
+    shape.number(gains[i].first, gains[i].second, NumberRange::any(), "", gain_descriptions[i]);
+  }
+  return shape;
+}
+
+ObjectShape<ControllerGainOverrides> gain_overrides_shape() {
+  using G = ControllerGainOverrides;
+  ObjectShape<G> shape(
+      "Controller gains replacing Table 6's schedule for every manoeuvre (§6.4, Appendix E "
+      "\"CONTROL CONSTANTS SELECTION\"); a gain left out keeps its scheduled value");
+  shape.object("alpha", &G::alpha,
+               overrides_shape<AlphaGainOverrides>(
+                   "Angle-of-attack controller (Fig. 7)",
+                   {{"proportional_per_deg", &AlphaGainOverrides::proportional_per_deg},
+                    {"integral_per_deg_s", &AlphaGainOverrides::integral_per_deg_s},
+                    {"alpha_rate_per_degps", &AlphaGainOverrides::alpha_rate_per_degps}},
+                   {"K_alpha_p, stick per deg of error", "K_alpha_i, stick per deg s",
+                    "K_alpha_d, stick per deg/s of alpha rate"}),
+               Presence::kOptional, "Angle-of-attack controller (Fig. 7)");
+  shape.object("altitude", &G::altitude,
+               overrides_shape<AltitudeGainOverrides>(
+                   "Altitude controller (Fig. 8); per metre (docs/controllers.md)",
+                   {{"proportional_per_m", &AltitudeGainOverrides::proportional_per_m},
+                    {"derivative_per_mps", &AltitudeGainOverrides::derivative_per_mps},
+                    {"climb_angle_per_deg", &AltitudeGainOverrides::climb_angle_per_deg}},
+                   {"K_hp, stick per m of altitude error (per metre, not per foot)",
+                    "K_hd, stick per m/s of altitude error rate",
+                    "K_h_gamma, stick per deg of climb angle"}),
+               Presence::kOptional, "Altitude controller (Fig. 8); per metre");
+  shape.object("climb_angle", &G::climb_angle,
+               overrides_shape<ClimbAngleGainOverrides>(
+                   "Climb-angle controller (Fig. 9)",
+                   {{"proportional_per_deg", &ClimbAngleGainOverrides::proportional_per_deg},
+                    {"integral_per_deg_s", &ClimbAngleGainOverrides::integral_per_deg_s},
+                    {"climb_rate_per_degps", &ClimbAngleGainOverrides::climb_rate_per_degps}},
+                   {"K_gamma_p, stick per deg of error", "K_gamma_i, stick per deg s",
+                    "K_gamma_d, stick per deg/s of climb-angle rate"}),
+               Presence::kOptional, "Climb-angle controller (Fig. 9)");
+  shape.object("bank", &G::bank,
+               overrides_shape<BankGainOverrides>(
+                   "Bank-angle controller (Fig. 10); lateral stick is positive left",
+                   {{"proportional_per_deg", &BankGainOverrides::proportional_per_deg},
+                    {"integral_per_deg_s", &BankGainOverrides::integral_per_deg_s},
+                    {"derivative_per_degps", &BankGainOverrides::derivative_per_degps}},
+                   {"K_phi_p, stick per deg of error", "K_phi_i, stick per deg s",
+                    "K_phi_d, stick per deg/s of error rate"}),
+               Presence::kOptional, "Bank-angle controller (Fig. 10)");
+  shape.object("velocity", &G::velocity,
+               overrides_shape<VelocityGainOverrides>(
+                   "True-airspeed controller (Fig. 11), lever positions",
+                   {{"proportional_per_mps", &VelocityGainOverrides::proportional_per_mps},
+                    {"integral_per_m", &VelocityGainOverrides::integral_per_m},
+                    {"derivative_per_mps2", &VelocityGainOverrides::derivative_per_mps2}},
+                   {"K_Vp, lever per m/s of error", "K_Vi, lever per m of integrated error",
+                    "K_Vd, lever per m/s^2 of error rate"}),
+               Presence::kOptional, "True-airspeed controller (Fig. 11)");
+  return shape;
+}
+
+std::string admissible_output_rates(double simulation_rate_hz) {
+  std::string text;
+  for (int k = 1; k <= kListedOutputRates; ++k) {
+    text += fmt::format("{:.6g}, ", simulation_rate_hz / k);
+  }
+  return text + "... Hz (simulation_rate_hz divided by a whole number)";
+}
+
+void check_rates(const Scenario& s, const std::string& pointer,
+                 std::vector<ScenarioProblem>& problems) {
+  const std::string at = json_pointer_child(pointer, "output_rate_hz");
+  if (s.output_rate_hz > s.simulation_rate_hz) {
+    add_problem(problems, at,
+                fmt::format("{} Hz is above simulation_rate_hz ({} Hz)", s.output_rate_hz,
+                            s.simulation_rate_hz),
+                admissible_output_rates(s.simulation_rate_hz));
+  } else if (!output_decimation(s.simulation_rate_hz, s.output_rate_hz)) {
+    add_problem(problems, at,
+                fmt::format("{} Hz is not simulation_rate_hz ({} Hz) divided by a whole number",
+                            s.output_rate_hz, s.simulation_rate_hz),
+                admissible_output_rates(s.simulation_rate_hz));
+  }
+}
+
+FieldShape manoeuvres_field() {
+  ValueRule rule;
+  rule.kind = ValueKind::kArray;
+  rule.nested_schema = {{"$ref", "#/$defs/manoeuvre"}};
+  rule.nested_keys = "manoeuvre (an object with \"type\" and its parameters)";
+  rule.min_items = 1;
+  return {"manoeuvres",
+          rule,
+          Presence::kRequired,
+          "the manoeuvres, flown in order; each starts from the state the previous one ended "
+          "in (any number, at least one)",
+          {}};
+}
+
+ObjectShape<Scenario> scenario_shape() {
+  using S = ScenarioLimits;
+  ObjectShape<Scenario> shape(
+      "An f111sim scenario: the aircraft, its trim condition, units, rates, optional gain "
+      "overrides and the manoeuvres to fly (DSTO-RR-0129 §4, §6, Appendix E)");
+  shape.free_text("$schema", "the schema this file follows; ignored")
+      .free_text("description", "a note for the reader; ignored")
+      .text("title", &Scenario::title, Presence::kOptional, "a title for reports")
+      .object("aircraft", &Scenario::aircraft, aircraft_shape(), Presence::kRequired,
+              "The aircraft configuration")
+      .object("trim", &Scenario::trim, trim_shape(), Presence::kRequired, "The trim condition")
+      .choice("units", &Scenario::units,
+              std::vector<std::pair<std::string, UnitSystem>>{{"SI", UnitSystem::kSI},
+                                                              {"British", UnitSystem::kBritish}},
+              Presence::kOptional,
+              "units of the console reports (§UNITS; altitude is always in feet); the file's "
+              "values are always in the units their keys name")
+      .number("output_rate_hz", &Scenario::output_rate_hz,
+              NumberRange::above_up_to(0.0, S::kMaxSimulationRate_hz), "Hz", Presence::kOptional,
+              "samples per second in the output files; simulation_rate_hz divided by a whole "
+              "number")
+      .number("simulation_rate_hz", &Scenario::simulation_rate_hz,
+              NumberRange::between(S::kMinSimulationRate_hz, S::kMaxSimulationRate_hz), "Hz",
+              Presence::kOptional, "integration steps per second (the report's program: 60)")
+      .object("gain_overrides", &Scenario::gain_overrides, gain_overrides_shape(),
+              Presence::kOptional, "Controller gain overrides")
+      .field(manoeuvres_field(),
+             [](const json& value, const std::string& pointer, Scenario& out,
+                std::vector<ScenarioProblem>& problems) {
+               read_manoeuvres(value, pointer, out.manoeuvres, problems);
+             })
+      .check({"output_rate_hz", "simulation_rate_hz"}, check_rates);
+  return shape;
+}
+
+std::filesystem::path resolved_data_dir(const std::filesystem::path& data_dir,
+                                        const std::filesystem::path& source) {
+  if (data_dir.empty() || data_dir.is_absolute()) {
+    return data_dir;
+  }
+  return (source.parent_path() / data_dir).lexically_normal();
+}
+
+void check_data_dir(const Scenario& scenario, const std::filesystem::path& source,
+                    std::vector<ScenarioProblem>& problems) {
+  if (scenario.aircraft.data_dir.empty()) {
+    return;
+  }
+  const std::filesystem::path dir = resolved_data_dir(scenario.aircraft.data_dir, source);
+  const DatabaseFiles files = database_files(dir / "database", scenario.aircraft.database);
+  std::vector<std::string> missing;
+  for (const auto& file : {files.aerodynamics, files.propulsion, files.mass_properties}) {
+    if (!std::filesystem::is_regular_file(file)) {
+      missing.push_back(file.filename().string());
+    }
+  }
+  if (!missing.empty()) {
+    add_problem(problems, "/aircraft/data_dir",
+                fmt::format("\"{}\" has no {} in {}", scenario.aircraft.data_dir.string(),
+                            join_alternatives(missing), (dir / "database").string()),
+                "a folder, relative to the scenario file, holding database/aero_" +
+                    scenario.aircraft.database + ".json, propulsion.json and mass_properties.json");
+  }
+}
+
+bool has_problem_at(const std::vector<ScenarioProblem>& problems, const std::string& prefix) {
+  for (const auto& p : problems) {
+    if (p.path == prefix || p.path.rfind(prefix + "/", 0) == 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+Scenario read_document(const json& document, const std::filesystem::path* source,
+                       std::vector<ScenarioProblem>& problems) {
+  Scenario scenario;
+  scenario_shape().read(document, "", scenario, problems);
+  if (source != nullptr && document.is_object() && !has_problem_at(problems, "/aircraft")) {
+    check_data_dir(scenario, *source, problems);
+  }
+  return scenario;
+}
+
+// The JSON pointers of keys given twice in one object, from the parser's
+// events (nlohmann keeps the last value silently).
+class DuplicateKeyFinder {
+ public:
+  bool on_event(json::parse_event_t event, const json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        frames_.push_back({event == json::parse_event_t::array_start, 0, {}, {}, child_pointer()});
+        break;
+      case json::parse_event_t::key:
+        on_key(parsed.get<std::string>());
+        break;
+      case json::parse_event_t::value:
+        advance_array();
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        frames_.pop_back();
+        break;
+    }
+    return true;
+  }
+
+  const std::vector<std::string>& duplicates() const { return duplicates_; }
+
+ private:
+  struct Frame {
+    bool is_array = false;
+    std::size_t next_index = 0;
+    std::set<std::string> keys;
+    std::string current_key;
+    std::string pointer;
+  };
+
+  // The pointer of the value starting now, in the innermost container.
+  std::string child_pointer() {
+    if (frames_.empty()) {
+      return "";
+    }
+    Frame& parent = frames_.back();
+    if (parent.is_array) {
+      return json_pointer_child(parent.pointer, parent.next_index++);
+    }
+    return json_pointer_child(parent.pointer, parent.current_key);
+  }
+
+  void advance_array() {
+    if (!frames_.empty() && frames_.back().is_array) {
+      ++frames_.back().next_index;
+    }
+  }
+
+  void on_key(const std::string& key) {
+    Frame& object = frames_.back();
+    if (!object.keys.insert(key).second) {
+      duplicates_.push_back(json_pointer_child(object.pointer, key));
+    }
+    object.current_key = key;
+  }
+
+  std::vector<Frame> frames_;
+  std::vector<std::string> duplicates_;
+};
+
+// 1-based line and column of a byte offset (the parser reports the byte
+// after the last one read).
+std::pair<int, int> line_and_column(const std::string& text, std::size_t byte) {
+  int line = 1;
+  int column = 1;
+  const std::size_t end = std::min(text.size(), byte > 0 ? byte - 1 : 0);
+  for (std::size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+// nlohmann's message without its "[json.exception...] parse error at line
+// L, column C: " prefix, since the problem carries the position.
+std::string syntax_message(const std::string& what) {
+  const std::size_t column = what.find("column ");
+  const std::size_t colon = column == std::string::npos ? column : what.find(": ", column);
+  return colon == std::string::npos ? what : what.substr(colon + 2);
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) {
+    throw ScenarioError(file, {{"", "no such file", "a readable JSON scenario file", 0, 0}});
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) {
+    throw ScenarioError(file,
+                        {{"", "the file cannot be read", "a readable JSON scenario file", 0, 0}});
+  }
+  return text.str();
+}
+
+std::string problems_text(const std::filesystem::path& file,
+                          const std::vector<ScenarioProblem>& problems) {
+  std::string text;
+  for (const auto& problem : problems) {
+    if (!text.empty()) {
+      text.push_back('\n');
+    }
+    text += format_scenario_problem(file, problem);
+  }
+  return text;
+}
+
+InputErrorDetail first_problem_detail(const std::filesystem::path& file,
+                                      const std::vector<ScenarioProblem>& problems) {
+  if (problems.empty()) {
+    return {file.string(), "", "", "", "invalid scenario"};
+  }
+  const ScenarioProblem& first = problems.front();
+  std::string problem = first.message;
+  if (problems.size() > 1) {
+    problem += fmt::format(" (and {} more problems)", problems.size() - 1);
+  }
+  return {file.string(), first.path, "", first.allowed, problem};
+}
+
+// The scenario of a document, or a ScenarioError with every problem (those
+// found while parsing the text first).
+Scenario checked_scenario(const json& document, const std::filesystem::path& source,
+                          std::vector<ScenarioProblem> problems) {
+  Scenario scenario = read_document(document, &source, problems);
+  if (!problems.empty()) {
+    throw ScenarioError(source, std::move(problems));
+  }
+  scenario.source = source;
+  scenario.aircraft.data_dir = resolved_data_dir(scenario.aircraft.data_dir, source);
+  scenario.raw = document;
+  return scenario;
+}
+
+}  // namespace
+
+std::vector<ScenarioProblem> validate_scenario(const json& document) {
+  std::vector<ScenarioProblem> problems;
+  read_document(document, nullptr, problems);
+  return problems;
+}
+
+std::vector<ScenarioProblem> validate_scenario(const json& document,
+                                               const std::filesystem::path& source) {
+  std::vector<ScenarioProblem> problems;
+  read_document(document, &source, problems);
+  return problems;
+}
+
+std::optional<int> output_decimation(double simulation_rate_hz, double output_rate_hz) {
+  if (!(output_rate_hz > 0.0) || !(simulation_rate_hz >= output_rate_hz) ||
+      !std::isfinite(simulation_rate_hz)) {
+    return std::nullopt;
+  }
+  const double steps = simulation_rate_hz / output_rate_hz;
+  const double whole = std::round(steps);
+  if (std::abs(steps - whole) > kDecimationTolerance * steps) {
+    return std::nullopt;
+  }
+  return static_cast<int>(whole);
+}
+
+json scenario_json_schema() {
+  json schema = scenario_shape().schema();
+  schema["$schema"] = kJsonSchemaDialect;
+  schema["title"] = "f111sim scenario";
+  schema["$defs"] = manoeuvre_schema_definitions();
+  return schema;
+}
+
+json parse_scenario_text(const std::string& text, const std::filesystem::path& file,
+                         std::vector<ScenarioProblem>& problems) {
+  DuplicateKeyFinder finder;
+  json document;
+  try {
+    document = json::parse(text, [&finder](int, json::parse_event_t event, json& parsed) {
+      return finder.on_event(event, parsed);
+    });
+  } catch (const json::parse_error& e) {
+    const auto [line, column] = line_and_column(text, e.byte);
+    throw ScenarioError(
+        file, {{"", "JSON syntax error: " + syntax_message(e.what()), "valid JSON", line, column}});
+  }
+  for (const auto& pointer : finder.duplicates()) {
+    problems.push_back({pointer, "key given more than once (only the last value would be used)",
+                        "each key once per object", 0, 0});
+  }
+  return document;
+}
+
+Scenario parse_scenario(const json& document, const std::filesystem::path& source) {
+  return checked_scenario(document, source, {});
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  std::vector<ScenarioProblem> problems;
+  const json document = parse_scenario_text(read_text(file), file, problems);
+  return checked_scenario(document, file, std::move(problems));
+}
+
+std::string format_scenario_problem(const std::filesystem::path& file,
+                                    const ScenarioProblem& problem) {
+  std::string line = file.string();
+  if (problem.line > 0) {
+    line += fmt::format(":{}:{}: ", problem.line, problem.column);
+  } else {
+    line += ": " + (problem.path.empty() ? std::string("(document)") : problem.path) + ": ";
+  }
+  line += problem.message;
+  if (!problem.allowed.empty()) {
+    line += "; allowed: " + problem.allowed;
+  }
+  return line;
+}
+
+ScenarioError::ScenarioError(std::filesystem::path file, std::vector<ScenarioProblem> problems)
+    : InputError(first_problem_detail(file, problems)),
+      file_(std::move(file)),
+      problems_(std::move(problems)),
+      message_(problems_text(file_, problems_)) {}
+
+}  // namespace f111

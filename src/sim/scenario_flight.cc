@@ -1,0 +1,32 @@
+#include "f111/sim/scenario_flight.h"
+
+#include "f111/common/data_path.h"
+#include "f111/database/aircraft_database.h"
+
+namespace f111 {
+
+FlightPlan make_flight_plan(const Scenario& scenario, const std::filesystem::path& data_dir) {
+  // The command line's folder, else the scenario's, else the shipped data.
+  std::filesystem::path folder = data_dir;
+  if (folder.empty()) {
+    folder = scenario.aircraft.data_dir.empty() ? default_data_dir() : scenario.aircraft.data_dir;
+  }
+  FlightPlan plan;
+  plan.database = std::make_shared<const AircraftDatabase>(
+      AircraftDatabase::load(folder / "database", scenario.aircraft.database));
+  plan.aircraft.sweep_deg = scenario.aircraft.sweep_deg;
+  plan.aircraft.weapons_drag_index = scenario.aircraft.drag_index;
+  plan.trim.mass_kg = scenario.aircraft.mass_kg;
+  plan.trim.altitude_ft = scenario.trim.altitude_ft;
+  plan.trim.mach = scenario.trim.mach;
+  plan.trim.tas_mps = scenario.trim.tas_mps;
+  plan.gain_overrides = scenario.gain_overrides;
+  plan.options.simulation_rate_hz = scenario.simulation_rate_hz;
+  plan.options.output_rate_hz = scenario.output_rate_hz;
+  for (const ManoeuvreSpec& spec : scenario.manoeuvres) {
+    plan.manoeuvres.push_back(make_manoeuvre(spec));
+  }
+  return plan;
+}
+
+}  // namespace f111
