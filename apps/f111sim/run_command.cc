@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -5,8 +6,6 @@
 #include <iostream>
 #include <optional>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "commands.h"
 #include "f111/common/error.h"
@@ -40,14 +39,13 @@ class ConsoleRun : public FlightObserver {
 
   void on_trim(const TrimSummary& trim) override { std::cout << trim.BriefReport() << std::flush; }
   void on_manoeuvre_start(const ManoeuvreRecord& record) override {
-    fmt::print("Manoeuvre {} ({}) from {:.4f} s\n", record.index, record.type,
-               record.start_time_s);
+    fmt::print("Manoeuvre {} ({}) from {:.4f} s\n", record.index, record.type, record.start_time_s);
   }
   void on_sample(const Sample& sample) override { recorder_.write(sample); }
   void on_progress(double time_s, const ManoeuvreRecord& current) override {
     if (terminal_) {
-      fmt::print(stderr, "\rSimulation time {:8.1f} s  manoeuvre {} ({})   ", time_s,
-                 current.index, current.type);
+      fmt::print(stderr, "\rSimulation time {:8.1f} s  manoeuvre {} ({})   ", time_s, current.index,
+                 current.type);
     }
   }
   void on_manoeuvre_end(const ManoeuvreRecord& record) override {

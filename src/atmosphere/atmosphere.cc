@@ -1,8 +1,8 @@
 #include "f111/atmosphere/atmosphere.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "f111/common/error.h"
 #include "f111/common/units.h"

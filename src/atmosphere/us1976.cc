@@ -1,8 +1,8 @@
 #include "f111/atmosphere/us1976.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "f111/common/error.h"
 
@@ -37,7 +37,8 @@ double layer_pressure_Pa(const Layer& layer, double geopotential_m) {
     return layer.base_pressure_Pa * std::exp(-g_over_r * dh / layer.base_temperature_K);
   }
   const double t = layer.base_temperature_K + layer.lapse_Kperm * dh;
-  return layer.base_pressure_Pa * std::pow(layer.base_temperature_K / t, g_over_r / layer.lapse_Kperm);
+  return layer.base_pressure_Pa *
+         std::pow(layer.base_temperature_K / t, g_over_r / layer.lapse_Kperm);
 }
 
 }  // namespace
@@ -62,8 +63,8 @@ AtmosphereSample us1976_atmosphere_m(double geometric_altitude_m) {
     }
   }
   AtmosphereSample air;
-  air.temperature_K =
-      layer->base_temperature_K + layer->lapse_Kperm * (geopotential_m - layer->base_geopotential_m);
+  air.temperature_K = layer->base_temperature_K +
+                      layer->lapse_Kperm * (geopotential_m - layer->base_geopotential_m);
   air.pressure_Pa = layer_pressure_Pa(*layer, geopotential_m);
   air.density_kgpm3 = air.pressure_Pa / (kGasConstantAir_JperkgK * air.temperature_K);
   air.sound_speed_mps = std::sqrt(kHeatCapacityRatio * kGasConstantAir_JperkgK * air.temperature_K);

@@ -1,11 +1,11 @@
 #include "f111/atmosphere/atmosphere.h"
 
+#include <fmt/format.h>
+
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <string>
-
-#include <catch2/catch.hpp>
-#include <fmt/format.h>
 
 #include "f111/atmosphere/us1976.h"
 #include "f111/common/error.h"

@@ -13,10 +13,10 @@ struct FlightCondition {
   double altitude_m = 0.0;
   double mach = 0.0;
   double alpha_rad = 0.0;
-  double elevator_rad = 0.0;  // delta_e, trailing edge down positive (eq. D1)
-  double aileron_rad = 0.0;   // delta_a, positive rolls left (eq. D2)
-  double rudder_rad = 0.0;    // delta_r, positive yaws nose left (eq. D3)
-  double spoiler_rad = 0.0;   // delta_s (eq. D4)
+  double elevator_rad = 0.0;     // delta_e, trailing edge down positive (eq. D1)
+  double aileron_rad = 0.0;      // delta_a, positive rolls left (eq. D2)
+  double rudder_rad = 0.0;       // delta_r, positive yaws nose left (eq. D3)
+  double spoiler_rad = 0.0;      // delta_s (eq. D4)
   double throttle_lagged = 1.0;  // x51, engine state in throttle units 1..15 (eq. D5)
 };
 
@@ -25,21 +25,21 @@ struct FlightCondition {
 // betadot b / 2V). "lift" is CL (lift), "roll" is Cl (rolling moment).
 struct AeroCoefficients {
   // Lift and pitch (CL and Cm0 include the elevator effect implicitly, D8/D10).
-  double lift = 0.0;                 // CL(Λ,h,M,δe,α)
-  double lift_elevator_zero = 0.0;   // CL(Λ,h,M,0,α), for D12–D16
-  double lift_alphadot_per_rad = 0.0;  // CLα̇(Λ,M)
-  double lift_q_per_rad = 0.0;         // CLq(Λ,h,M,α)
-  double pitch = 0.0;                  // Cm0(Λ,h,M,δe,α)
-  double pitch_alphadot_per_rad = 0.0; // Cmα̇(Λ,h,M,α)
-  double pitch_q_per_rad = 0.0;        // Cmq(Λ,h,M,α)
+  double lift = 0.0;                    // CL(Λ,h,M,δe,α)
+  double lift_elevator_zero = 0.0;      // CL(Λ,h,M,0,α), for D12–D16
+  double lift_alphadot_per_rad = 0.0;   // CLα̇(Λ,M)
+  double lift_q_per_rad = 0.0;          // CLq(Λ,h,M,α)
+  double pitch = 0.0;                   // Cm0(Λ,h,M,δe,α)
+  double pitch_alphadot_per_rad = 0.0;  // Cmα̇(Λ,h,M,α)
+  double pitch_q_per_rad = 0.0;         // Cmq(Λ,h,M,α)
 
   // Drag polar (D12–D16).
-  double drag_min = 0.0;           // Cdmin(Λ,M)
-  double lift_min_drag = 0.0;      // CLmin(Λ,M)
-  double lift_break = 0.0;         // CLbr(Λ,M)
-  double drag_lower_bound = 0.0;   // Cdlb(Λ,M), sqrt(CdL) at CLbr
-  double drag_upper_bound = 0.0;   // Cdls(Λ,M), sqrt(CdL) at CL = 0.9
-  double trim_ratio = 0.0;         // Tr(Λ,h,M,α,δe)
+  double drag_min = 0.0;          // Cdmin(Λ,M)
+  double lift_min_drag = 0.0;     // CLmin(Λ,M)
+  double lift_break = 0.0;        // CLbr(Λ,M)
+  double drag_lower_bound = 0.0;  // Cdlb(Λ,M), sqrt(CdL) at CLbr
+  double drag_upper_bound = 0.0;  // Cdls(Λ,M), sqrt(CdL) at CL = 0.9
+  double trim_ratio = 0.0;        // Tr(Λ,h,M,α,δe)
 
   // Side force (D7).
   double side_beta_per_rad = 0.0;     // Cyβ(Λ,h,M,α,δe)
@@ -59,12 +59,12 @@ struct AeroCoefficients {
   double roll_spoiler = 0.0;          // Dlδs(Λ,h,M,α,δs), an increment
 
   // Yawing moment (D11).
-  double yaw_beta_per_rad = 0.0;      // Cnβ(Λ,h,M,α,δe)
-  double yaw_p_per_rad = 0.0;         // Cnp(Λ,h,M,α)
-  double yaw_r_per_rad = 0.0;         // Cnr(Λ,h,M,α)
-  double yaw_aileron_per_rad = 0.0;   // Cnδa(Λ,h,M,α,δe,δa)
-  double yaw_rudder_per_rad = 0.0;    // Cnδr(Λ,h,M,α,δr)
-  double yaw_spoiler = 0.0;           // Dnδs(Λ,h,M,α,δs), an increment
+  double yaw_beta_per_rad = 0.0;     // Cnβ(Λ,h,M,α,δe)
+  double yaw_p_per_rad = 0.0;        // Cnp(Λ,h,M,α)
+  double yaw_r_per_rad = 0.0;        // Cnr(Λ,h,M,α)
+  double yaw_aileron_per_rad = 0.0;  // Cnδa(Λ,h,M,α,δe,δa)
+  double yaw_rudder_per_rad = 0.0;   // Cnδr(Λ,h,M,α,δr)
+  double yaw_spoiler = 0.0;          // Dnδs(Λ,h,M,α,δs), an increment
 };
 
 // Engine deck output (Table D1, last rows): both engines together.
