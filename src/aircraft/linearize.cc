@@ -1,12 +1,12 @@
 #include "f111/aircraft/linearize.h"
 
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string_view>
-
-#include <Eigen/Eigenvalues>
-#include <fmt/format.h>
 
 #include "f111/aircraft/state_vector.h"
 #include "f111/common/error.h"
@@ -17,8 +17,8 @@ namespace {
 // States that never feed back into the dynamics (flat Earth, still air),
 // and the mass, which the linear model treats as a parameter.
 bool ignorable(std::string_view name) {
-  constexpr std::string_view kIgnorable[] = {"xe_m",  "ye_m",     "ze_m",     "xew_m",
-                                             "yew_m", "psi_rad",  "psiw_rad", "mass_kg"};
+  constexpr std::string_view kIgnorable[] = {"xe_m",  "ye_m",    "ze_m",     "xew_m",
+                                             "yew_m", "psi_rad", "psiw_rad", "mass_kg"};
   return std::find(std::begin(kIgnorable), std::end(kIgnorable), name) != std::end(kIgnorable);
 }
 
@@ -50,9 +50,9 @@ void require_equilibrium(const AircraftStateVector& rate, const std::vector<std:
                          double tolerance) {
   for (std::size_t i : kept) {
     if (std::abs(rate[static_cast<Eigen::Index>(i)]) > tolerance) {
-      throw ComputationError(fmt::format(
-          "linearize: not an equilibrium: d({})/dt = {:.3e} exceeds {:.1e}; trim first",
-          state_name(i), rate[static_cast<Eigen::Index>(i)], tolerance));
+      throw ComputationError(
+          fmt::format("linearize: not an equilibrium: d({})/dt = {:.3e} exceeds {:.1e}; trim first",
+                      state_name(i), rate[static_cast<Eigen::Index>(i)], tolerance));
     }
   }
 }
@@ -82,8 +82,8 @@ Mode make_mode(std::complex<double> lambda) {
   Mode m;
   m.eigenvalue = lambda;
   m.natural_frequency_radps = std::abs(lambda);
-  m.damping_ratio = m.natural_frequency_radps > 0.0 ? -lambda.real() / m.natural_frequency_radps
-                                                    : 0.0;
+  m.damping_ratio =
+      m.natural_frequency_radps > 0.0 ? -lambda.real() / m.natural_frequency_radps : 0.0;
   m.found = true;
   return m;
 }
@@ -200,9 +200,9 @@ AircraftModes identify_modes(const LinearModel& linear) {
 }
 
 LinearModel bare_airframe(const LinearModel& full) {
-  constexpr std::string_view kRigidBody[] = {"alpha_rad", "beta_rad", "tas_mps", "p_radps",
-                                             "q_radps",   "r_radps",  "phi_rad", "theta_rad",
-                                             "altitude_m"};
+  constexpr std::string_view kRigidBody[] = {"alpha_rad", "beta_rad",  "tas_mps",
+                                             "p_radps",   "q_radps",   "r_radps",
+                                             "phi_rad",   "theta_rad", "altitude_m"};
   std::vector<Eigen::Index> rows;
   LinearModel bare;
   for (std::size_t i = 0; i < full.state_names.size(); ++i) {

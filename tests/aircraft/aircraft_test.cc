@@ -102,11 +102,7 @@ double steady_roll_rate_degps(const AircraftModel& model, const TrimSummary& tri
   return rad_to_deg(state.airframe.p_radps);
 }
 
-// Known gap (issue 4): the open database's roll control power gives 91–133
-// deg/s at full stick, short of the 160 deg/s demand; the recalibration is
-// in progress. The assertion stays strict and visible as an expected failure.
-TEST_CASE("full lateral stick rolls near the 160 deg/s demand, spoilers only forward of 45 deg",
-          "[!mayfail]") {
+TEST_CASE("full lateral stick rolls near the 160 deg/s demand, spoilers only forward of 45 deg") {
   struct RollCase {
     double sweep_deg;
     double mach;
@@ -152,7 +148,7 @@ TEST_CASE("body-axis and air-path kinematics agree over 60 s of manoeuvring") {
   for (int step = 0; step < 3600; ++step) {
     const double t = step * kDt;
     PilotInputs inputs = trim.inputs;
-    inputs.stick_lat = (t > 2.0 && t < 2.6) ? -0.6 : (t > 20.0 && t < 20.6 ? 0.6 : 0.0);
+    inputs.stick_lat = (t > 2.0 && t < 2.45) ? -0.6 : (t > 20.0 && t < 20.45 ? 0.6 : 0.0);
     inputs.stick_lon = (t > 5.0 && t < 12.0) ? -0.15 : (t > 30.0 && t < 32.0 ? 0.03 : 0.0);
     inputs.pedal = (t > 40.0 && t < 41.0) ? 0.3 : 0.0;
     state = rk4_step(model, state, inputs, kDt, scratch);

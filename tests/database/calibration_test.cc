@@ -16,6 +16,8 @@
 #include "f111/atmosphere/atmosphere.h"
 #include "f111/common/units.h"
 #include "f111/database/aircraft_database.h"
+#include "f111/fcs/gain_schedule.h"
+#include "f111/fcs/gearing.h"
 
 namespace {
 
@@ -461,4 +463,76 @@ TEST_CASE("Propulsion: static sea-level ratings of report section 2.1", "[databa
              military / f111::kNewtonsPerPoundForce, maximum / f111::kNewtonsPerPoundForce);
   CHECK(military == Approx(f111::lbf_to_N(17700.0)).epsilon(1e-4));
   CHECK(maximum == Approx(f111::lbf_to_N(34100.0)).epsilon(1e-4));
+}
+
+// §2.2.3: full lateral stick demands 160 deg/s (C6) with 8 deg of direct
+// differential stabilator (C7) and 45 deg of spoiler forward of 45 deg (C8).
+// The roll CAS has no integrator and every element in its path has unit DC
+// gain (lag, notches, damper servo, actuator, inverse model), so in a steady
+// roll δa = u8 + |Gr| (160 − |p|). With β = r = 0 the rolling-moment balance
+// Clδa(δa) δa + Dlδs + Clp p b/2V = 0 then fixes |p|; solved by bisection
+// (the moment falls as |p| rises and the error closes).
+double steady_full_stick_roll_degps(const MiniTrim& mini, const Trim& t, const FlightPoint& point) {
+  const double altitude_ft = point.altitude_ft;
+  const double mach = point.mach;
+  const f111::MassProperties mass = mini.swept().mass_properties(point.mass_kg);
+  const double gain = std::abs(f111::roll_gain(mach, f111::ft_to_m(altitude_ft)));
+  const double demand = f111::roll_rate_demand_degps(1.0);
+  const double direct = f111::aileron_demand_deg(1.0);
+  FlightCondition c;
+  c.altitude_m = f111::ft_to_m(altitude_ft);
+  c.mach = mach;
+  c.alpha_rad = f111::deg_to_rad(t.alpha_deg);
+  c.elevator_rad = f111::deg_to_rad(t.elevator_deg);
+  c.spoiler_rad =
+      mini.swept().spoilers_active() ? f111::deg_to_rad(f111::spoiler_demand_deg(1.0)) : 0.0;
+  LookupScratch scratch;
+  const auto excess_rate = [&](double roll_degps) {
+    c.aileron_rad = f111::deg_to_rad(direct + gain * (demand - roll_degps));
+    AeroCoefficients a;
+    mini.swept().evaluate(c, mass, a, scratch);
+    const double control = a.roll_aileron_per_rad * c.aileron_rad + a.roll_spoiler;
+    const double balance_hat = -control / a.roll_p_per_rad;  // p b / 2V, left roll < 0
+    return roll_degps -
+           f111::rad_to_deg(std::abs(balance_hat) * 2.0 * t.tas_mps / f111::kF111WingSpan_m);
+  };
+  double low = 0.0;
+  double high = 400.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (low + high);
+    (excess_rate(mid) < 0.0 ? low : high) = mid;
+  }
+  return 0.5 * (low + high);
+}
+
+TEST_CASE("Roll authority: full lateral stick reaches the 160 deg/s demand within 20 %",
+          "[database][calibration]") {
+  // The four conditions of the aircraft model's roll test; 16 deg (wings
+  // fully spread, the largest roll damping) is printed for information.
+  struct RollPoint {
+    double sweep_deg;
+    double mach;
+    double altitude_ft;
+    bool asserted;
+  };
+  for (const RollPoint r : {RollPoint{16.0, 0.6, 1000.0, false}, RollPoint{26.0, 0.7, 400.0, true},
+                            RollPoint{35.0, 0.8, 5000.0, true}, RollPoint{45.0, 0.8, 1000.0, true},
+                            RollPoint{55.0, 0.8, 10000.0, true}}) {
+    FlightPoint point;
+    point.mass_kg = 25000.0;
+    point.sweep_deg = r.sweep_deg;
+    point.altitude_ft = r.altitude_ft;
+    point.mach = r.mach;
+    MiniTrim mini("flighttest", point);
+    const Trim t = mini.solve();
+    REQUIRE(t.converged);
+    const double roll = steady_full_stick_roll_degps(mini, t, point);
+    fmt::print(
+        "  steady full-stick roll (flight test, 25 000 kg) at {:g} deg M{:.1f} {:g} ft: "
+        "{:.1f} deg/s (demand 160){}\n",
+        r.sweep_deg, r.mach, r.altitude_ft, roll, r.asserted ? "" : ", for information");
+    if (r.asserted) {
+      CHECK(roll == Approx(160.0).epsilon(0.2));
+    }
+  }
 }

@@ -245,6 +245,60 @@ TEST_CASE("Control signs follow the report's conventions", "[database][sanity]")
   }
 }
 
+TEST_CASE("Roll control: modest adverse yaw, stabilator stall limits the secant",
+          "[database][sanity]") {
+  for (const std::string& variant : kVariants) {
+    for (const double sweep : kSweeps) {
+      const SweptDatabase swept = database(variant).prepare(sweep);
+      for (const double mach : {0.3, 0.6, 0.8, 0.9}) {
+        for (const double altitude : {1000.0, 20000.0, 40000.0}) {
+          for (double alpha = -5.0; alpha <= 15.0; alpha += 2.5) {
+            FlightCondition c = condition(altitude, mach, alpha);
+            double moment_10 = 0.0;
+            for (const double aileron : {2.0, 10.0, 20.0, 30.0}) {
+              c.aileron_rad = f111::deg_to_rad(aileron);
+              const AeroCoefficients a = at(swept, c, 30000.0);
+              INFO(variant << " sweep " << sweep << " M " << mach << " h " << altitude << " alpha "
+                           << alpha << " da " << aileron);
+              // Yaw from the halves' drag difference and lift tilt stays a
+              // small fraction of the roll power: 10 % while the halves are
+              // attached, 20 % once one is stalled and drags.
+              const double yaw_fraction = aileron <= 10.0 ? 0.1 : 0.2;
+              CHECK(std::abs(a.yaw_aileron_per_rad) <
+                    yaw_fraction * std::abs(a.roll_aileron_per_rad));
+              if (aileron == 10.0) {
+                moment_10 = a.roll_aileron_per_rad * c.aileron_rad;
+              }
+              if (aileron == 30.0) {
+                // Past the halves' stall (22 deg local) the secant falls
+                // below its 10-deg value, yet the moment still exceeds the
+                // 10-deg moment (no control reversal).
+                const double moment_30 = a.roll_aileron_per_rad * c.aileron_rad;
+                CHECK(a.roll_aileron_per_rad * f111::deg_to_rad(10.0) > moment_10 * 1.0001);
+                CHECK(moment_30 < moment_10);
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("Roll damping falls with sweep as the span shrinks", "[database][sanity]") {
+  // Clp (on the fixed reference span) scales with the panels' span squared.
+  for (const std::string& variant : kVariants) {
+    double previous = -1.0;
+    for (const double sweep : kSweeps) {
+      const SweptDatabase swept = database(variant).prepare(sweep);
+      const double clp = at(swept, condition(20000.0, 0.6, 3.0), 30000.0).roll_p_per_rad;
+      INFO(variant << " sweep " << sweep << " Clp " << clp);
+      CHECK(clp > previous);
+      previous = clp;
+    }
+  }
+}
+
 TEST_CASE("Spoilers act only with the wings forward of 45 deg", "[database][sanity]") {
   for (const std::string& variant : kVariants) {
     for (const double sweep : {16.0, 26.0, 35.0, 44.0, 45.0, 55.0, 72.5}) {

@@ -148,6 +148,7 @@ struct FlowState {
   double aspect = 0.0;
   double quarter_sweep_rad = 0.0;
   double panel_slope = 0.0;       // K_WB CLα of the pivoting panels, per rad, rigid
+  double panel_roll_ratio = 0.0;  // roll-mode (antisymmetric) over symmetric lift slope
   double glove_slope = 0.0;       // fixed glove and forebody, per rad (stiff)
   double wing_slope_rigid = 0.0;  // CLα_WB = panel + glove, per rad
   double wing_slope_low_speed = 0.0;
@@ -218,8 +219,14 @@ class AeroModel {
     f.quarter_sweep_rad = std::atan(tan_quarter);
     const double lift_divergence =
         std::min(drag_divergence_mach(f.quarter_sweep_rad, 0.3) + 0.05, 0.95);
-    f.panel_slope =
-        p_.wing_body_factor * lift_slope(f.aspect, tan_half, point.mach, lift_divergence);
+    const double symmetric_slope = lift_slope(f.aspect, tan_half, point.mach, lift_divergence);
+    f.panel_slope = p_.wing_body_factor * symmetric_slope;
+    // A rolling wing's antisymmetric loading sheds twice the induced angle of
+    // the symmetric one (its first Fourier term is sin 2θ), so its section
+    // lift grows as on a wing of half the aspect ratio: for an elliptic wing
+    // this is lifting-line theory's Clp = −(π/4) A/(A + 4) exactly.
+    f.panel_roll_ratio =
+        lift_slope(0.5 * f.aspect, tan_half, point.mach, lift_divergence) / symmetric_slope;
     f.glove_slope = glove_slope();
     f.wing_slope_rigid = f.panel_slope + f.glove_slope;
     f.wing_slope_low_speed =
@@ -428,23 +435,24 @@ class AeroModel {
         dihedral_per_lift(f.aspect, std::tan(f.quarter_sweep_rad), kWingTaper) * f.span_ratio;
     const double high_wing =
         -1.2 * std::sqrt(f.aspect) * (arms_.wing_height / b) * (2.0 * C::kBodyDepth_m / b);
-    const double tail_span = std::sqrt(kTailAspect * kTailArea_m2);
-    const double tail_ratio = tail_span / b;
+    // The stabilator halves sit outboard of the engines (geometry.h): their
+    // sweep dihedral acts at each half's mean y, their strip-theory roll
+    // damping and Clr go with its mean y².
+    const PanelSpanMoments half = tail_half_moments();
     const double tail_quarter = tan_sweep(kTailLeSweep_deg, kTailAspect, kTailTaper, 0.25);
     const double factor = tail_factor(w);
     const double tail_dihedral = factor * t.local_lift *
-                                 dihedral_per_lift(kTailAspect, tail_quarter, kTailTaper) *
-                                 tail_ratio;
+                                 sweep_dihedral_per_arm(kTailAspect, tail_quarter) * half.mean_y_m /
+                                 b;
+    const double tail_inertia = half.mean_y_squared_m2 / (b * b);
     const double taper_term = (1.0 + 3.0 * kWingTaper) / (1.0 + kWingTaper);
-    const double tail_taper_term = (1.0 + 3.0 * kTailTaper) / (1.0 + kTailTaper);
 
     const double lb_s = w.lift * sweep_term + high_wing + tail_dihedral;
     const double nb_s = w.lift * w.lift / (4.0 * kPi * f.aspect);
-    const double lp_s = -(w.slope / 12.0) * taper_term * ratio2 -
-                        factor * (t.local_slope / 12.0) * tail_taper_term * tail_ratio * tail_ratio;
-    const double lr_s =
-        (w.lift / 4.0) * ratio2 + factor * (t.local_lift / 4.0) * tail_ratio * tail_ratio;
-    const double np_s = -(w.lift / 8.0) * ratio2;
+    const double lp_s = wing_roll_damping(f, w) * taper_term * ratio2 -
+                        2.0 * factor * t.local_slope * tail_inertia + glove_roll_damping(f, w);
+    const double lr_s = (w.lift / 4.0) * ratio2 + 4.0 * factor * t.local_lift * tail_inertia;
+    const double np_s = -(w.lift - section_drag_slope(f, alpha_deg)) / 8.0 * ratio2;
     const double nr_s = -(0.02 * w.lift * w.lift + 0.3 * C::kWingNormalYawDrag) * ratio2;
 
     const double a = deg_to_rad(alpha_deg);
@@ -506,7 +514,7 @@ class AeroModel {
     const TailSection right = tail_section(f, base + delta);
     const TailSection left = tail_section(f, base - delta);
     const double half = 0.5 * tail_factor(w);
-    const double arm = kTailHalfArm_m / kSpan_m;
+    const double arm = tail_half_moments().mean_y_m / kSpan_m;
     const double flow = deg_to_rad(alpha_deg) - w.downwash_rad;
     const double lift_difference = right.lift - left.lift;
     const double drag_difference = right.drag - left.drag;
@@ -542,7 +550,9 @@ class AeroModel {
     const double cq = std::cos(f.quarter_sweep_rad);
     const double c16 =
         std::cos(std::atan(tan_sweep(kMinSweep_deg, wing_aspect(kMinSweep_deg), kWingTaper, 0.25)));
-    const double loading = std::clamp(0.4 + w.lift / 0.8, 0.2, 1.0) * (1.0 - 0.5 * w.stalled);
+    const double loading =
+        std::clamp(1.0 + (w.lift - kSpoilerFullEffectLift), kSpoilerMinimumEffect, 1.0) *
+        (1.0 - 0.5 * w.stalled);
     const double lift_loss =
         kSpoilerMaxLiftLoss * g * (cq * cq) / (c16 * c16) * loading * f.wing_flex;
     const double arm = (kPivotSemiSpan_m +
@@ -602,8 +612,46 @@ class AeroModel {
   // effect, ȳ the half-wing's spanwise centre of lift as a fraction of span.
   static double dihedral_per_lift(double aspect, double tan_quarter, double taper) {
     const double centre = (1.0 + 2.0 * taper) / (6.0 * (1.0 + taper));
+    return centre * sweep_dihedral_per_arm(aspect, tan_quarter);
+  }
+
+  // The same per unit lateral arm of the lift (arm / b).
+  static double sweep_dihedral_per_arm(double aspect, double tan_quarter) {
     const double c = std::cos(std::atan(tan_quarter));
-    return -2.0 * centre * tan_quarter * aspect / (aspect + 4.0 * c);
+    return -2.0 * tan_quarter * aspect / (aspect + 4.0 * c);
+  }
+
+  // −a_roll/12 of the pivoting panels (Etkin's strip theory, times the taper
+  // term and (b_w/b)² by the caller): the roll-mode slope of the panels'
+  // share of the local wing–body slope. The glove's slender-wing lift is
+  // excluded here; it lies within the pivots and is damped separately.
+  static double wing_roll_damping(const FlowState& f, const WingBodyState& w) {
+    const double panel_share = f.panel_slope * f.wing_flex / f.wing_slope;
+    return -w.slope * panel_share * f.panel_roll_ratio / 12.0;
+  }
+
+  // Slender-wing theory, Clp = −π A/32 on the glove's own area and span,
+  // referred to S and b; it follows the local slope through the stall.
+  static double glove_roll_damping(const FlowState& f, const WingBodyState& w) {
+    const double span = 2.0 * kPivotSemiSpan_m;
+    const double aspect = span * span / kGloveArea_m2;
+    const double own = -kPi * aspect / 32.0;
+    return own * (kGloveArea_m2 / kArea_m2) * (span / kSpan_m) * (span / kSpan_m) * w.slope /
+           f.wing_slope;
+  }
+
+  // dCD/dα of the wing's section (strip) drag: its lift-dependent drag less
+  // the lifting-line induced drag CL²/(πA), which Etkin's −CL/8 already
+  // contains. Small while the leading edge keeps its suction; large once it
+  // is lost (high normal Mach number, stall), where the rolling wing's
+  // down-going side drags back and Cnp turns towards positive.
+  double section_drag_slope(const FlowState& f, double alpha_deg) const {
+    const double step = 0.1;
+    const auto section = [&](double a) {
+      const WingBodyState w = wing_body_lift(f, a);
+      return w.drag - w.lift * w.lift / (kPi * f.aspect);
+    };
+    return (section(alpha_deg + step) - section(alpha_deg - step)) / deg_to_rad(2.0 * step);
   }
 
   static void add_vertical_surface(Lateral& out, double side_slope, double x_aft, double height) {

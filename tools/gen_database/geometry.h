@@ -57,8 +57,12 @@ inline constexpr double kTailOswald = 0.80;
 inline constexpr double kTailDynamicPressureRatio = 0.90;  // η_t
 inline constexpr double kTailStation_m = 19.0;             // aerodynamic centre
 inline constexpr double kTailWaterline_m = 0.1;
-inline constexpr double kTailHalfArm_m = 2.1;   // lateral arm of each half's lift
 inline constexpr double kTailStall_deg = 22.0;  // local angle of the swept all-moving tail
+// Each half pivots on the aft-fuselage boom outboard of the twin TF30
+// nozzles (engine centres ±0.75 m, radius 0.6 m in mass_model.h), so its
+// root lies 1.4 m from the centreline; kTailArea_m2 and kTailAspect describe
+// the two exposed halves joined.
+inline constexpr double kTailRootSemiSpan_m = 1.4;
 
 // Vertical tail and ventral fins.
 inline constexpr double kFinArea_m2 = 10.7;
@@ -87,9 +91,36 @@ inline constexpr double kSpoilerMaxDeflection_deg = 45.0;
 inline constexpr double kSpoilerMaxLiftLoss = 0.060;  // ΔCL of one wing at 45°, Λ = 16°
 inline constexpr double kSpoilerDragPerLift = 0.20;
 inline constexpr double kSpoilerSpanFraction = 0.55;  // spanwise centre on the panel
+// A deflected spoiler (projection about 0.1 c at 45°) separates the flow
+// behind it at any incidence in the linear lift range, so its decrement is
+// nearly constant there; it falls as the upper surface unloads at negative
+// lift (by 1 per unit CL_WB below 0.1, to at most half) and halves in the stall.
+inline constexpr double kSpoilerFullEffectLift = 0.1;
+inline constexpr double kSpoilerMinimumEffect = 0.5;
 
 // Side force induced on the fin by antisymmetric lift (differential tail, spoilers).
 inline constexpr double kAntisymmetricSideForceRatio = 0.02;
+
+// Area-weighted spanwise moments of a straight-tapered panel that runs from
+// y_root to y_root + s: the mean of y (the lateral arm of a uniformly loaded
+// panel) and of y² (its strip-theory roll inertia, ∫c y² dy / area).
+struct PanelSpanMoments {
+  double mean_y_m = 0.0;
+  double mean_y_squared_m2 = 0.0;
+};
+
+inline PanelSpanMoments tapered_panel_moments(double root_y_m, double semi_span_m, double taper) {
+  const double first = semi_span_m * (1.0 + 2.0 * taper) / (3.0 * (1.0 + taper));
+  const double second = semi_span_m * semi_span_m * (1.0 + 3.0 * taper) / (6.0 * (1.0 + taper));
+  return {root_y_m + first, root_y_m * root_y_m + 2.0 * root_y_m * first + second};
+}
+
+// One exposed stabilator half: s = √(A_t S_t)/2 = 3.12 m from the root at
+// 1.4 m, so the tail spans 9.0 m and each half's lift acts 2.68 m out.
+inline PanelSpanMoments tail_half_moments() {
+  return tapered_panel_moments(kTailRootSemiSpan_m, 0.5 * std::sqrt(kTailAspect * kTailArea_m2),
+                               kTailTaper);
+}
 
 // Wing outer panel span, m (pivot model).
 inline double wing_span_m(double sweep_deg) {

@@ -96,8 +96,10 @@ inline MassItem swept_rod(double mass_kg, double radius_m, double length_m, doub
 inline std::array<MassItem, 8> empty_items(double sweep_deg) {
   using E = EmptyAircraft;
   const double mass_line = sweep_deg - E::kPanelMassLineOffset_deg;
-  MassItem stabilators{E::kStabilators_kg,      kTailStation_m,           2.2,
-                       kTailWaterline_m,        E::kStabilators_kg * 1.0, E::kStabilators_kg * 0.8,
+  // Each half's mass at its area centroid (geometry.h).
+  MassItem stabilators{E::kStabilators_kg,           kTailStation_m,
+                       tail_half_moments().mean_y_m, kTailWaterline_m,
+                       E::kStabilators_kg * 1.0,     E::kStabilators_kg * 0.8,
                        E::kStabilators_kg * 1.8};
   // A plate 3.0 m high with a 3.7 m mean chord.
   const MassItem fin{E::kFin_kg,

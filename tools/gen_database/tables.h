@@ -46,7 +46,9 @@ struct Grids {
   std::vector<double> elevator_lat{-25.0, -10.0, 0.0, 15.0};
   // Secant derivatives are even in δa and δr and the spoiler increments odd
   // in δs, so the axes start at zero (the accessor mirrors negative values).
-  std::vector<double> aileron{0.0, 10.0, 20.0};
+  // δa to 40°: the roll CAS commands far more than the direct 8° while the
+  // roll-rate error is large, and the tail halves stall near 22° local.
+  std::vector<double> aileron{0.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0};
   std::vector<double> rudder{0.0, 10.0, 20.0, 30.0};
   std::vector<double> spoiler{0.0, 5.0, 10.0, 20.0, 30.0, 45.0};
   std::vector<double> engine_altitude{0.0,     2000.0,  5000.0,  10000.0, 15000.0,
