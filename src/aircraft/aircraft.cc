@@ -1,9 +1,9 @@
 #include "f111/aircraft/aircraft.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <utility>
-
-#include <fmt/format.h>
 
 #include "f111/common/error.h"
 #include "f111/common/units.h"
@@ -105,8 +105,7 @@ void evaluate(const AircraftModel& model, const AircraftState& state, const Pilo
   // Table 2 at the current mass; the moments are referred to its cg.
   o.mass_properties = database.mass_properties(airframe.mass_kg);
   database.evaluate(o.condition, o.mass_properties, o.aero, scratch.lookup);
-  o.propulsion =
-      database.propulsion(airframe.altitude_m, o.mach, state.fcs.x51, scratch.lookup);
+  o.propulsion = database.propulsion(airframe.altitude_m, o.mach, state.fcs.x51, scratch.lookup);
 
   AirframeForcesInput forces;
   forces.aero = o.aero;
