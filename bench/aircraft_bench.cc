@@ -25,10 +25,12 @@ const Fixture& fixture() {
     f111::AircraftConfig config;
     config.sweep_deg = 26.0;
     out.model = std::make_unique<f111::AircraftModel>(out.database, config);
+    // Mach 0.7 at 5000 ft: high enough that the 20 s of rolls and pulls
+    // below never reach the ground (from 400 ft they can).
     f111::TrimCondition condition;
     condition.mass_kg = 30000.0;
     condition.mach = 0.7;
-    condition.altitude_ft = 400.0;
+    condition.altitude_ft = 5000.0;
     out.trim = f111::trim(*out.model, condition);
     return out;
   }();

@@ -65,12 +65,21 @@ FcsSensors sense(const AirframeState& airframe, const AirframeDerivatives& motio
   return sensors;
 }
 
-FcsState add_scaled_fcs(const FcsState& state, double h, const FcsState& rate) {
-  FcsState out = state;
-  for (const FcsStateField& field : kFcsStateFields) {
-    out.*field.member += h * (rate.*field.member);
-  }
+// Field by field over kFcsStateFields, unrolled at compile time so that
+// each member is addressed directly (and state is read field by field, not
+// copied whole just after it was stored).
+template <std::size_t... I>
+FcsState add_scaled_fcs(const FcsState& state, double h, const FcsState& rate,
+                        std::index_sequence<I...> /*fields*/) {
+  FcsState out;
+  ((out.*kFcsStateFields[I].member =
+        state.*kFcsStateFields[I].member + h * (rate.*kFcsStateFields[I].member)),
+   ...);
   return out;
+}
+
+FcsState add_scaled_fcs(const FcsState& state, double h, const FcsState& rate) {
+  return add_scaled_fcs(state, h, rate, std::make_index_sequence<kFcsStateCount>{});
 }
 
 }  // namespace
@@ -81,62 +90,90 @@ AircraftModel::AircraftModel(std::shared_ptr<const AircraftDatabase> database,
       config_(validated(config)),
       swept_(database_->prepare(config_.sweep_deg)) {}
 
-void evaluate(const AircraftModel& model, const AircraftState& state, const PilotInputs& inputs,
-              AircraftScratch& scratch, AircraftDerivative& out) {
+namespace {
+
+// The configuration the gain schedule starts from (sweep, accelerometer).
+FcsConfig unscheduled_fcs_config(const AircraftConfig& config) {
+  FcsConfig fcs_config;
+  fcs_config.sweep_deg = config.sweep_deg;
+  fcs_config.accelerometer_x_m = config.geometry.accelerometer_x_m;
+  fcs_config.accelerometer_z_m = config.geometry.accelerometer_z_m;
+  return fcs_config;
+}
+
+// The derivative of every state, and in o everything computed on the way.
+//
+// Each intermediate is a local initialised straight from the function that
+// computes it, and o is filled at the end: copying a struct just after its
+// producer stored it field by field costs a store-forwarding stall per
+// copy, which on this path added up to more than the copies themselves.
+AircraftState rates_and_outputs(const AircraftModel& model, const AircraftState& state,
+                                const PilotInputs& inputs, AircraftScratch& scratch,
+                                AircraftOutputs& o) {
   const AirframeState& airframe = state.airframe;
+  const AircraftConfig& config = model.config();
   require_in_domain(airframe);
-  AircraftOutputs& o = out.outputs;
+  const FcsConfig fcs_base = unscheduled_fcs_config(config);
 
-  o.air = standard_atmosphere_m(airframe.altitude_m);
-  o.mach = mach_number(o.air, airframe.tas_mps);
-  o.dynamic_pressure_Pa = dynamic_pressure_Pa(o.air, o.mach);
-  o.surfaces = surfaces(state.fcs);  // D1–D4
-
-  o.condition.altitude_m = airframe.altitude_m;
-  o.condition.mach = o.mach;
-  o.condition.alpha_rad = airframe.alpha_rad;
-  o.condition.elevator_rad = o.surfaces.elevator_rad;
-  o.condition.aileron_rad = o.surfaces.aileron_rad;
-  o.condition.rudder_rad = o.surfaces.rudder_rad;
-  o.condition.spoiler_rad = o.surfaces.spoiler_rad;
-  o.condition.throttle_lagged = state.fcs.x51;  // D5
+  const AtmosphereSample air = standard_atmosphere_m(airframe.altitude_m);
+  const double mach = mach_number(air, airframe.tas_mps);
+  const SurfaceDeflections deflections = surfaces(state.fcs);  // D1–D4
+  const FlightCondition condition{.altitude_m = airframe.altitude_m,
+                                  .mach = mach,
+                                  .alpha_rad = airframe.alpha_rad,
+                                  .elevator_rad = deflections.elevator_rad,
+                                  .aileron_rad = deflections.aileron_rad,
+                                  .rudder_rad = deflections.rudder_rad,
+                                  .spoiler_rad = deflections.spoiler_rad,
+                                  .throttle_lagged = state.fcs.x51};  // D5
 
   const SweptDatabase& database = model.database();
   // Table 2 at the current mass; the moments are referred to its cg.
-  o.mass_properties = database.mass_properties(airframe.mass_kg);
-  database.evaluate(o.condition, o.mass_properties, o.aero, scratch.lookup);
-  o.propulsion = database.propulsion(airframe.altitude_m, o.mach, state.fcs.x51, scratch.lookup);
-
-  AirframeForcesInput forces;
-  forces.aero = o.aero;
-  forces.surfaces = o.surfaces;
-  forces.propulsion = o.propulsion;
-  forces.mass_properties = o.mass_properties;
-  forces.dynamic_pressure_Pa = o.dynamic_pressure_Pa;
-  forces.weapons_drag_index = model.config().weapons_drag_index;
-  o.airframe = airframe_derivatives(airframe, forces, model.config().geometry);
+  AirframeForcesInput forces{.aero = {},
+                             .surfaces = deflections,
+                             .propulsion = {},
+                             .mass_properties = database.mass_properties(airframe.mass_kg),
+                             .dynamic_pressure_Pa = dynamic_pressure_Pa(air, mach),
+                             .weapons_drag_index = config.weapons_drag_index};
+  database.evaluate(condition, forces.mass_properties, forces.aero, scratch.lookup);
+  forces.propulsion = database.propulsion(airframe.altitude_m, mach, state.fcs.x51, scratch.lookup);
+  const AirframeDerivatives motion = airframe_derivatives(airframe, forces, config.geometry);
 
   // The CAS gains follow the instantaneous Mach number and altitude (§2.2.2).
-  FcsConfig fcs_config;
-  fcs_config.sweep_deg = model.config().sweep_deg;
-  fcs_config.accelerometer_x_m = model.config().geometry.accelerometer_x_m;
-  fcs_config.accelerometer_z_m = model.config().geometry.accelerometer_z_m;
-  o.fcs_config = schedule_gains(fcs_config, o.mach, airframe.altitude_m);
-  const FcsSensors sensors = sense(airframe, o.airframe);
-  o.fcs = fcs_signals(state.fcs, inputs, sensors, o.fcs_config);
+  const FcsConfig fcs_config = schedule_gains(fcs_base, mach, airframe.altitude_m);
+  const FcsSensors sensors = sense(airframe, motion);
+  const FcsSignals signals = fcs_signals(state.fcs, inputs, sensors, fcs_config);
 
-  out.rates.airframe = o.airframe.rates;
-  if (!model.config().burn_fuel) {
-    out.rates.airframe.mass_kg = 0.0;
+  o.air = air;
+  o.mach = mach;
+  o.dynamic_pressure_Pa = forces.dynamic_pressure_Pa;
+  o.condition = condition;
+  o.aero = forces.aero;
+  o.propulsion = forces.propulsion;
+  o.mass_properties = forces.mass_properties;
+  o.surfaces = deflections;
+  o.fcs_config = fcs_config;
+  o.fcs = signals;
+  o.airframe = motion;
+
+  AirframeState airframe_rates = motion.rates;
+  if (!config.burn_fuel) {
+    airframe_rates.mass_kg = 0.0;
   }
-  out.rates.fcs = fcs_derivatives_from_signals(state.fcs, o.fcs, sensors, o.fcs_config);
+  return {airframe_rates, fcs_derivatives_from_signals(state.fcs, signals, sensors, fcs_config)};
+}
+
+}  // namespace
+
+void evaluate(const AircraftModel& model, const AircraftState& state, const PilotInputs& inputs,
+              AircraftScratch& scratch, AircraftDerivative& out) {
+  out.rates = rates_and_outputs(model, state, inputs, scratch, out.outputs);
 }
 
 AircraftState derivatives(const AircraftModel& model, const AircraftState& state,
                           const PilotInputs& inputs, AircraftScratch& scratch) {
-  AircraftDerivative derivative;
-  evaluate(model, state, inputs, scratch, derivative);
-  return derivative.rates;
+  AircraftOutputs outputs;
+  return rates_and_outputs(model, state, inputs, scratch, outputs);
 }
 
 AircraftState add_scaled(const AircraftState& state, double h, const AircraftState& rate) {
@@ -145,7 +182,11 @@ AircraftState add_scaled(const AircraftState& state, double h, const AircraftSta
 
 AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
                        const PilotInputs& inputs, double dt_s, AircraftScratch& scratch) {
-  auto derivative = [&](const AircraftState& x) { return derivatives(model, x, inputs, scratch); };
+  // Every field of the outputs is overwritten, so one buffer serves the four stages.
+  AircraftOutputs outputs;
+  auto derivative = [&](const AircraftState& x) {
+    return rates_and_outputs(model, x, inputs, scratch, outputs);
+  };
   auto step = [](const AircraftState& x, double h, const AircraftState& dx) {
     return add_scaled(x, h, dx);
   };

@@ -66,12 +66,16 @@ UnsteadyAeroSlopes unsteady_aero_slopes(const AeroCoefficients& aero, double tas
 AeroForceMomentCoefficients with_unsteady_terms(const AeroForceMomentCoefficients& quasi_steady,
                                                 const UnsteadyAeroSlopes& slopes,
                                                 double alpha_dot_radps, double beta_dot_radps) {
-  AeroForceMomentCoefficients total = quasi_steady;
-  total.z_force += slopes.z_force_per_alpha_dot_s * alpha_dot_radps;
-  total.pitching_moment += slopes.pitching_moment_per_alpha_dot_s * alpha_dot_radps;
-  total.y_force += slopes.y_force_per_beta_dot_s * beta_dot_radps;
-  total.lift = -total.z_force;
-  return total;
+  const double z_force = quasi_steady.z_force + slopes.z_force_per_alpha_dot_s * alpha_dot_radps;
+  return {.x_force = quasi_steady.x_force,
+          .y_force = quasi_steady.y_force + slopes.y_force_per_beta_dot_s * beta_dot_radps,
+          .z_force = z_force,
+          .rolling_moment = quasi_steady.rolling_moment,
+          .pitching_moment = quasi_steady.pitching_moment +
+                             slopes.pitching_moment_per_alpha_dot_s * alpha_dot_radps,
+          .yawing_moment = quasi_steady.yawing_moment,
+          .lift = -z_force,
+          .drag = quasi_steady.drag};
 }
 
 AeroForceMomentCoefficients aero_build_up(const AeroCoefficients& aero,
@@ -86,24 +90,32 @@ AeroForceMomentCoefficients aero_build_up(const AeroCoefficients& aero,
   const double beta = motion.beta_rad;
   const double aileron = surfaces.aileron_rad;
   const double rudder = surfaces.rudder_rad;
+  // The α̇ and β̇ terms come last in each sum, as with_unsteady_terms adds them.
+  const UnsteadyAeroSlopes slopes = unsteady_aero_slopes(aero, motion.tas_mps, geometry);
+  const double z_force = -aero.lift - aero.lift_q_per_rad * q_hat +
+                         slopes.z_force_per_alpha_dot_s * motion.alpha_dot_radps;  // D8
 
-  AeroForceMomentCoefficients c;
-  c.drag = drag_breakdown(aero, weapons_drag_index);
+  // Built in one initialisation, the drag in place: copying the drag
+  // breakdown right after it was stored would stall store forwarding.
+  AeroForceMomentCoefficients c{
+      .x_force = 0.0,  // set from the drag below
+      .y_force = aero.side_beta_per_rad * beta + aero.side_p_per_rad * p_hat +
+                 aero.side_r_per_rad * r_hat + aero.side_aileron_per_rad * aileron +
+                 aero.side_rudder_per_rad * rudder + aero.side_spoiler +
+                 slopes.y_force_per_beta_dot_s * motion.beta_dot_radps,  // D7
+      .z_force = z_force,
+      .rolling_moment = aero.roll_beta_per_rad * beta + aero.roll_p_per_rad * p_hat +
+                        aero.roll_r_per_rad * r_hat + aero.roll_aileron_per_rad * aileron +
+                        aero.roll_rudder_per_rad * rudder + aero.roll_spoiler,  // D9
+      .pitching_moment = aero.pitch + aero.pitch_q_per_rad * q_hat +
+                         slopes.pitching_moment_per_alpha_dot_s * motion.alpha_dot_radps,  // D10
+      .yawing_moment = aero.yaw_beta_per_rad * beta + aero.yaw_p_per_rad * p_hat +
+                       aero.yaw_r_per_rad * r_hat + aero.yaw_aileron_per_rad * aileron +
+                       aero.yaw_rudder_per_rad * rudder + aero.yaw_spoiler,  // D11
+      .lift = -z_force,
+      .drag = drag_breakdown(aero, weapons_drag_index)};
   c.x_force = -c.drag.total;  // D6
-  c.y_force = aero.side_beta_per_rad * beta + aero.side_p_per_rad * p_hat +
-              aero.side_r_per_rad * r_hat + aero.side_aileron_per_rad * aileron +
-              aero.side_rudder_per_rad * rudder + aero.side_spoiler;  // D7 without β̇
-  c.z_force = -aero.lift - aero.lift_q_per_rad * q_hat;               // D8 without α̇
-  c.rolling_moment = aero.roll_beta_per_rad * beta + aero.roll_p_per_rad * p_hat +
-                     aero.roll_r_per_rad * r_hat + aero.roll_aileron_per_rad * aileron +
-                     aero.roll_rudder_per_rad * rudder + aero.roll_spoiler;  // D9
-  c.pitching_moment = aero.pitch + aero.pitch_q_per_rad * q_hat;             // D10 without α̇
-  c.yawing_moment = aero.yaw_beta_per_rad * beta + aero.yaw_p_per_rad * p_hat +
-                    aero.yaw_r_per_rad * r_hat + aero.yaw_aileron_per_rad * aileron +
-                    aero.yaw_rudder_per_rad * rudder + aero.yaw_spoiler;  // D11
-  c.lift = -c.z_force;
-  return with_unsteady_terms(c, unsteady_aero_slopes(aero, motion.tas_mps, geometry),
-                             motion.alpha_dot_radps, motion.beta_dot_radps);
+  return c;
 }
 
 }  // namespace f111

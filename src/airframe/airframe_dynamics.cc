@@ -108,12 +108,17 @@ void require_valid_inertia(const MassProperties& mp) {
       "Ixx, Iyy, Izz > 0 and Ixx Izz - Ixz^2 > 0", "the inertia matrix must be positive definite"});
 }
 
+[[noreturn]] void throw_singular_implicit(const char* what, double implicit_factor) {
+  throw ComputationError(
+      fmt::format("airframe equations of motion: the implicit {} equation is singular "
+                  "(factor {})",
+                  what, implicit_factor));
+}
+
+// The check inlines; the message is built out of line.
 double solve_linear(double explicit_part, double implicit_factor, const char* what) {
-  if (!(std::abs(implicit_factor) > kSingularImplicitFactor)) {
-    throw ComputationError(
-        fmt::format("airframe equations of motion: the implicit {} equation is singular "
-                    "(factor {})",
-                    what, implicit_factor));
+  if (!(std::abs(implicit_factor) > kSingularImplicitFactor)) [[unlikely]] {
+    throw_singular_implicit(what, implicit_factor);
   }
   return explicit_part / implicit_factor;
 }
@@ -159,12 +164,21 @@ ThrustComponents thrust_components(double thrust_N, const StateTrig& t,
           thrust_N * offset.s};
 }
 
+// The air-relative motion of A3–A5 with the coefficients that include the
+// α̇ and β̇ terms.
+struct FlowRates {
+  double alpha_dot_radps;
+  double beta_dot_radps;
+  double tas_dot_mps2;
+  AeroForceMomentCoefficients coefficients;
+};
+
 // A3–A5 with their coefficients. A3 has α̇ on both sides through
 // Cz = Cz(α̇ = 0) + (∂Cz/∂α̇) α̇ and A4 has β̇ through Cy; both are linear and
 // uncoupled (Cx holds neither), so each is solved exactly, not lagged a step.
-void set_flow_rates(const AirframeState& x, const AirframeForcesInput& in,
-                    const AirframeGeometry& geometry, const StateTrig& t,
-                    const ThrustComponents& thrust, AirframeDerivatives& d) {
+FlowRates flow_rates(const AirframeState& x, const AirframeForcesInput& in,
+                     const AirframeGeometry& geometry, const StateTrig& t,
+                     const ThrustComponents& thrust) {
   const double v = x.tas_mps;
   const double m = x.mass_kg;
   const double qs = in.dynamic_pressure_Pa * geometry.wing_area_m2;
@@ -179,33 +193,39 @@ void set_flow_rates(const AirframeState& x, const AirframeForcesInput& in,
   const UnsteadyAeroSlopes slopes = unsteady_aero_slopes(in.aero, v, geometry);
 
   const double alpha_force_scale = 1.0 / (m * v * b.c);
-  d.alpha_dot_radps = solve_linear(
+  const double alpha_dot = solve_linear(
       g.along_zs / (v * b.c) + (qs * c0.z_force + thrust.along_zs) * alpha_force_scale + q -
           (p * a.c + r * a.s) * (b.s / b.c),
       1.0 - qs * slopes.z_force_per_alpha_dot_s * alpha_force_scale, "alpha-dot (A3)");
   // Thrust projects on y_w as −T cos(α − δti) sin β (the OCR lost the sin β).
   const double beta_force_scale = 1.0 / (m * v);
-  d.beta_dot_radps = solve_linear(
+  const double beta_dot = solve_linear(
       g.along_yw / v + (p * a.s - r * a.c) +
           (qs * (c0.y_force * b.c - c0.x_force * b.s) - thrust.along_xs * b.s) * beta_force_scale,
       1.0 - qs * slopes.y_force_per_beta_dot_s * b.c * beta_force_scale, "beta-dot (A4)");
 
-  d.coefficients = with_unsteady_terms(c0, slopes, d.alpha_dot_radps, d.beta_dot_radps);
-  const AeroForceMomentCoefficients& c = d.coefficients;
-  d.tas_dot_mps2 =
+  FlowRates flow{alpha_dot, beta_dot, 0.0, with_unsteady_terms(c0, slopes, alpha_dot, beta_dot)};
+  const AeroForceMomentCoefficients& c = flow.coefficients;
+  flow.tas_dot_mps2 =
       g.along_xw + (qs * (c.x_force * b.c + c.y_force * b.s) + thrust.along_xs * b.c) / m;  // A5
+  return flow;
 }
 
+// Euler angle rates and an Earth position rate, of either attitude set.
+struct AngleKinematics {
+  double bank_rate;
+  double climb_rate;  // θ̇ or θ̇w
+  double heading_rate;
+  NedVelocity air;
+};
+
 // A16–A21: body Euler angles and the Earth position they imply.
-void set_body_kinematics(const AirframeState& x, const StateTrig& t, AirframeState& rate) {
+AngleKinematics body_kinematics(const AirframeState& x, const StateTrig& t) {
   const double q_sin_phi_r_cos_phi = x.q_radps * t.phi.s + x.r_radps * t.phi.c;
-  rate.phi_rad = x.p_radps + q_sin_phi_r_cos_phi * (t.theta.s / t.theta.c);  // A16
-  rate.theta_rad = x.q_radps * t.phi.c - x.r_radps * t.phi.s;                // A17
-  rate.psi_rad = q_sin_phi_r_cos_phi / t.theta.c;                            // A18
-  const NedVelocity air = air_velocity_from_body(x.tas_mps, t);
-  rate.xe_m = air.north_mps;  // A19 (+ wind north, were there wind)
-  rate.ye_m = air.east_mps;   // A20
-  rate.ze_m = air.down_mps;   // A21
+  return {x.p_radps + q_sin_phi_r_cos_phi * (t.theta.s / t.theta.c),  // A16
+          x.q_radps * t.phi.c - x.r_radps * t.phi.s,                  // A17
+          q_sin_phi_r_cos_phi / t.theta.c,                            // A18
+          air_velocity_from_body(x.tas_mps, t)};                      // A19–A21
 }
 
 // A22–A24: ω_w = C_ws C_sb (ω_b − α̇ y_b) + β̇ z_w.
@@ -221,51 +241,58 @@ AirPathRates air_path_rates(const AirframeState& x, const StateTrig& t, double a
 }
 
 // A25–A30: air-path angles and the Earth position along the air velocity.
-void set_air_path_kinematics(const AirframeState& x, const StateTrig& t, const AirPathRates& w,
-                             AirframeState& rate) {
+AngleKinematics air_path_kinematics(const AirframeState& x, const StateTrig& t,
+                                    const AirPathRates& w) {
   const double qw_sin_rw_cos = w.qw_radps * t.phiw.s + w.rw_radps * t.phiw.c;
-  rate.phiw_rad = w.pw_radps + qw_sin_rw_cos * (t.gammaw.s / t.gammaw.c);  // A25
-  rate.gammaw_rad = w.qw_radps * t.phiw.c - w.rw_radps * t.phiw.s;         // A26
-  rate.psiw_rad = qw_sin_rw_cos / t.gammaw.c;                              // A27
-  const NedVelocity air = air_velocity_from_air_path(x.tas_mps, t);
-  rate.xew_m = air.north_mps;       // A28 (+ wind north, were there wind)
-  rate.yew_m = air.east_mps;        // A29
-  rate.altitude_m = -air.down_mps;  // A30, m/s (the report integrates ft/s)
+  return {w.pw_radps + qw_sin_rw_cos * (t.gammaw.s / t.gammaw.c),  // A25
+          w.qw_radps * t.phiw.c - w.rw_radps * t.phiw.s,           // A26
+          qw_sin_rw_cos / t.gammaw.c,                              // A27
+          air_velocity_from_air_path(x.tas_mps, t)};               // A28–A30
 }
 
-// A31–A35 and C39, read from the rates already computed.
-void set_report_outputs(const AirframeState& x, const AirframeForcesInput& in,
-                        const AirframeGeometry& geometry, const StateTrig& t,
-                        const ThrustComponents& thrust, AirframeDerivatives& d) {
+// A31–A35 and C39.
+struct ReportOutputs {
+  AirPathAccelerations air_path_accelerations;
+  double normal_accel_g;
+  double climb_angle_approx_rad;
+  double climb_angle_rad;
+  double lateral_accel_g;
+  AeroForces aero_forces;
+};
+
+// Read from the rates already computed.
+ReportOutputs report_outputs(const AirframeState& x, const AirframeForcesInput& in,
+                             const AirframeGeometry& geometry, const StateTrig& t,
+                             const ThrustComponents& thrust, const FlowRates& flow,
+                             const BodyAngularAcceleration& omega_dot, double ze_rate_mps) {
   const double m = x.mass_kg;
   const double qs = in.dynamic_pressure_Pa * geometry.wing_area_m2;
-  const AeroForceMomentCoefficients& c = d.coefficients;
+  const AeroForceMomentCoefficients& c = flow.coefficients;
   const SinCos& a = t.alpha;
   const SinCos& b = t.beta;
 
   // A31–A33; A33's thrust sign follows A3 (the OCR prints "+ T sin").
   const double path_scale = 1.0 / (m * b.c);
-  d.air_path_accelerations = {-(qs * c.x_force + thrust.along_xs) * path_scale,
-                              -qs * c.y_force * path_scale,
-                              -(qs * c.z_force + thrust.along_zs) * path_scale};
-  // A34: body z-force (the OCR's second "Cz" is Cx) over m g cos β, as printed.
-  d.normal_accel_g =
-      -(qs * (c.z_force * a.c + c.x_force * a.s) + thrust.along_zb) / (m * kGravity_mps2 * b.c);
-  d.climb_angle_approx_rad = x.theta_rad - x.alpha_rad * t.phi.c - x.beta_rad * t.phi.s;  // A35
-  d.climb_angle_rad = std::asin(std::clamp(-d.rates.ze_m / x.tas_mps, -1.0, 1.0));
   // C39 with "x6 cos x1" for the OCR's "+ x6": V times the stability-axis
   // lateral acceleration, the offset accelerometer's ω̇ × r term, less gravity.
-  const double stability_lateral_rate = d.beta_dot_radps - x.p_radps * a.s + x.r_radps * a.c;
-  d.lateral_accel_g =
-      (x.tas_mps * stability_lateral_rate - geometry.accelerometer_z_m * d.p_dot_radps2 +
-       geometry.accelerometer_x_m * d.r_dot_radps2) /
-          kGravity_mps2 -
-      t.theta.c * t.phi.s;
-  d.aero_forces = {qs * c.lift, qs * c.drag.total, qs * c.y_force};
+  const double stability_lateral_rate = flow.beta_dot_radps - x.p_radps * a.s + x.r_radps * a.c;
+  return {{-(qs * c.x_force + thrust.along_xs) * path_scale, -qs * c.y_force * path_scale,
+           -(qs * c.z_force + thrust.along_zs) * path_scale},
+          // A34: body z-force (the OCR's second "Cz" is Cx) over m g cos β, as printed.
+          -(qs * (c.z_force * a.c + c.x_force * a.s) + thrust.along_zb) / (m * kGravity_mps2 * b.c),
+          x.theta_rad - x.alpha_rad * t.phi.c - x.beta_rad * t.phi.s,  // A35
+          std::asin(std::clamp(-ze_rate_mps / x.tas_mps, -1.0, 1.0)),
+          (x.tas_mps * stability_lateral_rate - geometry.accelerometer_z_m * omega_dot.p_dot +
+           geometry.accelerometer_x_m * omega_dot.r_dot) /
+                  kGravity_mps2 -
+              t.theta.c * t.phi.s,
+          {qs * c.lift, qs * c.drag.total, qs * c.y_force}};
 }
 
 }  // namespace
 
+// Assembled in one initialisation from the parts (no zero-filling of the
+// whole result first, which would cost as much as a look-up).
 AirframeDerivatives airframe_derivatives(const AirframeState& state,
                                          const AirframeForcesInput& input,
                                          const AirframeGeometry& geometry) {
@@ -274,29 +301,49 @@ AirframeDerivatives airframe_derivatives(const AirframeState& state,
   require_valid_inertia(input.mass_properties);
   const ThrustComponents thrust = thrust_components(input.propulsion.thrust_N, t, geometry);
 
-  AirframeDerivatives d;
-  set_flow_rates(state, input, geometry, t, thrust, d);
+  const FlowRates flow = flow_rates(state, input, geometry, t, thrust);
   const double qs = input.dynamic_pressure_Pa * geometry.wing_area_m2;
   const BodyAngularAcceleration omega_dot =
-      angular_acceleration(state, input.mass_properties, d.coefficients, qs, geometry);
-  d.p_dot_radps2 = omega_dot.p_dot;
-  d.q_dot_radps2 = omega_dot.q_dot;
-  d.r_dot_radps2 = omega_dot.r_dot;
+      angular_acceleration(state, input.mass_properties, flow.coefficients, qs, geometry);
+  const AngleKinematics body = body_kinematics(state, t);
+  const AirPathRates w = air_path_rates(state, t, flow.alpha_dot_radps, flow.beta_dot_radps);
+  const AngleKinematics path = air_path_kinematics(state, t, w);
+  const ReportOutputs report =
+      report_outputs(state, input, geometry, t, thrust, flow, omega_dot, body.air.down_mps);
 
-  AirframeState& rate = d.rates;
-  rate.alpha_rad = d.alpha_dot_radps;
-  rate.beta_rad = d.beta_dot_radps;
-  rate.tas_mps = d.tas_dot_mps2;
-  rate.p_radps = d.p_dot_radps2;
-  rate.q_radps = d.q_dot_radps2;
-  rate.r_radps = d.r_dot_radps2;
-  set_body_kinematics(state, t, rate);
-  d.air_path_rates = air_path_rates(state, t, d.alpha_dot_radps, d.beta_dot_radps);
-  set_air_path_kinematics(state, t, d.air_path_rates, rate);
-  rate.mass_kg = -lbph_to_kgps(input.propulsion.fuel_flow_lbph);  // A36
-
-  set_report_outputs(state, input, geometry, t, thrust, d);
-  return d;
+  return {.rates = {.alpha_rad = flow.alpha_dot_radps,
+                    .beta_rad = flow.beta_dot_radps,
+                    .tas_mps = flow.tas_dot_mps2,
+                    .p_radps = omega_dot.p_dot,
+                    .q_radps = omega_dot.q_dot,
+                    .r_radps = omega_dot.r_dot,
+                    .phi_rad = body.bank_rate,
+                    .theta_rad = body.climb_rate,
+                    .psi_rad = body.heading_rate,
+                    .xe_m = body.air.north_mps,  // A19 (+ wind north, were there wind)
+                    .ye_m = body.air.east_mps,   // A20
+                    .ze_m = body.air.down_mps,   // A21
+                    .phiw_rad = path.bank_rate,
+                    .gammaw_rad = path.climb_rate,
+                    .psiw_rad = path.heading_rate,
+                    .xew_m = path.air.north_mps,       // A28 (+ wind north, were there wind)
+                    .yew_m = path.air.east_mps,        // A29
+                    .altitude_m = -path.air.down_mps,  // A30, m/s (the report integrates ft/s)
+                    .mass_kg = -lbph_to_kgps(input.propulsion.fuel_flow_lbph)},  // A36
+          .alpha_dot_radps = flow.alpha_dot_radps,
+          .beta_dot_radps = flow.beta_dot_radps,
+          .tas_dot_mps2 = flow.tas_dot_mps2,
+          .p_dot_radps2 = omega_dot.p_dot,
+          .q_dot_radps2 = omega_dot.q_dot,
+          .r_dot_radps2 = omega_dot.r_dot,
+          .air_path_rates = w,
+          .air_path_accelerations = report.air_path_accelerations,
+          .normal_accel_g = report.normal_accel_g,
+          .climb_angle_approx_rad = report.climb_angle_approx_rad,
+          .climb_angle_rad = report.climb_angle_rad,
+          .lateral_accel_g = report.lateral_accel_g,
+          .aero_forces = report.aero_forces,
+          .coefficients = flow.coefficients};
 }
 
 AirframeState add_scaled(const AirframeState& state, double h, const AirframeState& rate) {

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <utility>
 
 #include "f111/airframe/aero_build_up.h"
@@ -154,6 +156,11 @@ constexpr std::size_t kPitchIndex = 9;  // "Cm0"
 
 constexpr std::array<std::string_view, 4> kInertiaTables = {"Ixx", "Iyy", "Izz", "Ixz"};
 constexpr std::array<std::string_view, 2> kCentreTables = {"xcg", "zcg"};
+constexpr std::size_t kMassTableCount = kInertiaTables.size() + kCentreTables.size();
+// Where each of them goes, in that order.
+constexpr std::array<double MassProperties::*, kMassTableCount> kMassFields = {
+    &MassProperties::ixx_kgm2, &MassProperties::iyy_kgm2, &MassProperties::izz_kgm2,
+    &MassProperties::ixz_kgm2, &MassProperties::xcg_m,    &MassProperties::zcg_m};
 const std::vector<AxisKind> kEngineAxes = {K::kAltitudeFt, K::kMach, K::kThrottle};
 
 std::string axis_list(const std::vector<AxisKind>& kinds) {
@@ -286,6 +293,113 @@ bool mirrored_kind(AxisKind kind) {
   return kind == K::kAileronDeg || kind == K::kRudderDeg || kind == K::kSpoilerDeg;
 }
 
+bool is_spoiler_field(double AeroCoefficients::*field) {
+  return field == &AeroCoefficients::side_spoiler || field == &AeroCoefficients::roll_spoiler ||
+         field == &AeroCoefficients::yaw_spoiler;
+}
+
+// Pool slots after the located ones, rewritten on every evaluation: CL's
+// elevator at zero, and the low and high α faces of the CL and Cm0 cells.
+constexpr std::size_t kDerivedSlotCount = 5;
+
+// A stack interleaves its tables as one array with a table axis inserted
+// before the last axis, so that the corners of the located cell sit at the
+// same offsets in every table and one base index serves them all, while
+// each table's two corners along the last axis stay adjacent.
+//
+// The blend below is Table::interpolate's, operation for operation (halves
+// of the cell along axis D weighted 1 − f and f, down to the pairs along
+// the last axis, each pair blended as one SIMD pair, then the pair), so
+// that a stacked look-up returns exactly the number Table::interpolate
+// returns for that table.
+#if defined(__GNUC__)
+// GCC/Clang vector extension: SSE2 on x86-64, NEON on AArch64, no flags.
+using CellEdge = double __attribute__((vector_size(2 * sizeof(double))));
+
+[[gnu::always_inline]] inline CellEdge load_edge(const double* p) {
+  CellEdge edge;
+  std::memcpy(&edge, p, sizeof edge);
+  return edge;
+}
+#else
+struct CellEdge {
+  double low;
+  double high;
+  CellEdge operator+(const CellEdge& b) const { return {low + b.low, high + b.high}; }
+  double operator[](int i) const { return i == 0 ? low : high; }
+};
+inline CellEdge operator*(double w, const CellEdge& e) { return {w * e.low, w * e.high}; }
+inline CellEdge load_edge(const double* p) { return {p[0], p[1]}; }
+#endif
+
+// Inlined whole into each stack's loop, so that the cell stays in registers.
+template <std::size_t D, std::size_t N>
+[[gnu::always_inline]] inline CellEdge blend_cell(const double* cell, const std::size_t* strides,
+                                                  const double* fractions) {
+  if constexpr (D + 1 == N) {
+    return load_edge(cell);
+  } else {
+    const double upper = fractions[D];
+    const double lower = 1.0 - upper;
+    return lower * blend_cell<D + 1, N>(cell, strides, fractions) +
+           upper * blend_cell<D + 1, N>(cell + strides[D], strides, fractions);
+  }
+}
+
+// The tables of a stack at one cell: its data, strides and table count.
+struct StackView {
+  const double* data;
+  const std::size_t* strides;
+  std::size_t table_stride;
+  std::size_t count;
+};
+
+// Calls sink(k, value, edge) for the k-th table of the stack, edge being
+// the pair along the last axis that value blends (meaningless for 0-D).
+template <std::size_t N, typename Sink>
+[[gnu::always_inline]] inline void interpolate_stacked(const StackView& stack,
+                                                       const AxisPosition* pool,
+                                                       const std::uint8_t* slots, Sink& sink) {
+  std::array<double, N> fractions{};
+  std::size_t base = 0;
+  for (std::size_t d = 0; d < N; ++d) {
+    const AxisPosition& position = pool[slots[d]];
+    base += position.index * stack.strides[d];
+    fractions[d] = position.fraction;
+  }
+  for (std::size_t k = 0; k < stack.count; ++k) {
+    const double* cell = stack.data + base + k * stack.table_stride;
+    if constexpr (N == 0) {
+      sink(k, cell[0], CellEdge{cell[0], cell[0]});
+    } else {
+      const CellEdge edge = blend_cell<0, N>(cell, stack.strides, fractions.data());
+      const double upper = fractions[N - 1];
+      sink(k, (1.0 - upper) * edge[0] + upper * edge[1], edge);
+    }
+  }
+}
+
+template <typename Sink>
+void interpolate_view(std::size_t dimensions, const StackView& view, const AxisPosition* pool,
+                      const std::uint8_t* slots, Sink&& sink) {
+  switch (dimensions) {
+    case 0:
+      return interpolate_stacked<0>(view, pool, slots, sink);
+    case 1:
+      return interpolate_stacked<1>(view, pool, slots, sink);
+    case 2:
+      return interpolate_stacked<2>(view, pool, slots, sink);
+    case 3:
+      return interpolate_stacked<3>(view, pool, slots, sink);
+    case 4:
+      return interpolate_stacked<4>(view, pool, slots, sink);
+    case 5:
+      return interpolate_stacked<5>(view, pool, slots, sink);
+    default:
+      return interpolate_stacked<6>(view, pool, slots, sink);
+  }
+}
+
 }  // namespace
 
 DatabaseFiles database_files(const std::filesystem::path& directory, std::string_view variant) {
@@ -338,8 +452,11 @@ SweptDatabase AircraftDatabase::prepare(double sweep_deg) const {
   view.reference_span_m_ =
       metadata_number(aerodynamics_, reference, "span_m", "metadata.reference", kF111WingSpan_m);
 
+  // Each distinct (breakpoints, mirrored) axis gets one pool slot, located
+  // once per evaluation however many tables read it.
   const auto add_entry = [](std::vector<SweptDatabase::Entry>& entries,
-                            std::vector<SweptDatabase::Slot>& slots, Table table, double scale) {
+                            std::vector<SweptDatabase::Slot>& slots, std::size_t first_slot,
+                            Table table, double scale) {
     SweptDatabase::Entry entry{std::move(table)};
     entry.scale = scale;
     const std::vector<TableAxis>& axes = entry.table.axes();
@@ -353,7 +470,11 @@ SweptDatabase AircraftDatabase::prepare(double sweep_deg) const {
       if (slot == slots.size()) {
         slots.push_back({axes[d], mirrored});
       }
-      entry.slots[d] = static_cast<std::uint8_t>(slot);
+      const std::size_t pool_slot = first_slot + slot;
+      if (pool_slot < kMaxLookupAxes) {  // beyond: rejected below, before any look-up
+        entry.slots[d] = static_cast<std::uint8_t>(pool_slot);
+        entry.slot_mask |= std::uint64_t{1} << pool_slot;
+      }
       if (axes[d].kind == K::kSpoilerDeg) {
         entry.odd_in_spoiler = mirrored;
       }
@@ -361,32 +482,84 @@ SweptDatabase AircraftDatabase::prepare(double sweep_deg) const {
     entries.push_back(std::move(entry));
   };
 
+  if (parameter_specs().size() > SweptDatabase::kMaxEntries) {
+    throw std::logic_error("aircraft database: more Table D1 parameters than kMaxEntries");
+  }
   for (const ParameterSpec& spec : parameter_specs()) {
     const Table& table = aerodynamics_.at(spec.name);
     const double scale = table.units() == "1/deg" ? kDegPerRad : 1.0;
-    add_entry(view.aero_, view.aero_slots_, sliced_at_sweep(table, sweep_deg), scale);
+    add_entry(view.aero_, view.aero_slots_, 0, sliced_at_sweep(table, sweep_deg), scale);
+    view.aero_.back().field = spec.field;
+    view.aero_.back().locked_out = !view.spoilers_active_ && is_spoiler_field(spec.field);
   }
   const Table& thrust = propulsion_.at("thrust");
   view.thrust_to_N_ = thrust.units() == "lbf" ? kNewtonsPerPoundForce : 1.0;
-  add_entry(view.engine_, view.engine_slots_, thrust, 1.0);
-  add_entry(view.engine_, view.engine_slots_, propulsion_.at("fuel_flow"), 1.0);
-  if (view.aero_slots_.size() + view.engine_slots_.size() > kMaxLookupAxes) {
-    throw InputError(
-        InputErrorDetail{aerodynamics_.source(), "tables (axes)",
-                         std::to_string(view.aero_slots_.size() + view.engine_slots_.size()),
-                         fmt::format("at most {} distinct breakpoint vectors", kMaxLookupAxes),
-                         "too many distinct axes for LookupScratch"});
+  const std::size_t engine_first_slot = view.aero_slots_.size();
+  add_entry(view.engine_, view.engine_slots_, engine_first_slot, thrust, 1.0);
+  add_entry(view.engine_, view.engine_slots_, engine_first_slot, propulsion_.at("fuel_flow"), 1.0);
+  const std::size_t pool_size =
+      view.aero_slots_.size() + view.engine_slots_.size() + kDerivedSlotCount;
+  if (pool_size > kMaxLookupAxes) {
+    throw InputError(InputErrorDetail{
+        aerodynamics_.source(), "tables (axes)",
+        std::to_string(view.aero_slots_.size() + view.engine_slots_.size()),
+        fmt::format("at most {} distinct breakpoint vectors", kMaxLookupAxes - kDerivedSlotCount),
+        "too many distinct axes for LookupScratch"});
   }
+  // Table 2: a pool of its own, located per call (mass_properties has no scratch).
   for (const std::string_view name : kInertiaTables) {
-    view.mass_.push_back(sliced_at_sweep(mass_properties_.at(name), sweep_deg));
+    add_entry(view.mass_, view.mass_slots_, 0,
+              sliced_at_sweep(mass_properties_.at(name), sweep_deg), 1.0);
   }
   for (const std::string_view name : kCentreTables) {
-    view.mass_.push_back(sliced_at_sweep(mass_properties_.at(name), sweep_deg));
+    add_entry(view.mass_, view.mass_slots_, 0,
+              sliced_at_sweep(mass_properties_.at(name), sweep_deg), 1.0);
   }
+  view.aero_stacks_ = SweptDatabase::make_stacks(view.aero_);
+  view.engine_stacks_ = SweptDatabase::make_stacks(view.engine_);
+  view.mass_stacks_ = SweptDatabase::make_stacks(view.mass_);
 
-  const Table& lift = view.aero_[kLiftIndex].table;
-  const std::size_t elevator = *lift.axis_index(K::kElevatorDeg);
-  view.lift_elevator_zero_ = locate_unhinted(lift.axes()[elevator], 0.0);
+  // Derived pool slots, after the located ones.
+  auto next_slot = static_cast<std::uint8_t>(engine_first_slot + view.engine_slots_.size());
+  const auto stack_of = [&](std::size_t entry) {
+    std::size_t stack = 0;
+    while (std::find(view.aero_stacks_[stack].members.begin(),
+                     view.aero_stacks_[stack].members.end(),
+                     entry) == view.aero_stacks_[stack].members.end()) {
+      ++stack;
+    }
+    return stack;
+  };
+  const SweptDatabase::Entry& lift = view.aero_[kLiftIndex];
+  const std::size_t elevator = *lift.table.axis_index(K::kElevatorDeg);
+  view.lift_stack_ = stack_of(kLiftIndex);
+  view.lift_elevator_zero_ = locate_unhinted(lift.table.axes()[elevator], 0.0);
+  view.lift_elevator_zero_slot_ = next_slot++;
+  view.lift_elevator_zero_slots_ = lift.slots;
+  view.lift_elevator_zero_slots_[elevator] = view.lift_elevator_zero_slot_;
+  const auto alpha_faces = [&](std::size_t entry) {
+    SweptDatabase::AlphaFaces faces;
+    faces.entry = entry;
+    faces.stack = stack_of(entry);
+    faces.alpha_axis = *view.aero_[entry].table.axis_index(K::kAlphaDeg);
+    faces.from_edges = faces.alpha_axis + 1 == view.aero_[entry].table.dimensions();
+    faces.alpha_slot = view.aero_[entry].slots[faces.alpha_axis];
+    faces.low_slot = next_slot++;
+    faces.high_slot = next_slot++;
+    faces.low = view.aero_[entry].slots;
+    faces.low[faces.alpha_axis] = faces.low_slot;
+    faces.high = view.aero_[entry].slots;
+    faces.high[faces.alpha_axis] = faces.high_slot;
+    return faces;
+  };
+  view.lift_faces_ = alpha_faces(kLiftIndex);
+  view.pitch_faces_ = alpha_faces(kPitchIndex);
+  for (const SweptDatabase::AlphaFaces& faces : {view.lift_faces_, view.pitch_faces_}) {
+    view.aero_stacks_[faces.stack].gives_faces |= faces.from_edges;
+  }
+  const std::vector<std::size_t>& lift_members = view.aero_stacks_[view.lift_stack_].members;
+  view.lift_position_ = static_cast<std::size_t>(
+      std::find(lift_members.begin(), lift_members.end(), kLiftIndex) - lift_members.begin());
   return view;
 }
 
@@ -407,120 +580,231 @@ TableRange SweptDatabase::elevator_range_deg() const {
   return axis_range(aero_[kLiftIndex].table, K::kElevatorDeg);
 }
 
-void SweptDatabase::locate_all(const std::vector<Slot>& slots, std::size_t offset,
-                               const std::array<double, kAxisKindCount>& values,
-                               LookupScratch& scratch) const {
-  for (std::size_t i = 0; i < slots.size(); ++i) {
-    const Slot& slot = slots[i];
-    double value = values[static_cast<std::size_t>(slot.axis.kind)];
-    if (slot.mirrored) {
-      value = std::abs(value);
+std::vector<SweptDatabase::TableStack> SweptDatabase::make_stacks(
+    const std::vector<Entry>& entries) {
+  std::vector<TableStack> stacks;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Entry& entry = entries[i];
+    // Equal slots are equal breakpoint vectors, in the same axis order.
+    auto stack = std::find_if(stacks.begin(), stacks.end(), [&](const TableStack& s) {
+      return s.dimensions == entry.table.dimensions() && s.slots == entry.slots;
+    });
+    if (stack == stacks.end()) {
+      TableStack fresh;
+      fresh.dimensions = entry.table.dimensions();
+      fresh.slots = entry.slots;
+      stacks.push_back(std::move(fresh));
+      stack = stacks.end() - 1;
     }
-    AxisPosition& position = scratch.positions[offset + i];
-    position = locate(slot.axis, value, scratch.hints[offset + i]);
-    scratch.hints[offset + i] = position.index;
+    stack->members.push_back(i);
   }
+  for (TableStack& stack : stacks) {
+    const Table& first = entries[stack.members.front()].table;
+    const std::size_t n = stack.dimensions;
+    const std::size_t count = stack.members.size();
+    const std::size_t row = n == 0 ? 1 : first.axes()[n - 1].breakpoints.size();
+    stack.table_stride = row;
+    for (std::size_t d = 0; d < n; ++d) {
+      stack.strides[d] = d + 1 == n ? 1 : first.stride(d) * count;
+    }
+    stack.data.resize(first.data().size() * count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::span<const double> data = entries[stack.members[k]].table.data();
+      for (std::size_t f = 0; f < data.size(); ++f) {
+        stack.data[(f / row * count + k) * row + f % row] = data[f];
+      }
+    }
+    stack.slot_mask = entries[stack.members.front()].slot_mask;
+    stack.odd_in_spoiler = entries[stack.members.front()].odd_in_spoiler;
+    // Only the spoiler increments have a spoiler axis, so a stack is locked
+    // out whole or not at all.
+    stack.locked_out = std::all_of(stack.members.begin(), stack.members.end(),
+                                   [&](std::size_t i) { return entries[i].locked_out; });
+  }
+  // By dimension, so that the kernel dispatch changes as seldom as possible.
+  std::stable_sort(stacks.begin(), stacks.end(), [](const TableStack& a, const TableStack& b) {
+    return a.dimensions < b.dimensions;
+  });
+  return stacks;
 }
 
-double SweptDatabase::lookup(const Entry& entry, std::size_t offset,
-                             const std::array<double, kAxisKindCount>& values,
-                             LookupScratch& scratch) const {
+template <typename Sink>
+void SweptDatabase::interpolate(const TableStack& stack, std::span<const AxisPosition> pool,
+                                const Slots& slots, Sink&& sink) {
+  const StackView view{stack.data.data(), stack.strides.data(), stack.table_stride,
+                       stack.members.size()};
+  interpolate_view(stack.dimensions, view, pool.data(), slots.data(), sink);
+}
+
+double SweptDatabase::interpolate_member(const TableStack& stack, std::size_t position,
+                                         std::span<const AxisPosition> pool, const Slots& slots) {
+  const StackView view{stack.data.data() + position * stack.table_stride, stack.strides.data(),
+                       stack.table_stride, 1};
+  double value = 0.0;
+  interpolate_view(stack.dimensions, view, pool.data(), slots.data(),
+                   [&](std::size_t /*k*/, double v, CellEdge /*edge*/) { value = v; });
+  return value;
+}
+
+std::uint64_t SweptDatabase::locate_all(const std::vector<Slot>& slots, std::size_t first_slot,
+                                        const AxisValues& values, LookupScratch& scratch) const {
+  std::uint64_t clamped = 0;
+  std::size_t s = first_slot;
+  for (const Slot& slot : slots) {
+    const double value = values[kind_slot(slot.axis.kind)];
+    const AxisPosition position =
+        locate(slot.axis, slot.mirrored ? std::abs(value) : value, scratch.hints[s]);
+    // Field by field, and the flags only when set: a wide copy of the
+    // just-returned struct would read across its separately stored fields,
+    // which stalls store-to-load forwarding on every look-up.
+    AxisPosition& pooled = scratch.positions[s];
+    pooled.index = position.index;
+    pooled.fraction = position.fraction;
+    pooled.below = false;
+    pooled.above = false;
+    if (position.clamped()) [[unlikely]] {
+      pooled.below = position.below;
+      pooled.above = position.above;
+      clamped |= std::uint64_t{1} << s;
+    }
+    scratch.hints[s] = position.index;
+    ++s;
+  }
+  return clamped;
+}
+
+// Counts a clamped look-up with the requested (signed, unmirrored) values.
+void SweptDatabase::record_clamped(const Entry& entry, const AxisValues& values,
+                                   LookupScratch& scratch) const {
   const std::size_t dims = std::min(entry.table.dimensions(), kMaxTableDimensions);
   std::array<AxisPosition, kMaxTableDimensions> positions{};
-  bool clamped = false;
+  std::array<double, kMaxTableDimensions> requested{};
   for (std::size_t d = 0; d < dims; ++d) {
-    positions[d] = scratch.positions[offset + entry.slots[d]];
-    clamped = clamped || positions[d].clamped();
+    positions[d] = scratch.positions[entry.slots[d]];
+    requested[d] = values[kind_slot(entry.table.axes()[d].kind)];
   }
-  double value = entry.table.interpolate(std::span<const AxisPosition>(positions.data(), dims));
-  if (clamped) {
-    std::array<double, kMaxTableDimensions> requested{};
-    for (std::size_t d = 0; d < dims; ++d) {
-      requested[d] = values[static_cast<std::size_t>(entry.table.axes()[d].kind)];
-    }
-    scratch.stats.record(entry.table, std::span<const AxisPosition>(positions.data(), dims),
-                         std::span<const double>(requested.data(), dims));
+  scratch.stats.record(entry.table, std::span<const AxisPosition>(positions.data(), dims),
+                       std::span<const double>(requested.data(), dims));
+}
+
+void SweptDatabase::record_clamped(const TableStack& stack, const std::vector<Entry>& entries,
+                                   std::uint64_t clamped_slots, const AxisValues& values,
+                                   LookupScratch& scratch) const {
+  if ((stack.slot_mask & clamped_slots) == 0) [[likely]] {
+    return;
   }
-  if (entry.odd_in_spoiler && values[static_cast<std::size_t>(K::kSpoilerDeg)] < 0.0) {
-    value = -value;
+  for (const std::size_t m : stack.members) {
+    record_clamped(entries[m], values, scratch);
   }
-  return value * entry.scale;
 }
 
 namespace {
 
 std::array<double, kAxisKindCount> condition_values(const FlightCondition& c) {
   std::array<double, kAxisKindCount> values{};
-  values[static_cast<std::size_t>(K::kAltitudeFt)] = m_to_ft(c.altitude_m);
-  values[static_cast<std::size_t>(K::kMach)] = c.mach;
-  values[static_cast<std::size_t>(K::kAlphaDeg)] = rad_to_deg(c.alpha_rad);
-  values[static_cast<std::size_t>(K::kElevatorDeg)] = rad_to_deg(c.elevator_rad);
-  values[static_cast<std::size_t>(K::kAileronDeg)] = rad_to_deg(c.aileron_rad);
-  values[static_cast<std::size_t>(K::kRudderDeg)] = rad_to_deg(c.rudder_rad);
-  values[static_cast<std::size_t>(K::kSpoilerDeg)] = rad_to_deg(c.spoiler_rad);
-  values[static_cast<std::size_t>(K::kThrottle)] = c.throttle_lagged;
+  values[kind_slot(K::kAltitudeFt)] = m_to_ft(c.altitude_m);
+  values[kind_slot(K::kMach)] = c.mach;
+  values[kind_slot(K::kAlphaDeg)] = rad_to_deg(c.alpha_rad);
+  values[kind_slot(K::kElevatorDeg)] = rad_to_deg(c.elevator_rad);
+  values[kind_slot(K::kAileronDeg)] = rad_to_deg(c.aileron_rad);
+  values[kind_slot(K::kRudderDeg)] = rad_to_deg(c.rudder_rad);
+  values[kind_slot(K::kSpoilerDeg)] = rad_to_deg(c.spoiler_rad);
+  values[kind_slot(K::kThrottle)] = c.throttle_lagged;
   return values;
-}
-
-bool is_spoiler_field(double AeroCoefficients::*field) {
-  return field == &AeroCoefficients::side_spoiler || field == &AeroCoefficients::roll_spoiler ||
-         field == &AeroCoefficients::yaw_spoiler;
 }
 
 }  // namespace
 
-void SweptDatabase::evaluate(const FlightCondition& condition, AeroCoefficients& out,
-                             LookupScratch& scratch) const {
-  const std::array<double, kAxisKindCount> values = condition_values(condition);
-  locate_all(aero_slots_, 0, values, scratch);
-  const std::vector<ParameterSpec>& specs = parameter_specs();
-  for (std::size_t i = 0; i < aero_.size(); ++i) {
-    const bool locked_out = !spoilers_active_ && is_spoiler_field(specs[i].field);
-    out.*(specs[i].field) = locked_out ? 0.0 : lookup(aero_[i], 0, values, scratch);
+void SweptDatabase::evaluate_tables(const FlightCondition& condition, AeroCoefficients& out,
+                                    LookupScratch& scratch, FaceValues* faces) const {
+  const AxisValues values = condition_values(condition);
+  const std::uint64_t clamped = locate_all(aero_slots_, 0, values, scratch);
+  // Odd increments are stored for δs >= 0 only (a mirrored axis).
+  const double spoiler_sign = values[kind_slot(K::kSpoilerDeg)] < 0.0 ? -1.0 : 1.0;
+  for (const TableStack& stack : aero_stacks_) {
+    if (stack.locked_out) {
+      for (const std::size_t m : stack.members) {
+        out.*(aero_[m].field) = 0.0;
+      }
+      continue;
+    }
+    record_clamped(stack, aero_, clamped, values, scratch);
+    const double sign = stack.odd_in_spoiler ? spoiler_sign : 1.0;
+    const bool keep_faces = faces != nullptr && stack.gives_faces;
+    interpolate(stack, scratch.positions, stack.slots,
+                [&](std::size_t k, double value, CellEdge edge) {
+                  const std::size_t m = stack.members[k];
+                  out.*(aero_[m].field) = value * sign * aero_[m].scale;
+                  if (keep_faces) {
+                    faces->low[m] = edge[0];
+                    faces->high[m] = edge[1];
+                  }
+                });
   }
   // CL(Λ, h, M, 0, α) for D12–D16: the same cell with the elevator at zero.
-  const Entry& lift = aero_[kLiftIndex];
-  const std::size_t dims = std::min(lift.table.dimensions(), kMaxTableDimensions);
-  const std::size_t elevator = *lift.table.axis_index(K::kElevatorDeg);
-  std::array<AxisPosition, kMaxTableDimensions> positions{};
-  for (std::size_t d = 0; d < dims; ++d) {
-    positions[d] = d == elevator ? lift_elevator_zero_ : scratch.positions[lift.slots[d]];
-  }
-  out.lift_elevator_zero =
-      lift.table.interpolate(std::span<const AxisPosition>(positions.data(), dims)) * lift.scale;
+  scratch.positions[lift_elevator_zero_slot_] = lift_elevator_zero_;
+  out.lift_elevator_zero = interpolate_member(aero_stacks_[lift_stack_], lift_position_,
+                                              scratch.positions, lift_elevator_zero_slots_) *
+                           aero_[kLiftIndex].scale;
 }
 
-SweptDatabase::SlopeCell SweptDatabase::alpha_slopes(const LookupScratch& scratch) const {
-  // The slope of the multilinear interpolant along α in the current cell.
-  const auto slope = [&](const Entry& entry) {
-    const std::size_t dims = std::min(entry.table.dimensions(), kMaxTableDimensions);
-    const std::size_t alpha = *entry.table.axis_index(K::kAlphaDeg);
-    std::array<AxisPosition, kMaxTableDimensions> positions{};
-    for (std::size_t d = 0; d < dims; ++d) {
-      positions[d] = scratch.positions[entry.slots[d]];
+void SweptDatabase::evaluate(const FlightCondition& condition, AeroCoefficients& out,
+                             LookupScratch& scratch) const {
+  evaluate_tables(condition, out, scratch, nullptr);
+}
+
+// The slope of the multilinear interpolant along α in the located cell: the
+// difference of the cell's two α faces over the cell width. A face is the
+// interpolation with α's fraction at 0 or 1, which is exactly the value the
+// last blend weights by 1 (up to the sign of a zero).
+SweptDatabase::SlopeCell SweptDatabase::alpha_slopes(LookupScratch& scratch,
+                                                     FaceValues& faces) const {
+  const auto interpolate_faces = [&](const AlphaFaces& alpha_faces) {
+    const AxisPosition& alpha = scratch.positions[alpha_faces.alpha_slot];
+    for (const std::uint8_t face : {alpha_faces.low_slot, alpha_faces.high_slot}) {
+      AxisPosition& position = scratch.positions[face];
+      position.index = alpha.index;
+      position.fraction = face == alpha_faces.low_slot ? 0.0 : 1.0;
     }
-    const std::span<const AxisPosition> span(positions.data(), dims);
-    positions[alpha].fraction = 0.0;
-    const double low = entry.table.interpolate(span);
-    positions[alpha].fraction = 1.0;
-    const double high = entry.table.interpolate(span);
-    const std::vector<double>& bp = entry.table.axes()[alpha].breakpoints;
-    const std::uint32_t i = positions[alpha].index;
-    return (high - low) / (bp[i + 1] - bp[i]) * kDegPerRad * entry.scale;
+    const TableStack& stack = aero_stacks_[alpha_faces.stack];
+    interpolate(stack, scratch.positions, alpha_faces.low,
+                [&](std::size_t k, double value, CellEdge /*edge*/) {
+                  faces.low[stack.members[k]] = value;
+                });
+    interpolate(stack, scratch.positions, alpha_faces.high,
+                [&](std::size_t k, double value, CellEdge /*edge*/) {
+                  faces.high[stack.members[k]] = value;
+                });
   };
-  return {slope(aero_[kLiftIndex]), slope(aero_[kPitchIndex])};
+  const auto slope = [&](const AlphaFaces& alpha_faces) {
+    const Entry& entry = aero_[alpha_faces.entry];
+    const std::vector<double>& bp = entry.table.axes()[alpha_faces.alpha_axis].breakpoints;
+    const std::uint32_t i = scratch.positions[alpha_faces.alpha_slot].index;
+    return (faces.high[alpha_faces.entry] - faces.low[alpha_faces.entry]) / (bp[i + 1] - bp[i]) *
+           kDegPerRad * entry.scale;
+  };
+  if (!lift_faces_.from_edges) {
+    interpolate_faces(lift_faces_);
+  }
+  // One pass over a shared stack gives both.
+  if (!pitch_faces_.from_edges && pitch_faces_.stack != lift_faces_.stack) {
+    interpolate_faces(pitch_faces_);
+  }
+  return {slope(lift_faces_), slope(pitch_faces_)};
 }
 
 void SweptDatabase::evaluate(const FlightCondition& condition, const MassProperties& mass,
                              AeroCoefficients& out, LookupScratch& scratch) const {
-  evaluate(condition, out, scratch);
-  transfer_to_cg(mass, condition.alpha_rad, alpha_slopes(scratch), out);
+  FaceValues faces;
+  evaluate_tables(condition, out, scratch, &faces);
+  transfer_to_cg(mass, condition.alpha_rad, alpha_slopes(scratch, faces), out);
 }
 
 // Rigid transfer of forces and moments from the moment reference to the cg,
 // x aft and z down of the reference by dx, dz: the reference point moves
 // with the rates (Δα = −2 (dx/c̄) q̂, Δβ = 2 (dx/b) r̂ + 2 (dz/b) p̂) and the
-// forces acting there add moments about the cg.
+// forces acting there add moments about the cg. Updated in place; Clβ and
+// Cnβ are kept from before the transfer for the rate terms that use them.
 void SweptDatabase::transfer_to_cg(const MassProperties& mass, double alpha_rad,
                                    const SlopeCell& slopes, AeroCoefficients& out) const {
   const double c = reference_chord_m_;
@@ -529,61 +813,67 @@ void SweptDatabase::transfer_to_cg(const MassProperties& mass, double alpha_rad,
   const double ez = (mass.zcg_m - moment_reference_.z_m) / c;
   const double lx = (mass.xcg_m - moment_reference_.x_m) / b;
   const double lz = (mass.zcg_m - moment_reference_.z_m) / b;
-  const AeroCoefficients ref = out;
-  const double drag = drag_breakdown(ref, 0.0).total;
+  const double drag = drag_breakdown(out, 0.0).total;
   const double ca = std::cos(alpha_rad);
   const double sa = std::sin(alpha_rad);
+  const double roll_beta = out.roll_beta_per_rad;
+  const double yaw_beta = out.yaw_beta_per_rad;
 
-  out.pitch = ref.pitch + ex * (ref.lift * ca + drag * sa) + ez * (drag * ca - ref.lift * sa);
-  out.lift_q_per_rad = ref.lift_q_per_rad - 2.0 * ex * slopes.lift_per_rad;
+  out.pitch = out.pitch + ex * (out.lift * ca + drag * sa) + ez * (drag * ca - out.lift * sa);
+  out.lift_q_per_rad = out.lift_q_per_rad - 2.0 * ex * slopes.lift_per_rad;
   out.pitch_q_per_rad =
-      ref.pitch_q_per_rad - 2.0 * ex * slopes.pitch_per_rad + ex * out.lift_q_per_rad;
-  out.pitch_alphadot_per_rad = ref.pitch_alphadot_per_rad + ex * ref.lift_alphadot_per_rad;
+      out.pitch_q_per_rad - 2.0 * ex * slopes.pitch_per_rad + ex * out.lift_q_per_rad;
+  out.pitch_alphadot_per_rad = out.pitch_alphadot_per_rad + ex * out.lift_alphadot_per_rad;
 
-  out.roll_beta_per_rad = ref.roll_beta_per_rad + lz * ref.side_beta_per_rad;
-  out.yaw_beta_per_rad = ref.yaw_beta_per_rad + lx * ref.side_beta_per_rad;
-  out.side_p_per_rad = ref.side_p_per_rad + 2.0 * lz * ref.side_beta_per_rad;
-  out.side_r_per_rad = ref.side_r_per_rad + 2.0 * lx * ref.side_beta_per_rad;
-  out.roll_p_per_rad =
-      ref.roll_p_per_rad + 2.0 * lz * ref.roll_beta_per_rad + lz * out.side_p_per_rad;
-  out.roll_r_per_rad =
-      ref.roll_r_per_rad + 2.0 * lx * ref.roll_beta_per_rad + lz * out.side_r_per_rad;
-  out.yaw_p_per_rad = ref.yaw_p_per_rad + 2.0 * lz * ref.yaw_beta_per_rad + lx * out.side_p_per_rad;
-  out.yaw_r_per_rad = ref.yaw_r_per_rad + 2.0 * lx * ref.yaw_beta_per_rad + lx * out.side_r_per_rad;
-  out.roll_aileron_per_rad = ref.roll_aileron_per_rad + lz * ref.side_aileron_per_rad;
-  out.yaw_aileron_per_rad = ref.yaw_aileron_per_rad + lx * ref.side_aileron_per_rad;
-  out.roll_rudder_per_rad = ref.roll_rudder_per_rad + lz * ref.side_rudder_per_rad;
-  out.yaw_rudder_per_rad = ref.yaw_rudder_per_rad + lx * ref.side_rudder_per_rad;
-  out.roll_spoiler = ref.roll_spoiler + lz * ref.side_spoiler;
-  out.yaw_spoiler = ref.yaw_spoiler + lx * ref.side_spoiler;
+  out.roll_beta_per_rad = out.roll_beta_per_rad + lz * out.side_beta_per_rad;
+  out.yaw_beta_per_rad = out.yaw_beta_per_rad + lx * out.side_beta_per_rad;
+  out.side_p_per_rad = out.side_p_per_rad + 2.0 * lz * out.side_beta_per_rad;
+  out.side_r_per_rad = out.side_r_per_rad + 2.0 * lx * out.side_beta_per_rad;
+  out.roll_p_per_rad = out.roll_p_per_rad + 2.0 * lz * roll_beta + lz * out.side_p_per_rad;
+  out.roll_r_per_rad = out.roll_r_per_rad + 2.0 * lx * roll_beta + lz * out.side_r_per_rad;
+  out.yaw_p_per_rad = out.yaw_p_per_rad + 2.0 * lz * yaw_beta + lx * out.side_p_per_rad;
+  out.yaw_r_per_rad = out.yaw_r_per_rad + 2.0 * lx * yaw_beta + lx * out.side_r_per_rad;
+  out.roll_aileron_per_rad = out.roll_aileron_per_rad + lz * out.side_aileron_per_rad;
+  out.yaw_aileron_per_rad = out.yaw_aileron_per_rad + lx * out.side_aileron_per_rad;
+  out.roll_rudder_per_rad = out.roll_rudder_per_rad + lz * out.side_rudder_per_rad;
+  out.yaw_rudder_per_rad = out.yaw_rudder_per_rad + lx * out.side_rudder_per_rad;
+  out.roll_spoiler = out.roll_spoiler + lz * out.side_spoiler;
+  out.yaw_spoiler = out.yaw_spoiler + lx * out.side_spoiler;
 }
 
 PropulsionOutput SweptDatabase::propulsion(double altitude_m, double mach, double throttle_lagged,
                                            LookupScratch& scratch) const {
-  std::array<double, kAxisKindCount> values{};
-  values[static_cast<std::size_t>(K::kAltitudeFt)] = m_to_ft(altitude_m);
-  values[static_cast<std::size_t>(K::kMach)] = mach;
-  values[static_cast<std::size_t>(K::kThrottle)] = throttle_lagged;
-  const std::size_t offset = aero_slots_.size();
-  locate_all(engine_slots_, offset, values, scratch);
-  return {lookup(engine_[0], offset, values, scratch) * thrust_to_N_,
-          lookup(engine_[1], offset, values, scratch)};
+  AxisValues values{};
+  values[kind_slot(K::kAltitudeFt)] = m_to_ft(altitude_m);
+  values[kind_slot(K::kMach)] = mach;
+  values[kind_slot(K::kThrottle)] = throttle_lagged;
+  const std::uint64_t clamped = locate_all(engine_slots_, aero_slots_.size(), values, scratch);
+  std::array<double, 2> engine{};  // thrust (table unit), fuel flow
+  for (const TableStack& stack : engine_stacks_) {
+    record_clamped(stack, engine_, clamped, values, scratch);
+    interpolate(stack, scratch.positions, stack.slots,
+                [&](std::size_t k, double value, CellEdge /*edge*/) {
+                  const std::size_t m = stack.members[k];
+                  engine[m] = value * engine_[m].scale;
+                });
+  }
+  return {engine[0] * thrust_to_N_, engine[1]};
 }
 
 MassProperties SweptDatabase::mass_properties(double mass_kg) const {
-  const auto at = [&](std::size_t i) {
-    const Table& table = mass_[i];
-    const AxisPosition position = locate_unhinted(table.axes()[0], mass_kg);
-    return table.interpolate(std::span<const AxisPosition>(&position, 1));
-  };
+  // Table 2's schedules are 1-D in mass once the sweep is fixed; each stack
+  // (normally one for all six) locates its mass axis once.
   MassProperties m;
   m.mass_kg = mass_kg;
-  m.ixx_kgm2 = at(0);
-  m.iyy_kgm2 = at(1);
-  m.izz_kgm2 = at(2);
-  m.ixz_kgm2 = at(3);
-  m.xcg_m = at(4);
-  m.zcg_m = at(5);
+  for (const TableStack& stack : mass_stacks_) {
+    const AxisPosition position = stack.dimensions == 0
+                                      ? AxisPosition{}
+                                      : locate_unhinted(mass_slots_[stack.slots[0]].axis, mass_kg);
+    interpolate(stack, std::span<const AxisPosition>(&position, 1), Slots{},
+                [&](std::size_t k, double value, CellEdge /*edge*/) {
+                  m.*kMassFields[stack.members[k]] = value;
+                });
+  }
   return m;
 }
 

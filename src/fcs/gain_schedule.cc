@@ -37,17 +37,32 @@ void require_finite(double value, const char* name) {
   }
 }
 
-}  // namespace
+// Where a Mach number and altitude fall in the schedules' grid (both tables
+// share it), so that scheduling both gains locates them once.
+struct GainCell {
+  Bracket mach;
+  Bracket altitude;
+};
 
-double interpolate_gain(const GainTable& table, double mach, double altitude_ft) {
+GainCell locate_gain_cell(double mach, double altitude_ft) {
   require_finite(mach, "Mach number");
   require_finite(altitude_ft, "altitude");
-  const Bracket m = bracket(kGainScheduleMach, mach);
-  const Bracket h = bracket(kGainScheduleAltitude_ft, altitude_ft);
+  return {bracket(kGainScheduleMach, mach), bracket(kGainScheduleAltitude_ft, altitude_ft)};
+}
+
+double interpolate_in_cell(const GainTable& table, const GainCell& cell) {
+  const Bracket& m = cell.mach;
+  const Bracket& h = cell.altitude;
   const double low = lerp(table[h.index][m.index], table[h.index][m.index + 1], m.fraction);
   const double high =
       lerp(table[h.index + 1][m.index], table[h.index + 1][m.index + 1], m.fraction);
   return lerp(low, high, h.fraction);
+}
+
+}  // namespace
+
+double interpolate_gain(const GainTable& table, double mach, double altitude_ft) {
+  return interpolate_in_cell(table, locate_gain_cell(mach, altitude_ft));
 }
 
 double pitch_gain(double mach, double altitude_m) {
@@ -59,9 +74,10 @@ double roll_gain(double mach, double altitude_m) {
 }
 
 FcsConfig schedule_gains(const FcsConfig& config, double mach, double altitude_m) {
+  const GainCell cell = locate_gain_cell(mach, m_to_ft(altitude_m));
   FcsConfig scheduled = config;
-  scheduled.pitch_gain = pitch_gain(mach, altitude_m);
-  scheduled.roll_gain = roll_gain(mach, altitude_m);
+  scheduled.pitch_gain = interpolate_in_cell(kPitchGainTable, cell);
+  scheduled.roll_gain = interpolate_in_cell(kRollGainTable, cell);
   return scheduled;
 }
 

@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -53,13 +54,16 @@ struct MomentReference {
   double z_m = 0.0;
 };
 
-// The most distinct breakpoint vectors a database may use (one located
-// position each per evaluation); the shipped database uses 14.
+// The size of the pool of located axis positions: one per distinct
+// breakpoint vector of a prepared database (located once per evaluation),
+// plus five that the accessor derives from them. The shipped database
+// locates 14 (11 aerodynamic, 3 engine) and derives 5.
 inline constexpr std::size_t kMaxLookupAxes = 64;
 
 // Caller-owned working memory: one hint and one position per distinct axis,
 // and the out-of-range counters of every clamped look-up (report them after
-// a run with stats.report()). Never changes a result.
+// a run with stats.report()). Never changes a result: every position is
+// written before it is read in the same evaluation.
 struct LookupScratch {
   std::array<std::uint32_t, kMaxLookupAxes> hints{};
   std::array<AxisPosition, kMaxLookupAxes> positions{};
@@ -74,7 +78,7 @@ struct TableRange {
   double max = 0.0;
 };
 
-// The database at one wing sweep. Cheap to copy; holds its own tables.
+// The database at one wing sweep. Holds its own tables (a few hundred kB).
 class SweptDatabase {
  public:
   double sweep_deg() const { return sweep_deg_; }
@@ -109,13 +113,24 @@ class SweptDatabase {
  private:
   friend class AircraftDatabase;
 
-  // A table sliced at the run's sweep, with the scratch slot of each axis.
+  using AxisValues = std::array<double, kAxisKindCount>;  // indexed by kind_slot
+  // The most tables of one file that an evaluation interpolates (Table D1 has 31).
+  static constexpr std::size_t kMaxEntries = 32;
+  using Slots = std::array<std::uint8_t, kMaxTableDimensions>;
+
+  // A table sliced at the run's sweep, with the pool slot (index into
+  // LookupScratch::positions) of each axis.
   struct Entry {
     Table table;
-    std::array<std::uint8_t, kMaxTableDimensions> slots{};
+    Slots slots{};
+    std::uint64_t slot_mask = 0;  // bit s set if an axis reads pool slot s
+    // Where the value goes (aerodynamic tables only).
+    double AeroCoefficients::*field = nullptr;
     double scale = 1.0;           // to the AeroCoefficients unit (per deg -> per rad)
     bool odd_in_spoiler = false;  // increments mirrored for negative deflection
+    bool locked_out = false;      // a spoiler increment with Λ >= 45°: always zero
   };
+
   // One distinct breakpoint vector and how its value is taken.
   struct Slot {
     TableAxis axis;
@@ -123,18 +138,72 @@ class SweptDatabase {
     // starts at 0 and the look-up uses |value|.
     bool mirrored = false;
   };
+  // Entries with the same axes, their data interleaved so that one pass
+  // over the located cell interpolates all of them (see the .cc).
+  struct TableStack {
+    std::size_t dimensions = 0;
+    Slots slots{};
+    std::array<std::size_t, kMaxTableDimensions> strides{};
+    std::size_t table_stride = 1;      // from one table's row to the next one's
+    std::vector<std::size_t> members;  // the entry index of each stacked table
+    std::vector<double> data;
+    std::uint64_t slot_mask = 0;  // the members' (equal) slot masks
+    bool odd_in_spoiler = false;  // the members' (equal) spoiler mirroring
+    bool locked_out = false;      // every member is locked out: nothing to interpolate
+    bool gives_faces = false;     // holds CL or Cm0 with α last: its pass gives the α faces
+  };
+  // The two faces of the located cell across α, for CL's (or Cm0's) slope.
+  // With α the stack's last axis they are the pair that the stack's own pass
+  // blends last; otherwise two more passes read α's position with fraction
+  // 0 and 1 from two derived pool slots.
+  struct AlphaFaces {
+    std::size_t entry = 0;  // index in aero_
+    std::size_t stack = 0;  // index in aero_stacks_
+    std::size_t alpha_axis = 0;
+    bool from_edges = false;  // α is the stack's last axis
+    std::uint8_t alpha_slot = 0;
+    std::uint8_t low_slot = 0;
+    std::uint8_t high_slot = 0;
+    Slots low{};   // the stack's slots with α replaced by low_slot
+    Slots high{};  // ... by high_slot
+  };
+  // Face values by entry index.
+  struct FaceValues {
+    std::array<double, kMaxEntries> low;
+    std::array<double, kMaxEntries> high;
+  };
   struct SlopeCell {
     double lift_per_rad = 0.0;
     double pitch_per_rad = 0.0;
   };
 
   SweptDatabase() = default;
-  void locate_all(const std::vector<Slot>& slots, std::size_t offset,
-                  const std::array<double, kAxisKindCount>& values, LookupScratch& scratch) const;
-  double lookup(const Entry& entry, std::size_t offset,
-                const std::array<double, kAxisKindCount>& values, LookupScratch& scratch) const;
+  // Groups entries with the same axes into stacks.
+  static std::vector<TableStack> make_stacks(const std::vector<Entry>& entries);
+  // Interpolates every table of the stack at the cell located in
+  // pool[slots[d]] and hands the k-th table's value to sink(k, value, edge),
+  // edge holding the two values along the last axis that value blends.
+  template <typename Sink>
+  static void interpolate(const TableStack& stack, std::span<const AxisPosition> pool,
+                          const Slots& slots, Sink&& sink);
+  // The value of the table at one position of the stack only.
+  static double interpolate_member(const TableStack& stack, std::size_t position,
+                                   std::span<const AxisPosition> pool, const Slots& slots);
+  // Locates every slot's variable into the pool; returns the mask of the
+  // slots that were clamped.
+  std::uint64_t locate_all(const std::vector<Slot>& slots, std::size_t first_slot,
+                           const AxisValues& values, LookupScratch& scratch) const;
+  void record_clamped(const Entry& entry, const AxisValues& values, LookupScratch& scratch) const;
+  // Records every member of the stack if one of its slots is clamped.
+  void record_clamped(const TableStack& stack, const std::vector<Entry>& entries,
+                      std::uint64_t clamped_slots, const AxisValues& values,
+                      LookupScratch& scratch) const;
+  // The Table D1 parameters and CL at δe = 0; leaves the α position in the
+  // pool and, with faces, the α faces that the passes give for free.
+  void evaluate_tables(const FlightCondition& condition, AeroCoefficients& out,
+                       LookupScratch& scratch, FaceValues* faces) const;
   // dCL/dα and dCm0/dα of the located cell, per rad.
-  SlopeCell alpha_slopes(const LookupScratch& scratch) const;
+  SlopeCell alpha_slopes(LookupScratch& scratch, FaceValues& faces) const;
   void transfer_to_cg(const MassProperties& mass, double alpha_rad, const SlopeCell& slopes,
                       AeroCoefficients& out) const;
 
@@ -144,12 +213,24 @@ class SweptDatabase {
   MomentReference moment_reference_;
   double reference_chord_m_ = 0.0;
   double reference_span_m_ = 0.0;
-  std::vector<Entry> aero_;          // in the order of the parameter list in the .cc
-  std::vector<Slot> aero_slots_;     // scratch slots 0 .. n-1
-  std::vector<Entry> engine_;        // thrust, fuel flow
-  std::vector<Slot> engine_slots_;   // scratch slots after the aerodynamic ones
-  std::vector<Table> mass_;          // Ixx, Iyy, Izz, Ixz, xcg, zcg
-  AxisPosition lift_elevator_zero_;  // CL's elevator axis at δe = 0
+  std::vector<Entry> aero_;              // in the order of the parameter list in the .cc
+  std::vector<Slot> aero_slots_;         // pool slots 0 .. n-1
+  std::vector<TableStack> aero_stacks_;  // every entry of aero_ in exactly one
+  std::vector<Entry> engine_;            // thrust, fuel flow
+  std::vector<Slot> engine_slots_;       // pool slots after the aerodynamic ones
+  std::vector<TableStack> engine_stacks_;
+  std::vector<Entry> mass_;       // Ixx, Iyy, Izz, Ixz, xcg, zcg
+  std::vector<Slot> mass_slots_;  // located per call, not pooled
+  std::vector<TableStack> mass_stacks_;
+  // CL at δe = 0 (D12–D16): CL's stack with the elevator read from a
+  // derived pool slot holding the fixed position of δe = 0.
+  std::size_t lift_stack_ = 0;
+  std::size_t lift_position_ = 0;  // CL's position in its stack
+  AxisPosition lift_elevator_zero_;
+  std::uint8_t lift_elevator_zero_slot_ = 0;
+  Slots lift_elevator_zero_slots_{};
+  AlphaFaces lift_faces_;
+  AlphaFaces pitch_faces_;
   double thrust_to_N_ = 1.0;
 };
 
