@@ -29,6 +29,8 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
+# Batch runs fly their cases in parallel (src/batch, docs/batch.md).
+find_package(OpenMP REQUIRED)
 
 # One component a folder: src/<component>/*.cc all go into the one library.
 # F111_COMPONENTS (a list of folder names, empty = all) narrows the build to
@@ -50,6 +52,7 @@ target_include_directories(f111sim PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(f111sim PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(f111sim PRIVATE OpenMP::OpenMP_CXX)
 target_compile_features(f111sim PUBLIC cxx_std_20)
 f111_set_warnings(f111sim)
 set_target_properties(f111sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -100,6 +103,7 @@ install(DIRECTORY include/f111 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/include/f111/build_config.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/f111)
 install(DIRECTORY data/ DESTINATION ${F111_INSTALL_DATADIR})
+include(cmake/plot.cmake)
 if(F111_BUILD_APP)
   install(TARGETS f111sim_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -14,6 +14,7 @@ packages=(
   libbenchmark-dev          # bench/ (Google Benchmark)
   python3                   # the CLI contract tests parse JSON output with it
   python3-jsonschema        # tests/scenario: shipped scenarios against docs/scenario.schema.json
+  python3-matplotlib        # f111sim-plot: report-style figures of runs and studies (headless Agg)
 )
 
 missing=()

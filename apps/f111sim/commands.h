@@ -17,5 +17,7 @@ void add_atmosphere_command(CLI::App& parent, int* exit_status);
 void add_trim_command(CLI::App& parent, int* exit_status);
 void add_run_commands(CLI::App& parent, int* exit_status);
 void add_validate_command(CLI::App& parent, int* exit_status);
+void add_track_command(CLI::App& parent, int* exit_status);
+void add_batch_command(CLI::App& parent, int* exit_status);
 
 }  // namespace f111::app

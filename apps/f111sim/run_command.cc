@@ -34,10 +34,12 @@ void write_summary(const std::filesystem::path& file, const FlightSummary& summa
 // each manoeuvre; and records every sample.
 class ConsoleRun : public FlightObserver {
  public:
-  explicit ConsoleRun(const std::filesystem::path& out_dir)
-      : recorder_(out_dir), terminal_(isatty(fileno(stderr)) != 0) {}
+  ConsoleRun(const std::filesystem::path& out_dir, UnitSystem units)
+      : recorder_(out_dir), units_(units), terminal_(isatty(fileno(stderr)) != 0) {}
 
-  void on_trim(const TrimSummary& trim) override { std::cout << trim.BriefReport() << std::flush; }
+  void on_trim(const TrimSummary& trim) override {
+    std::cout << trim.BriefReport(units_) << std::flush;
+  }
   void on_manoeuvre_start(const ManoeuvreRecord& record) override {
     fmt::print("Manoeuvre {} ({}) from {:.4f} s\n", record.index, record.type, record.start_time_s);
   }
@@ -51,7 +53,7 @@ class ConsoleRun : public FlightObserver {
   void on_manoeuvre_end(const ManoeuvreRecord& record) override {
     clear_progress();
     fmt::print("Manoeuvre {} completed by flight time {:.4f} s\n{}", record.index,
-               record.end_time_s, flight_condition_report(record.end));
+               record.end_time_s, flight_condition_report(record.end, units_));
     std::cout << std::flush;
   }
   void on_failure(const FlightFailure& failure) override {
@@ -67,6 +69,7 @@ class ConsoleRun : public FlightObserver {
     }
   }
   FlightRecorder recorder_;
+  UnitSystem units_;  // the console's only (§UNITS); the files stay SI
   bool terminal_;
 };
 
@@ -86,7 +89,7 @@ int run(const RunOptions& options) {
   }
   FlightPlan plan = make_flight_plan(scenario, options.data_dir);
   const std::filesystem::path out_dir = options.out_dir;
-  ConsoleRun console(out_dir);
+  ConsoleRun console(out_dir, scenario.units);
   const FlightSummary summary = fly(plan, console);
   write_summary(out_dir / "summary.json", summary, scenario.raw);
   std::cout << summary.BriefReport();

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,6 +27,7 @@ struct TrimOptionsCli {
   double drag_index = 0.0;
   bool json = false;
   bool full = false;
+  UnitSystem units = UnitSystem::kSI;
 };
 
 int run_trim(const TrimOptionsCli& cli) {
@@ -48,7 +50,7 @@ int run_trim(const TrimOptionsCli& cli) {
   if (cli.json) {
     std::cout << to_json(summary).dump(2) << '\n';
   } else {
-    std::cout << (cli.full ? summary.FullReport() : summary.BriefReport());
+    std::cout << (cli.full ? summary.FullReport() : summary.BriefReport(cli.units));
   }
   if (!summary.converged()) {
     std::cerr << "f111sim trim: " << to_string(summary.status) << ": " << summary.message << '\n';
@@ -82,6 +84,11 @@ void add_trim_command(CLI::App& parent, int* exit_status) {
                 "Print one JSON object (converged, iterations, alpha_deg, beta_deg, elevator_deg,\n"
                 "thrust_N, throttle, tas_mps, mach, altitude_ft, theta_deg, stick_lon, mass_kg,\n"
                 "sweep_deg, max_residual, ...)");
+  cmd->add_option("--units", options->units,
+                  "Units of the brief report (§UNITS): SI (default) or British (lb, kn, lbf, "
+                  "nmi; altitude ft); --full and --json stay SI")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, UnitSystem>{
+          {"SI", UnitSystem::kSI}, {"British", UnitSystem::kBritish}}));
   cmd->add_flag("--full", options->full, "Print the full report (iterations and residuals)");
   cmd->callback([options, exit_status] {
     if (!options->mach && !options->tas_mps) {

@@ -3,12 +3,19 @@
 #include <cmath>
 
 #include "f111/common/units.h"
+#include "f111/control/normal_accel_control.h"
 
 namespace f111 {
 
 double altitude_bank_compensation(double bank_ref_rad) {
   const double c = std::cos(bank_ref_rad);
   return c > 1.0 / kAltitudeBankCompensationMax ? 1.0 / c : kAltitudeBankCompensationMax;
+}
+
+double turn_stick_feedforward(double bank_ref_rad, double climb_angle_rad, double tas_mps) {
+  const double load_factor_g = std::cos(climb_angle_rad) * altitude_bank_compensation(bank_ref_rad);
+  // Eq. 20 about the same bank: zero when φ_ref = 0, whatever γ.
+  return steady_state_stick_lon(load_factor_g, climb_angle_rad, bank_ref_rad, tas_mps);
 }
 
 AltitudeController::AltitudeController(const AltitudeGains& gains) : gains_(gains) {}
@@ -23,7 +30,11 @@ double AltitudeController::step(const AltitudeControllerInput& input, double dt_
   const double preliminary = gains_.proportional_per_m * error_m +
                              gains_.derivative_per_mps * error_rate_mps +
                              gains_.climb_angle_per_deg * rad_to_deg(input.climb_angle_rad);
-  return limit_stick_lon(altitude_bank_compensation(input.bank_ref_rad) * preliminary, bounds);
+  double stick = altitude_bank_compensation(input.bank_ref_rad) * preliminary;
+  if (gains_.turn_stick_feedforward) {
+    stick += turn_stick_feedforward(input.bank_ref_rad, input.climb_angle_rad, input.tas_mps);
+  }
+  return limit_stick_lon(stick, bounds);
 }
 
 void AltitudeController::reset() { reference_rate_.reset(); }

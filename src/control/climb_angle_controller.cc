@@ -14,12 +14,23 @@ double ClimbAngleController::step(const ClimbAngleControllerInput& input, double
                                   const StickLonBounds& bounds) {
   require_time_step(dt_s, "climb angle controller");
   const double error_deg = rad_to_deg(input.climb_angle_ref_rad - input.climb_angle_rad);
-  const double integral_deg_s = integrator_.update(error_deg, dt_s);
+  // eq. 18: this step's stick depends on the two previous demands only, so
+  // it is known before the demand is formed.
+  const double stick = limit_stick_lon(filter_.output(), bounds);
+  const StickLonBounds band = effective_stick_lon_bounds(bounds);
+  // The report's integrator limits keep the integral within the physical
+  // travel only; against the narrower eq. 25 band (§4.8) they let the
+  // small Kγi integrate for seconds on the bound. Conditional integration
+  // stops that (docs/controllers.md).
+  if (!integration_would_deepen_saturation(filter_.output(), gains_.integral_per_deg_s * error_deg,
+                                           band.lower, band.upper)) {
+    integrator_.update(error_deg, dt_s);
+  }
   unfiltered_demand_ = gains_.proportional_per_deg * error_deg +
-                       gains_.integral_per_deg_s * integral_deg_s +
+                       gains_.integral_per_deg_s * integrator_.value() +
                        gains_.climb_rate_per_degps * rad_to_deg(input.climb_angle_rate_radps);
-  // eq. 18: the output depends on the two previous demands only.
-  return limit_stick_lon(filter_.step(unfiltered_demand_, dt_s), bounds);
+  filter_.step(unfiltered_demand_, dt_s);
+  return stick;
 }
 
 void ClimbAngleController::reset(double initial_stick_lon) {

@@ -9,14 +9,19 @@
 
 namespace f111 {
 
-double limit_stick_lon(double demand, const StickLonBounds& bounds) {
+StickLonBounds effective_stick_lon_bounds(const StickLonBounds& bounds) {
   if (!(bounds.lower <= bounds.upper)) {
     throw InputError({"stick limiter", "bounds",
                       std::to_string(bounds.lower) + " .. " + std::to_string(bounds.upper),
                       "lower <= upper", "the normal-acceleration stick band is empty"});
   }
-  const double banded = std::clamp(demand, bounds.lower, bounds.upper);
-  return std::clamp(banded, kStickLonFullAft, kStickLonFullForward);
+  return {std::clamp(bounds.lower, kStickLonFullAft, kStickLonFullForward),
+          std::clamp(bounds.upper, kStickLonFullAft, kStickLonFullForward)};
+}
+
+double limit_stick_lon(double demand, const StickLonBounds& bounds) {
+  const StickLonBounds band = effective_stick_lon_bounds(bounds);
+  return std::clamp(demand, band.lower, band.upper);
 }
 
 double limit_stick_lat(double demand) {

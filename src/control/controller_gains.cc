@@ -135,6 +135,8 @@ ControllerGains apply_gain_overrides(const ControllerGains& scheduled,
   put(g.altitude.derivative_per_mps, o.altitude.derivative_per_mps, "altitude.derivative_per_mps");
   put(g.altitude.climb_angle_per_deg, o.altitude.climb_angle_per_deg,
       "altitude.climb_angle_per_deg");
+  g.altitude.turn_stick_feedforward =
+      g.altitude.turn_stick_feedforward || o.altitude.turn_stick_feedforward;
   put(g.climb_angle.proportional_per_deg, o.climb_angle.proportional_per_deg,
       "climb_angle.proportional_per_deg");
   put(g.climb_angle.integral_per_deg_s, o.climb_angle.integral_per_deg_s,

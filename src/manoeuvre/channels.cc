@@ -81,8 +81,7 @@ ThrottleChannel make_throttle_channel(const ThrottleSpec& spec, const VelocityGa
       break;
   }
   const double change = spec.change.value_or(0.0);
-  const double offset =
-      spec.change_mode == ThrottleChangeMode::kPercentage ? start_lever * change / 100.0 : change;
+  const double offset = throttle_offset(spec.change_mode, change, start_lever);
   // A step and a ramp are both a linear movement over t_rT; a step's rise
   // time is at least the lever's full-scale time (§4.3, docs/manoeuvres.md).
   return ThrottleChannel::scripted(ramp_and_hold_profile(spec.delay_s.value_or(0.0), start_lever,
@@ -115,7 +114,8 @@ AlphaControllerInput alpha_input(double alpha_ref_rad, const Measured& m) {
 
 AltitudeControllerInput altitude_input(double altitude_ref_m, std::optional<double> rate_ref_mps,
                                        double bank_ref_rad, const Measured& m) {
-  return {altitude_ref_m, m.altitude_m, m.climb_rate_mps, m.gamma_rad, bank_ref_rad, rate_ref_mps};
+  return {altitude_ref_m, m.altitude_m, m.climb_rate_mps, m.gamma_rad,
+          bank_ref_rad,   rate_ref_mps, m.tas_mps};
 }
 
 BankControllerInput bank_input(double bank_ref_rad, std::optional<double> rate_ref_radps,

@@ -35,6 +35,7 @@ std::unique_ptr<Manoeuvre> make_manoeuvre(const ManoeuvreSpec& spec) {
           [](const DiveClimbSpec& s) { return make_dive_climb(s); },
           [](const AltitudeChangeTurnSpec& s) { return make_altitude_change_turn(s); },
           [](const HookTurnSpec& s) { return make_hook_turn(s); },
+          [](const GeneralSpec& s) { return make_general(s); },
       },
       spec);
 }

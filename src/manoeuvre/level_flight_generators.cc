@@ -24,9 +24,7 @@ class ThrottleStep final : public GeneratorBase {
   void start(const ManoeuvreStart& start) override {
     record_start(start);
     const double lever0 = start.inputs.throttle_lever;
-    const double offset = spec_.change_mode == ThrottleChangeMode::kPercentage
-                              ? lever0 * spec_.throttle_change / 100.0
-                              : spec_.throttle_change;
+    const double offset = throttle_offset(spec_.change_mode, spec_.throttle_change, lever0);
     // A step up at t0 and back at t0 + t_h; the profile's rate limit shapes
     // the lever's travel (§2.2.5).
     throttle_.emplace(ThrottleChannel::scripted(

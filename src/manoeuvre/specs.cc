@@ -16,7 +16,7 @@ namespace {
 constexpr std::array<std::string_view, std::variant_size_v<ManoeuvreSpec>> kTypeNames = {
     "throttle_step",        "accel_decel", "pushover_pullup", "pullup",
     "level_turn",           "alpha_turn",  "altitude_change", "dive_climb",
-    "altitude_change_turn", "hook_turn"};
+    "altitude_change_turn", "hook_turn",   "general"};
 
 // The report's minimum rise time of a throttle step: the lever's
 // full-scale travel time (§4.3, §2.2.5).
@@ -94,6 +94,20 @@ class ProblemList {
   std::string prefix_;
 };
 
+// A percentage of -100 % or less leaves no lever; a target must be a lever
+// position.
+void check_throttle_change(ProblemList& problems, std::string_view field, ThrottleChangeMode mode,
+                           double change) {
+  if (mode == ThrottleChangeMode::kPercentage && change <= -100.0) {
+    problems.add(field, fmt::format("{}", change), "> -100",
+                 "a percentage change of -100 % or less leaves no lever position");
+  }
+  if (mode == ThrottleChangeMode::kTarget) {
+    problems.closed_range(field, change, kThrottleLeverMin, kThrottleLeverMax,
+                          "a target lever position (5 military, 6 minimum burner, 15 maximum)");
+  }
+}
+
 void check_timing(ProblemList& problems, double delay_s, double duration_s) {
   problems.non_negative("delay_s", delay_s);
   problems.positive("duration_s", duration_s);
@@ -118,10 +132,8 @@ void check_throttle(ProblemList& problems, const ThrottleSpec& throttle,
   if (scripted) {
     const std::string option = fmt::format("mode is {}", enum_name(throttle.mode));
     if (const auto& change = nested.required("change", throttle.change, option)) {
-      if (nested.finite("change", *change) &&
-          throttle.change_mode == ThrottleChangeMode::kPercentage && *change <= -100.0) {
-        nested.add("change", fmt::format("{}", *change), "> -100",
-                   "a percentage change of -100 % or less leaves no lever position");
+      if (nested.finite("change", *change)) {
+        check_throttle_change(nested, "change", throttle.change_mode, *change);
       }
     }
     if (const auto& delay = nested.required("delay_s", throttle.delay_s, option)) {
@@ -254,10 +266,8 @@ void check_pitch_doublet(ProblemList& problems, const Spec& spec) {
 }
 
 void check(ProblemList& problems, const ThrottleStepSpec& spec) {
-  if (problems.finite("throttle_change", spec.throttle_change) &&
-      spec.change_mode == ThrottleChangeMode::kPercentage && spec.throttle_change <= -100.0) {
-    problems.add("throttle_change", fmt::format("{}", spec.throttle_change), "> -100",
-                 "a percentage change of -100 % or less leaves no lever position");
+  if (problems.finite("throttle_change", spec.throttle_change)) {
+    check_throttle_change(problems, "throttle_change", spec.change_mode, spec.throttle_change);
   }
   problems.non_negative("hold_s", spec.hold_s);
   check_timing(problems, spec.delay_s, spec.duration_s);
@@ -378,7 +388,95 @@ void check(ProblemList& problems, const HookTurnSpec& spec) {
   check_timing(problems, spec.delay_s, spec.duration_s);
 }
 
+// An option of one track kind only, given with another kind.
+void check_kind_option(ProblemList& problems, const GeneralSpec& spec, std::string_view field,
+                       bool given, TrackKind kind, std::string value) {
+  if (given && spec.kind != kind) {
+    problems.add(
+        field, std::move(value), fmt::format("only with kind {}", enum_name(kind)),
+        fmt::format("an option of the {} form, not of {}", enum_name(kind), enum_name(spec.kind)));
+  }
+}
+
+// a_n,turn and a_n,max (eqs. 66–67): above 1 g, and the overall limit
+// above the turn limit (§5.3.2).
+void check_general_limits(ProblemList& problems, const GeneralSpec& spec) {
+  const auto above_one = [&problems](std::string_view field, const std::optional<double>& g) {
+    if (g && problems.finite(field, *g) && !(*g > 1.0)) {
+      problems.add(field, fmt::format("{}", *g), "> 1",
+                   "a turn or manoeuvre limit needs more than level flight's 1 g");
+    }
+  };
+  above_one("turn_normal_accel_limit_g", spec.turn_normal_accel_limit_g);
+  above_one("normal_accel_limit_g", spec.normal_accel_limit_g);
+  if (spec.turn_normal_accel_limit_g && spec.normal_accel_limit_g &&
+      std::isfinite(*spec.turn_normal_accel_limit_g) &&
+      !(*spec.normal_accel_limit_g >= *spec.turn_normal_accel_limit_g)) {
+    problems.add("normal_accel_limit_g", fmt::format("{}", *spec.normal_accel_limit_g),
+                 fmt::format(">= turn_normal_accel_limit_g ({})", *spec.turn_normal_accel_limit_g),
+                 "the overall limit must not be below the turn limit (§5.3.2: a_n,max > "
+                 "a_n,turn)");
+  }
+}
+
+void check(ProblemList& problems, const GeneralSpec& spec) {
+  if (spec.track_file.empty()) {
+    problems.add("track_file", "\"\"", "a track file path", "names no file");
+  }
+  if (spec.kind == TrackKind::kVelocityBankNormalAccel) {
+    check_throttle(problems, spec.throttle,
+                   {ThrottleMode::kConstantSpeed, ThrottleMode::kConstantThrottle,
+                    ThrottleMode::kStep, ThrottleMode::kRamp});
+  } else {
+    check_throttle(problems, spec.throttle, {ThrottleMode::kConstantSpeed});
+  }
+  const TrackKind vban = TrackKind::kVelocityBankNormalAccel;
+  check_kind_option(problems, spec, "normal_accel_method",
+                    spec.normal_accel_method != NormalAccelMethod::kAlphaController, vban,
+                    std::string(enum_name(spec.normal_accel_method)));
+  check_kind_option(problems, spec, "lead_lag_filter", spec.lead_lag_filter, vban, "true");
+  check_kind_option(problems, spec, "time_advance_s", spec.time_advance_s != 0.0, vban,
+                    fmt::format("{}", spec.time_advance_s));
+  check_kind_option(problems, spec, "ground_track_augmentation", spec.ground_track_augmentation,
+                    TrackKind::kCartesian, "true");
+  check_kind_option(problems, spec, "turn_normal_accel_limit_g",
+                    spec.turn_normal_accel_limit_g.has_value(), TrackKind::kCartesian,
+                    fmt::format("{}", spec.turn_normal_accel_limit_g.value_or(0.0)));
+  check_kind_option(problems, spec, "normal_accel_limit_g", spec.normal_accel_limit_g.has_value(),
+                    TrackKind::kCartesian,
+                    fmt::format("{}", spec.normal_accel_limit_g.value_or(0.0)));
+  problems.closed_range("time_advance_s", spec.time_advance_s, 0.0, 10.0,
+                        "a lead of the a_n reference (the report's: 0.6 s)");
+  problems.closed_range("zero_lift_alpha_deg", spec.zero_lift_alpha_deg, -10.0, 10.0,
+                        "an approximate zero-lift angle of attack (eq. 21: -0.6)");
+  check_general_limits(problems, spec);
+  if (spec.duration_s) problems.positive("duration_s", *spec.duration_s);
+  const std::vector<SpecProblem> track_problems = check_general_track(spec);
+  for (const SpecProblem& p : track_problems) problems.add(p.field, p.value, p.allowed, p.message);
+}
+
 }  // namespace
+
+std::vector<SpecProblem> check_general_track(const GeneralSpec& spec) {
+  std::vector<SpecProblem> problems;
+  if (!spec.track) return problems;
+  ProblemList list(problems);
+  if (spec.track->kind != spec.kind) {
+    list.add("kind", std::string(enum_name(spec.kind)),
+             fmt::format("{} (the loaded track's kind)", enum_name(spec.track->kind)),
+             "the track was read as another kind");
+  }
+  const double track_duration_s = spec.track->duration_s();
+  // Rounding slack only: the track's last time is as written in its file.
+  constexpr double kDurationSlack_s = 1e-6;
+  if (spec.duration_s && std::isfinite(*spec.duration_s) &&
+      *spec.duration_s > track_duration_s + kDurationSlack_s) {
+    list.add("duration_s", fmt::format("{}", *spec.duration_s),
+             fmt::format("<= {} s (the track's duration)", track_duration_s),
+             fmt::format("longer than the track {}", spec.track->source.string()));
+  }
+  return problems;
+}
 
 std::string_view manoeuvre_type_name(const ManoeuvreSpec& spec) { return kTypeNames[spec.index()]; }
 

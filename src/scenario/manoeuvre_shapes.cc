@@ -1,11 +1,16 @@
 #include "f111/scenario/manoeuvre_shapes.h"
 
+#include <fmt/format.h>
+
 #include <map>
+#include <memory>
 #include <optional>
 #include <type_traits>
 #include <utility>
 
+#include "f111/common/error.h"
 #include "f111/scenario/object_shape.h"
+#include "f111/track/track.h"
 
 namespace f111 {
 
@@ -26,8 +31,9 @@ const std::map<std::string, std::string, std::less<>>& field_descriptions() {
       {"hold_s", "t_h: how long the changed state is held, s"},
       {"change_mode",
        "\"absolute\": the change is in lever positions; \"percentage\": in percent of the "
-       "start lever"},
-      {"throttle_change", "Delta deltaT: throttle lever change, lever positions or percent"},
+       "start lever; \"target\": the lever moves to the given position (1 to 15)"},
+      {"throttle_change",
+       "Delta deltaT: throttle lever change, lever positions or percent, or the target lever"},
       {"throttle_step/hold_s",
        "t_h: how long the new lever position is held, s; longer than the manoeuvre makes the "
        "change permanent"},
@@ -98,12 +104,43 @@ const std::map<std::string, std::string, std::less<>>& field_descriptions() {
        "\"constant_throttle\": the lever is held; \"step\" or \"ramp\": a scripted lever "
        "movement (altitude changes allow the first two only)"},
       {"throttle/change_mode",
-       "\"absolute\": change in lever positions; \"percentage\": in percent of the start lever"},
-      {"throttle/change", "Delta deltaT: lever change, lever positions or percent (step, ramp)"},
+       "\"absolute\": change in lever positions; \"percentage\": in percent of the start "
+       "lever; \"target\": the lever moves to the given position (1 to 15)"},
+      {"throttle/change",
+       "Delta deltaT: lever change, lever positions or percent, or the target lever (step, ramp)"},
       {"throttle/delay_s",
        "t0T: time from the manoeuvre start to the lever movement, s (step, ramp)"},
       {"throttle/rise_time_s",
        "t_rT: time the lever takes to move, s (step, ramp; a step takes at least 0.5 s)"},
+      {"track_file",
+       "the reference trajectory file (report §5, track.dat): four columns (time from zero, "
+       "then the triplet) or CSV with a header; relative to the scenario file"},
+      {"kind",
+       "the triplet: \"vbh\" V (m/s), phi (deg), h (ft) (§5.1); \"vban\" V, phi, a_n (g) "
+       "(§5.2); \"xyh\" Xe, Ye (m), h (ft) (§5.3)"},
+      {"general/throttle",
+       "the throttle: \"constant_speed\" (default) flies the track's V by the velocity "
+       "controller; kind vban also allows \"constant_throttle\", \"step\" and \"ramp\""},
+      {"normal_accel_method",
+       "kind vban: \"alpha_controller\" (eq. 21's alpha reference) or \"stick_prediction\" "
+       "(eq. 20's steady-state stick)"},
+      {"lead_lag_filter",
+       "kind vban: pass a_n through the lead-lag (s/3 + 1)/(s/60 + 1) of eqs. 48-49"},
+      {"time_advance_s",
+       "kind vban: advance of the a_n reference in time, s (the report's option: 0.6)"},
+      {"general/zero_lift_alpha_deg",
+       "kind vban, alpha_controller: alpha_zl of eq. 21, deg (the report's -0.6)"},
+      {"ground_track_augmentation",
+       "kind xyh: augment V and phi references by the ground-track error (eqs. 60-65, "
+       "T_V = T_psi = 10 s)"},
+      {"turn_normal_accel_limit_g",
+       "kind xyh: a_n,turn, g: the bank reference truncated at arccos(1/a_n,turn) (eq. 66); "
+       "absent: no limit"},
+      {"general/normal_accel_limit_g",
+       "kind xyh: a_n,max, g: the overall stick limit of eq. 67; not below "
+       "turn_normal_accel_limit_g; absent: no limit"},
+      {"general/duration_s",
+       "t_d: duration flown, s; absent: the track's duration; not longer than the track"},
       {"throttle/upper_limit",
        "upper limit of the lever, 1 to 15 (5 military, 6 minimum burner, 15 maximum burner); "
        "absent: 15"},
@@ -134,6 +171,10 @@ ValueRule rule_for() {
   ValueRule rule;
   if constexpr (std::is_same_v<Field, double> || IsOptionalNumber<Field>::value) {
     rule.kind = ValueKind::kNumber;
+  } else if constexpr (std::is_same_v<Field, bool>) {
+    rule.kind = ValueKind::kBoolean;
+  } else if constexpr (std::is_same_v<Field, std::string>) {
+    rule.kind = ValueKind::kString;
   } else if constexpr (ManoeuvreEnum<Field>) {
     rule.kind = ValueKind::kChoice;
     rule.choices = names_of<Field>();
@@ -153,6 +194,8 @@ void assign(const json& value, const std::string& pointer, Field& field,
             std::vector<ScenarioProblem>& problems) {
   if constexpr (std::is_same_v<Field, double> || IsOptionalNumber<Field>::value) {
     field = value.get<double>();
+  } else if constexpr (std::is_same_v<Field, bool> || std::is_same_v<Field, std::string>) {
+    field = value.get<Field>();
   } else if constexpr (ManoeuvreEnum<Field>) {
     field = enum_from_name<Field>(value.get<std::string>()).value_or(field);
   } else {
@@ -165,7 +208,7 @@ json default_json(const Field& field, FieldRule rule) {
   if (rule != FieldRule::kDefaulted) {
     return {};
   }
-  if constexpr (std::is_same_v<Field, double>) {
+  if constexpr (std::is_same_v<Field, double> || std::is_same_v<Field, bool>) {
     return field;
   } else if constexpr (ManoeuvreEnum<Field>) {
     return std::string(enum_name(field));
@@ -358,13 +401,46 @@ std::vector<ScenarioProblem> spec_problems_at(const ManoeuvreSpec& spec,
 }
 
 void read_manoeuvres(const json& array, const std::string& pointer, std::vector<ManoeuvreSpec>& out,
-                     std::vector<ScenarioProblem>& problems) {
+                     std::vector<ScenarioProblem>& problems, std::vector<std::string>* pointers) {
   for (std::size_t i = 0; i < array.size(); ++i) {
     const std::string at = json_pointer_child(pointer, i);
     if (auto spec = read_manoeuvre(array[i], at, problems)) {
       const std::vector<ScenarioProblem> rules = spec_problems_at(*spec, at);
       problems.insert(problems.end(), rules.begin(), rules.end());
       out.push_back(std::move(*spec));
+      if (pointers != nullptr) pointers->push_back(at);
+    }
+  }
+}
+
+std::filesystem::path resolved_track_file(const std::string& track_file,
+                                          const std::filesystem::path& source) {
+  const std::filesystem::path file(track_file);
+  if (file.is_absolute()) return file;
+  return (source.parent_path() / file).lexically_normal();
+}
+
+void load_general_tracks(std::vector<ManoeuvreSpec>& specs,
+                         const std::vector<std::string>& pointers,
+                         const std::filesystem::path& source,
+                         std::vector<ScenarioProblem>& problems) {
+  for (std::size_t i = 0; i < specs.size() && i < pointers.size(); ++i) {
+    auto* general = std::get_if<GeneralSpec>(&specs[i]);
+    if (general == nullptr || general->track_file.empty()) continue;
+    const std::filesystem::path file = resolved_track_file(general->track_file, source);
+    try {
+      general->track = std::make_shared<const Track>(read_track(file, general->kind));
+    } catch (const InputError& error) {
+      problems.push_back({json_pointer_child(pointers[i], "track_file"), error.what(),
+                          fmt::format("a readable {} track file, relative to the scenario "
+                                      "(docs/tracks.md)",
+                                      enum_name(general->kind)),
+                          0, 0});
+      continue;
+    }
+    for (const SpecProblem& problem : check_general_track(*general)) {
+      problems.push_back({pointer_for_field(pointers[i], problem.field),
+                          spec_problem_message(problem), problem.allowed, 0, 0});
     }
   }
 }

@@ -130,16 +130,20 @@ ObjectShape<ControllerGainOverrides> gain_overrides_shape() {
                    {"K_alpha_p, stick per deg of error", "K_alpha_i, stick per deg s",
                     "K_alpha_d, stick per deg/s of alpha rate"}),
                Presence::kOptional, "Angle-of-attack controller (Fig. 7)");
-  shape.object("altitude", &G::altitude,
-               overrides_shape<AltitudeGainOverrides>(
-                   "Altitude controller (Fig. 8); per metre (docs/controllers.md)",
-                   {{"proportional_per_m", &AltitudeGainOverrides::proportional_per_m},
-                    {"derivative_per_mps", &AltitudeGainOverrides::derivative_per_mps},
-                    {"climb_angle_per_deg", &AltitudeGainOverrides::climb_angle_per_deg}},
-                   {"K_hp, stick per m of altitude error (per metre, not per foot)",
-                    "K_hd, stick per m/s of altitude error rate",
-                    "K_h_gamma, stick per deg of climb angle"}),
-               Presence::kOptional, "Altitude controller (Fig. 8); per metre");
+  ObjectShape<AltitudeGainOverrides> altitude = overrides_shape<AltitudeGainOverrides>(
+      "Altitude controller (Fig. 8); per metre (docs/controllers.md)",
+      {{"proportional_per_m", &AltitudeGainOverrides::proportional_per_m},
+       {"derivative_per_mps", &AltitudeGainOverrides::derivative_per_mps},
+       {"climb_angle_per_deg", &AltitudeGainOverrides::climb_angle_per_deg}},
+      {"K_hp, stick per m of altitude error (per metre, not per foot)",
+       "K_hd, stick per m/s of altitude error rate", "K_h_gamma, stick per deg of climb angle"});
+  altitude.boolean("turn_stick_feedforward", &AltitudeGainOverrides::turn_stick_feedforward,
+                   Presence::kOptional,
+                   "Not in the report: add eq. 20's steady turn stick for the reference bank, so "
+                   "that a level turn holds altitude without the PD droop (about 52 ft at 60 deg); "
+                   "default false, the report's law");
+  shape.object("altitude", &G::altitude, std::move(altitude), Presence::kOptional,
+               "Altitude controller (Fig. 8); per metre");
   shape.object("climb_angle", &G::climb_angle,
                overrides_shape<ClimbAngleGainOverrides>(
                    "Climb-angle controller (Fig. 9)",
@@ -237,7 +241,7 @@ ObjectShape<Scenario> scenario_shape() {
       .field(manoeuvres_field(),
              [](const json& value, const std::string& pointer, Scenario& out,
                 std::vector<ScenarioProblem>& problems) {
-               read_manoeuvres(value, pointer, out.manoeuvres, problems);
+               read_manoeuvres(value, pointer, out.manoeuvres, problems, &out.manoeuvre_pointers);
              })
       .check({"output_rate_hz", "simulation_rate_hz"}, check_rates);
   return shape;
@@ -288,6 +292,9 @@ Scenario read_document(const json& document, const std::filesystem::path* source
   scenario_shape().read(document, "", scenario, problems);
   if (source != nullptr && document.is_object() && !has_problem_at(problems, "/aircraft")) {
     check_data_dir(scenario, *source, problems);
+  }
+  if (source != nullptr) {
+    load_general_tracks(scenario.manoeuvres, scenario.manoeuvre_pointers, *source, problems);
   }
   return scenario;
 }

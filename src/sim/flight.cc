@@ -219,8 +219,8 @@ FlightSummary fly(FlightPlan& plan, FlightObserver& observer) {
   return flight.run();
 }
 
-std::string flight_condition_report(const Sample& sample) {
-  return flight_condition_block(sample.state, sample.inputs, sample.outputs);
+std::string flight_condition_report(const Sample& sample, UnitSystem units) {
+  return flight_condition_block(sample.state, sample.inputs, sample.outputs, units);
 }
 
 nlohmann::json sample_to_json(const Sample& sample) {
@@ -254,12 +254,12 @@ std::string FlightSummary::BriefReport() const {
   return out;
 }
 
-std::string FlightSummary::FullReport() const {
-  std::string out = trim.BriefReport();
+std::string FlightSummary::FullReport(UnitSystem units) const {
+  std::string out = trim.BriefReport(units);
   for (const ManoeuvreRecord& m : manoeuvres) {
     out += fmt::format("Manoeuvre {} ({}) completed by flight time {:.4f} s\n", m.index, m.type,
                        m.end_time_s);
-    out += flight_condition_report(m.end);
+    out += flight_condition_report(m.end, units);
   }
   return out + BriefReport();
 }

@@ -1,6 +1,7 @@
 #include "f111/sim/scenario_flight.h"
 
 #include "f111/common/data_path.h"
+#include "f111/common/error.h"
 #include "f111/database/aircraft_database.h"
 
 namespace f111 {
@@ -11,9 +12,21 @@ FlightPlan make_flight_plan(const Scenario& scenario, const std::filesystem::pat
   if (folder.empty()) {
     folder = scenario.aircraft.data_dir.empty() ? default_data_dir() : scenario.aircraft.data_dir;
   }
+  return make_flight_plan(scenario, std::make_shared<const AircraftDatabase>(AircraftDatabase::load(
+                                        folder / "database", scenario.aircraft.database)));
+}
+
+FlightPlan make_flight_plan(const Scenario& scenario,
+                            std::shared_ptr<const AircraftDatabase> database) {
+  if (!database) {
+    throw InputError({.source = "make_flight_plan",
+                      .field = "database",
+                      .value = "null",
+                      .allowed = "a loaded aircraft database",
+                      .problem = "no database to fly with"});
+  }
   FlightPlan plan;
-  plan.database = std::make_shared<const AircraftDatabase>(
-      AircraftDatabase::load(folder / "database", scenario.aircraft.database));
+  plan.database = std::move(database);
   plan.aircraft.sweep_deg = scenario.aircraft.sweep_deg;
   plan.aircraft.weapons_drag_index = scenario.aircraft.drag_index;
   plan.trim.mass_kg = scenario.aircraft.mass_kg;

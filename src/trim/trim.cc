@@ -423,6 +423,39 @@ std::string TrimSummary::BriefReport() const {
          flight_condition_block(state, inputs, outputs);
 }
 
+std::string TrimSummary::BriefReport(UnitSystem units) const {
+  if (units == UnitSystem::kSI || !converged()) {
+    return BriefReport();
+  }
+  return fmt::format("Trim: mass {:.0f} lb, sweep {:g} deg, Mach {:.4f} ({:.2f} kn), {:g} ft\n",
+                     kg_to_lb(condition.mass_kg), sweep_deg, outputs.mach,
+                     mps_to_kn(state.airframe.tas_mps), condition.altitude_ft) +
+         flight_condition_block(state, inputs, outputs, units);
+}
+
+std::string flight_condition_block(const AircraftState& state, const PilotInputs& inputs,
+                                   const AircraftOutputs& outputs, UnitSystem units) {
+  if (units == UnitSystem::kSI) {
+    return flight_condition_block(state, inputs, outputs);
+  }
+  // The SI block's layout with §UNITS' British units: lbf, kn, nmi.
+  const AirframeState& a = state.airframe;
+  std::string out;
+  out += fmt::format("  Longitudinal Stick : {:10.5f}    Elevator (deg) : {:10.5f}\n",
+                     inputs.stick_lon, rad_to_deg(outputs.surfaces.elevator_rad));
+  out += fmt::format("  Thrust Lever       : {:10.5f}    Thrust (lbf)   : {:10.3f}\n",
+                     inputs.throttle_lever, N_to_lbf(outputs.propulsion.thrust_N));
+  out += fmt::format("  Alpha (deg) {:10.5f}   Beta (deg)  {:10.5f}   Vel (kn)  {:10.3f}\n",
+                     rad_to_deg(a.alpha_rad), rad_to_deg(a.beta_rad), mps_to_kn(a.tas_mps));
+  out += fmt::format("  p (r/s)     {:10.5f}   q (r/s)     {:10.5f}   r (r/s)   {:10.5f}\n",
+                     a.p_radps, a.q_radps, a.r_radps);
+  out += fmt::format("  Phi (deg)   {:10.3f}   Theta (deg) {:10.3f}   Psi (deg) {:10.3f}\n",
+                     rad_to_deg(a.phi_rad), rad_to_deg(a.theta_rad), rad_to_deg(a.psi_rad));
+  out += fmt::format("  Xe (nmi)    {:10.4f}   Ye (nmi)    {:10.4f}   Alt (ft)  {:10.1f}\n",
+                     m_to_nmi(a.xe_m), m_to_nmi(a.ye_m), m_to_ft(a.altitude_m));
+  return out;
+}
+
 std::string TrimSummary::FullReport() const {
   std::string out = BriefReport();
   out += fmt::format("Database {}, drag index {:g}, status {}, {} iterations\n", database_variant,

@@ -11,3 +11,4 @@ foreach(cli_case ${F111_CLI_CASES})
   add_test(NAME "app: cli ${cli_case}"
     COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli_test.sh $<TARGET_FILE:f111sim_app> ${cli_case})
 endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/examples.cmake)

@@ -29,8 +29,10 @@
 #include "f111/control/climb_angle_controller.h"
 #include "f111/control/controller_gains.h"
 #include "f111/control/normal_accel_control.h"
+#include "f111/control/second_order_filter.h"
 #include "f111/control/velocity_controller.h"
 #include "f111/database/aircraft_database.h"
+#include "f111/fcs/throttle_profile.h"
 #include "f111/trim/trim.h"
 
 namespace f111 {
@@ -272,6 +274,47 @@ TEST_CASE("closed loop: alpha step and ramp", "[control][closed_loop][alpha]") {
   }
 }
 
+TEST_CASE("closed loop: alpha loop at low dynamic pressure and high trim alpha",
+          "[control][closed_loop][alpha]") {
+  // Table 6's α gains are not scheduled. On this model the loop they close
+  // is stable down to q̄ 9.8 kPa (Λ26 M0.55 20 000 ft, trim α 8.5° at
+  // 30 000 kg) and diverges at 8.1 kPa (M0.5, trim α 10.5°), even for a
+  // 0.2° step: a linear instability, not saturation. It is not the loop
+  // gain growing as q̄ falls: scaling the three gains by q̄/34 kPa makes it
+  // worse (docs/controllers.md). The valid region is stated in the docs;
+  // this test pins both sides of its edge.
+  const TestCondition inside = {"L26 M0.55 20kft", 26.0, 0.55, 20000.0};
+  const TestCondition outside = {"L26 M0.50 20kft", 26.0, 0.50, 20000.0};
+  const auto alpha_step = [](const Flight& flight, double step_deg) {
+    const double alpha0 = rad_to_deg(flight.trimmed.state.airframe.alpha_rad);
+    AlphaController alpha(flight.gains.alpha);
+    const auto s =
+        fly(flight, 20.0,
+            [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
+              u.stick_lon = alpha.step({deg_to_rad(alpha0 + (t < 1.0 ? 0.0 : step_deg)),
+                                        x.airframe.alpha_rad, d.outputs.airframe.alpha_dot_radps},
+                                       kDt_s);
+            });
+    return step_metrics(s, alpha_of, 1.0, alpha0, alpha0 + step_deg);
+  };
+  const Flight stable = trimmed_flight(inside);
+  for (const double step_deg : {0.2, 1.0}) {
+    const StepMetrics m = alpha_step(stable, step_deg);
+    report(std::string(inside.name) + " (q " +
+               std::to_string(stable.trimmed.outputs.dynamic_pressure_Pa) + " Pa) alpha +" +
+               std::to_string(step_deg) + " deg step",
+           m);
+    check_settled(m, step_deg);
+  }
+  const Flight unstable = trimmed_flight(outside);
+  const StepMetrics m = alpha_step(unstable, 0.2);
+  report(std::string(outside.name) + " (q " +
+             std::to_string(unstable.trimmed.outputs.dynamic_pressure_Pa) +
+             " Pa, outside the valid region) alpha +0.2 deg step",
+         m);
+  CHECK(m.tail_peak_to_peak > 10.0 * 0.2);
+}
+
 namespace {
 
 // Fig. 7's law with a bare, unlimited integrator: what the integrator
@@ -373,10 +416,10 @@ TEST_CASE("closed loop: altitude step and ramp", "[control][closed_loop][altitud
     const auto step =
         fly(flight, 80.0,
             [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
-              u.stick_lon =
-                  altitude.step({h0 + (t < 1.0 ? 0.0 : step_m), x.airframe.altitude_m,
-                                 d.rates.airframe.altitude_m, x.airframe.gammaw_rad, 0.0, 0.0},
-                                kDt_s);
+              u.stick_lon = altitude.step({h0 + (t < 1.0 ? 0.0 : step_m), x.airframe.altitude_m,
+                                           d.rates.airframe.altitude_m, x.airframe.gammaw_rad, 0.0,
+                                           0.0, x.airframe.tas_mps},
+                                          kDt_s);
             });
     const StepMetrics m = step_metrics(step, altitude_of, 1.0, m_to_ft(h0), m_to_ft(h0) + 50.0);
     report(std::string(c.name) + " altitude +50 ft step", m);
@@ -391,10 +434,10 @@ TEST_CASE("closed loop: altitude step and ramp", "[control][closed_loop][altitud
         fly(flight, 60.0,
             [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
               const double rate_mps = t >= 1.0 && t < 21.0 ? ft_to_m(10.0) : 0.0;
-              u.stick_lon =
-                  altitude.step({ft_to_m(ramp_ref_ft(t)), x.airframe.altitude_m,
-                                 d.rates.airframe.altitude_m, x.airframe.gammaw_rad, 0.0, rate_mps},
-                                kDt_s);
+              u.stick_lon = altitude.step(
+                  {ft_to_m(ramp_ref_ft(t)), x.airframe.altitude_m, d.rates.airframe.altitude_m,
+                   x.airframe.gammaw_rad, 0.0, rate_mps, x.airframe.tas_mps},
+                  kDt_s);
             });
     const double ramp_error = max_tracking_error(ramp, altitude_of, ramp_ref_ft, 11.0, 21.0);
     const StepMetrics after =
@@ -406,53 +449,90 @@ TEST_CASE("closed loop: altitude step and ramp", "[control][closed_loop][altitud
   }
 }
 
-TEST_CASE("closed loop: altitude hold in a 60 deg level turn", "[control][closed_loop][altitude]") {
-  // Bank, altitude and airspeed controllers together, as the report's level
-  // turn (§4.5) flies them. The altitude controller has no integrator, so
-  // the extra stick a 2 g turn needs (eq. 20) can only come from an altitude
-  // error: e = δlon(eq. 20) / (2 Khp) in steady state, about 16 m (52 ft).
-  for (const TestCondition& c : {kConditions[0], kConditions[2], kConditions[3]}) {
-    const Flight flight = trimmed_flight(c);
-    const double h0 = flight.trimmed.state.airframe.altitude_m;
-    const double v0 = flight.trimmed.state.airframe.tas_mps;
-    const TurnBankReference bank_ref{deg_to_rad(60.0), 2.0, 42.0};
-    AltitudeController altitude(flight.gains.altitude);
-    BankController bank(flight.gains.bank);
-    VelocityController velocity(flight.gains.velocity, flight.trimmed.inputs.throttle_lever);
-    double predicted_droop_ft = 0.0;
-    const auto s =
-        fly(flight, 52.0,
-            [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
-              const double phi_ref = bank_ref.at(t);
-              u.stick_lat = bank.step(
-                  {phi_ref, x.airframe.phi_rad, d.rates.airframe.phi_rad, bank_ref.rate(t)}, kDt_s);
-              u.stick_lon = altitude.step({h0, x.airframe.altitude_m, d.rates.airframe.altitude_m,
-                                           x.airframe.gammaw_rad, phi_ref, 0.0},
-                                          kDt_s);
-              u.throttle_lever = velocity.step(
-                  {v0, x.airframe.tas_mps, d.outputs.airframe.tas_dot_mps2, 0.0}, kDt_s);
-              if (t > 30.0 && t < 40.0) {
-                const double stick =
-                    steady_state_stick_lon(2.0, 0.0, deg_to_rad(60.0), x.airframe.tas_mps);
-                predicted_droop_ft = m_to_ft(stick / (altitude_bank_compensation(phi_ref) *
-                                                      flight.gains.altitude.proportional_per_m));
-              }
-            });
-    double worst_ft = 0.0, steady_ft = 0.0;
-    int steady_n = 0;
-    for (const Sample& x : s) {
-      worst_ft = std::max(worst_ft, std::abs(x.altitude_ft - m_to_ft(h0)));
-      if (x.t_s > 30.0 && x.t_s < 40.0) {
-        steady_ft += m_to_ft(h0) - x.altitude_ft;
-        ++steady_n;
-      }
+namespace {
+
+struct TurnHoldResult {
+  double steady_droop_ft = 0.0;  // mean over 30–40 s, positive below h0
+  double worst_ft = 0.0;
+  double predicted_droop_ft = 0.0;  // the PD relation e = δlon(eq. 20) / (2 Khp)
+};
+
+// Bank, altitude and airspeed controllers together, as the report's level
+// turn (§4.5) flies them: a 60° reference bank from 2 s to 42 s.
+TurnHoldResult fly_60_deg_turn(const TestCondition& c, bool feedforward) {
+  const Flight flight = trimmed_flight(c);
+  const double h0 = flight.trimmed.state.airframe.altitude_m;
+  const double v0 = flight.trimmed.state.airframe.tas_mps;
+  const TurnBankReference bank_ref{deg_to_rad(60.0), 2.0, 42.0};
+  AltitudeGains altitude_gains = flight.gains.altitude;
+  altitude_gains.turn_stick_feedforward = feedforward;
+  AltitudeController altitude(altitude_gains);
+  BankController bank(flight.gains.bank);
+  VelocityController velocity(flight.gains.velocity, flight.trimmed.inputs.throttle_lever);
+  TurnHoldResult result;
+  const auto s = fly(
+      flight, 52.0,
+      [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
+        const double phi_ref = bank_ref.at(t);
+        u.stick_lat = bank.step(
+            {phi_ref, x.airframe.phi_rad, d.rates.airframe.phi_rad, bank_ref.rate(t)}, kDt_s);
+        u.stick_lon = altitude.step({h0, x.airframe.altitude_m, d.rates.airframe.altitude_m,
+                                     x.airframe.gammaw_rad, phi_ref, 0.0, x.airframe.tas_mps},
+                                    kDt_s);
+        u.throttle_lever =
+            velocity.step({v0, x.airframe.tas_mps, d.outputs.airframe.tas_dot_mps2, 0.0}, kDt_s);
+        if (t > 30.0 && t < 40.0) {
+          const double stick =
+              steady_state_stick_lon(2.0, 0.0, deg_to_rad(60.0), x.airframe.tas_mps);
+          result.predicted_droop_ft = m_to_ft(stick / (altitude_bank_compensation(phi_ref) *
+                                                       flight.gains.altitude.proportional_per_m));
+        }
+      });
+  int steady_n = 0;
+  for (const Sample& x : s) {
+    result.worst_ft = std::max(result.worst_ft, std::abs(x.altitude_ft - m_to_ft(h0)));
+    if (x.t_s > 30.0 && x.t_s < 40.0) {
+      result.steady_droop_ft += m_to_ft(h0) - x.altitude_ft;
+      ++steady_n;
     }
-    steady_ft /= steady_n;
-    std::cout << "[closed loop] " << c.name << " 60 deg level turn: steady altitude droop "
-              << steady_ft << " ft (PD prediction " << predicted_droop_ft << " ft), worst "
-              << worst_ft << " ft\n";
-    CHECK(steady_ft == Approx(predicted_droop_ft).epsilon(0.1));
-    CHECK(worst_ft < 1.25 * predicted_droop_ft);
+  }
+  result.steady_droop_ft /= steady_n;
+  return result;
+}
+
+}  // namespace
+
+TEST_CASE("closed loop: altitude hold in a 60 deg level turn, the report's PD design",
+          "[control][closed_loop][altitude]") {
+  // The altitude controller has no integrator and no stick feed-forward
+  // ("manipulates the longitudinal stick position as a function of the
+  // departure of the aircraft altitude from the trimmed altitude", §4.5),
+  // so the extra stick a 2 g turn needs (eq. 20) can only come from an
+  // altitude error: e = δlon(eq. 20) / (2 Khp) in steady state, about 16 m
+  // (52 ft). The same relation gives 62 ft at 3 g, the report's own "of
+  // order 60 ft" (Fig. 23). The test asserts the design's droop and bounds
+  // the transient over it.
+  for (const TestCondition& c : {kConditions[0], kConditions[2], kConditions[3]}) {
+    const TurnHoldResult r = fly_60_deg_turn(c, false);
+    std::cout << "[closed loop] " << c.name << " 60 deg level turn (report's PD): steady droop "
+              << r.steady_droop_ft << " ft (PD prediction " << r.predicted_droop_ft
+              << " ft), worst " << r.worst_ft << " ft\n";
+    CHECK(r.steady_droop_ft == Approx(r.predicted_droop_ft).epsilon(0.1));
+    CHECK(r.worst_ft < 1.25 * r.predicted_droop_ft);
+  }
+}
+
+TEST_CASE("closed loop: altitude hold in a 60 deg level turn within 50 ft, turn feed-forward",
+          "[control][closed_loop][altitude]") {
+  // With eq. 20's turn stick fed forward the altitude error no longer has to
+  // supply it: the hold meets the issue's 50 ft, and the steady droop all
+  // but vanishes (what is left is eq. 20's approximation of the pitch loop).
+  for (const TestCondition& c : {kConditions[0], kConditions[2], kConditions[3]}) {
+    const TurnHoldResult r = fly_60_deg_turn(c, true);
+    std::cout << "[closed loop] " << c.name << " 60 deg level turn (turn feed-forward): steady "
+              << r.steady_droop_ft << " ft, worst " << r.worst_ft << " ft\n";
+    CHECK(r.worst_ft < 50.0);
+    CHECK(std::abs(r.steady_droop_ft) < 0.25 * r.predicted_droop_ft);
   }
 }
 
@@ -460,55 +540,155 @@ namespace {
 
 // As the report's dive and climb (§4.8) at constant speed: the velocity
 // controller holds the trim airspeed, which a climb at fixed throttle
-// would bleed away.
-void climb_angle_step_and_ramp(const TestCondition& c) {
-  {
-    const Flight flight = trimmed_flight(c);
-    const double v0 = flight.trimmed.state.airframe.tas_mps;
-    const auto climb_to = [&](const std::function<double(double)>& reference_deg) {
-      ClimbAngleController climb(flight.gains.climb_angle);
-      VelocityController velocity(flight.gains.velocity, flight.trimmed.inputs.throttle_lever);
-      return fly(
-          flight, 60.0,
-          [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
-            u.stick_lon = climb.step(
-                {deg_to_rad(reference_deg(t)), x.airframe.gammaw_rad, d.rates.airframe.gammaw_rad},
-                kDt_s);
-            u.throttle_lever = velocity.step(
-                {v0, x.airframe.tas_mps, d.outputs.airframe.tas_dot_mps2, 0.0}, kDt_s);
-          });
-    };
-    const auto step = climb_to([](double t) { return t < 1.0 ? 0.0 : 1.0; });
-    const StepMetrics m = step_metrics(step, gamma_of, 1.0, 0.0, 1.0);
-    report(std::string(c.name) + " climb angle +1 deg step", m);
-    check_settled(m, 1.0);
+// would bleed away. Returns the step's metrics.
+StepMetrics climb_angle_step_and_ramp(const TestCondition& c, double seconds,
+                                      const ControllerGainOverrides& overrides = {}) {
+  const Flight flight = trimmed_flight(c);
+  const ControllerGains gains = apply_gain_overrides(flight.gains, overrides);
+  const double v0 = flight.trimmed.state.airframe.tas_mps;
+  const auto climb_to = [&](const std::function<double(double)>& reference_deg) {
+    ClimbAngleController climb(gains.climb_angle);
+    VelocityController velocity(gains.velocity, flight.trimmed.inputs.throttle_lever);
+    return fly(flight, seconds,
+               [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
+                 u.stick_lon = climb.step({deg_to_rad(reference_deg(t)), x.airframe.gammaw_rad,
+                                           d.rates.airframe.gammaw_rad},
+                                          kDt_s);
+                 u.throttle_lever = velocity.step(
+                     {v0, x.airframe.tas_mps, d.outputs.airframe.tas_dot_mps2, 0.0}, kDt_s);
+               });
+  };
+  const auto step = climb_to([](double t) { return t < 1.0 ? 0.0 : 1.0; });
+  const StepMetrics m = step_metrics(step, gamma_of, 1.0, 0.0, 1.0);
+  report(std::string(c.name) + " climb angle +1 deg step", m);
+  check_settled(m, 1.0);
 
-    const auto ramp_ref = [](double t) { return 0.5 * std::clamp(t - 1.0, 0.0, 4.0); };
-    const auto ramp = climb_to(ramp_ref);
-    const double ramp_error = max_tracking_error(ramp, gamma_of, ramp_ref, 3.0, 5.0);
-    const StepMetrics after = step_metrics(ramp, gamma_of, 5.0, 0.0, 2.0);
-    std::cout << "[closed loop] " << c.name << " climb angle 0.5 deg/s ramp: max error "
-              << ramp_error << " deg; after it: overshoot " << after.overshoot_pct
-              << " %, settling " << after.settling_s << " s\n";
-    check_settled(after, 2.0);
-  }
+  const auto ramp_ref = [](double t) { return 0.5 * std::clamp(t - 1.0, 0.0, 4.0); };
+  const auto ramp = climb_to(ramp_ref);
+  const double ramp_error = max_tracking_error(ramp, gamma_of, ramp_ref, 3.0, 5.0);
+  const StepMetrics after = step_metrics(ramp, gamma_of, 5.0, 0.0, 2.0);
+  std::cout << "[closed loop] " << c.name << " climb angle 0.5 deg/s ramp: max error " << ramp_error
+            << " deg; after it: overshoot " << after.overshoot_pct << " %, settling "
+            << after.settling_s << " s\n";
+  check_settled(after, 2.0);
+  return m;
 }
 
 }  // namespace
 
 TEST_CASE("closed loop: climb angle step and ramp", "[control][closed_loop][climb]") {
   for (std::size_t i = 0; i + 1 < kConditions.size(); ++i) {
-    climb_angle_step_and_ramp(kConditions[i]);
+    CHECK(climb_angle_step_and_ramp(kConditions[i], 60.0).settling_s < 30.0);
   }
 }
 
-// Known limitation, kept visible: at full sweep the Table 6 climb-angle
-// gains leave this model's climb-angle loop barely damped (117 % overshoot,
-// still moving after 60 s; unstable with an earlier database). More γ̇
-// feedback (Kγd 0.06) or less integral (Kγi -0.02) damps it;
-// docs/controllers.md.
-TEST_CASE("closed loop: climb angle at full sweep", "[control][closed_loop][climb][!mayfail]") {
-  climb_angle_step_and_ramp(kConditions.back());
+// At full sweep the Table 6 climb-angle gains ("otherwise" branch, with no
+// sweep term) leave a slow, lightly damped mode: after the fast 117 %
+// overshoot γ sags to about half the step at 10 s and comes back over some
+// 40 s. The mode is there with the throttle held too (not the airspeed
+// loop). It decays: the loop is stable but slow, which the test asserts
+// over a run long enough to see the decay. The report's remedy for a
+// condition its schedule serves badly is the gain override after trim
+// (§6.4): more γ̇ feedback (Kγd 0.06) settles the same step in seconds.
+TEST_CASE("closed loop: climb angle at full sweep", "[control][closed_loop][climb]") {
+  const StepMetrics table6 = climb_angle_step_and_ramp(kConditions.back(), 120.0);
+  CHECK(table6.settling_s > 30.0);  // the limitation: the slow mode
+  CHECK(table6.settling_s < 90.0);
+  ControllerGainOverrides more_damping;
+  more_damping.climb_angle.climb_rate_per_degps = 0.06;
+  const StepMetrics overridden = climb_angle_step_and_ramp(kConditions.back(), 60.0, more_damping);
+  CHECK(overridden.settling_s < 15.0);
+}
+
+namespace {
+
+// Fig. 9's law with only the report's integrator limits (the integral term
+// alone within the physical travel) and no conditional integration: what
+// ClimbAngleController adds against a narrower eq. 25 band.
+struct ClampOnlyClimbAngleLaw {
+  ClimbAngleGains gains;
+  LimitedIntegrator integrator{integrator_limits_for_output(
+      gains.integral_per_deg_s, kStickLonFullAft, kStickLonFullForward)};
+  SecondOrderLowPass filter{kClimbAngleFilterNaturalFrequency_radps, kClimbAngleFilterDamping};
+  double step(double error_deg, double gamma_dot_degps, double dt_s, const StickLonBounds& b) {
+    const double integral = integrator.update(error_deg, dt_s);
+    return limit_stick_lon(
+        filter.step(gains.proportional_per_deg * error_deg + gains.integral_per_deg_s * integral +
+                        gains.climb_rate_per_degps * gamma_dot_degps,
+                    dt_s),
+        b);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("closed loop: climb angle anti-windup against the eq. 25 stick bound",
+          "[control][closed_loop][climb][windup]") {
+  // A 10° climb-angle step while eq. 25 bounds the stick at 1.5 g: the
+  // aircraft cannot follow it, the stick sits on the bound for seconds, and
+  // the small Kγi would integrate the large error all that time. With the
+  // integrator held while the stick is on the bound, the approach to 10° is
+  // that of an unsaturated loop: its overshoot is compared with the 1° step
+  // (in per cent of the step), as for the bank controller's saturated steps.
+  constexpr double kTarget_deg = 10.0;
+  for (const TestCondition& c : {kConditions[0], kConditions[2]}) {
+    const Flight flight = trimmed_flight(c);
+    const double v0 = flight.trimmed.state.airframe.tas_mps;
+    const auto bounds_at = [](const AircraftState& x) {
+      return normal_accel_stick_bounds(0.0, 1.5, x.airframe.gammaw_rad, 0.0, x.airframe.tas_mps);
+    };
+    const auto fly_climb =
+        [&](const std::function<double(double, const AircraftState&, const AircraftDerivative&)>&
+                stick,
+            double target_deg, double& on_bound_s) {
+          VelocityController velocity(flight.gains.velocity, flight.trimmed.inputs.throttle_lever);
+          return fly(
+              flight, 40.0,
+              [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
+                u.stick_lon = stick(t < 1.0 ? 0.0 : target_deg, x, d);
+                on_bound_s += u.stick_lon == bounds_at(x).lower ? kDt_s : 0.0;
+                u.throttle_lever = velocity.step(
+                    {v0, x.airframe.tas_mps, d.outputs.airframe.tas_dot_mps2, 0.0}, kDt_s);
+              });
+        };
+    ClimbAngleController climb(flight.gains.climb_angle);
+    double on_bound_s = 0.0, unused_s = 0.0, clamp_only_on_bound_s = 0.0;
+    const auto held = fly_climb(
+        [&](double ref_deg, const AircraftState& x, const AircraftDerivative& d) {
+          return climb.step(
+              {deg_to_rad(ref_deg), x.airframe.gammaw_rad, d.rates.airframe.gammaw_rad}, kDt_s,
+              bounds_at(x));
+        },
+        kTarget_deg, on_bound_s);
+    ClampOnlyClimbAngleLaw clamp_only{flight.gains.climb_angle};
+    const auto wound = fly_climb(
+        [&](double ref_deg, const AircraftState& x, const AircraftDerivative& d) {
+          return clamp_only.step(ref_deg - rad_to_deg(x.airframe.gammaw_rad),
+                                 rad_to_deg(d.rates.airframe.gammaw_rad), kDt_s, bounds_at(x));
+        },
+        kTarget_deg, clamp_only_on_bound_s);
+    ClimbAngleController small_step(flight.gains.climb_angle);
+    const auto unsaturated = fly_climb(
+        [&](double ref_deg, const AircraftState& x, const AircraftDerivative& d) {
+          return small_step.step(
+              {deg_to_rad(ref_deg), x.airframe.gammaw_rad, d.rates.airframe.gammaw_rad}, kDt_s,
+              bounds_at(x));
+        },
+        1.0, unused_s);
+    const StepMetrics m_held = step_metrics(held, gamma_of, 1.0, 0.0, kTarget_deg);
+    const StepMetrics m_wound = step_metrics(wound, gamma_of, 1.0, 0.0, kTarget_deg);
+    const StepMetrics m_small = step_metrics(unsaturated, gamma_of, 1.0, 0.0, 1.0);
+    std::cout << "[closed loop] " << c.name << " climb angle wind-up: 10 deg step, stick on the "
+              << "1.5 g bound " << on_bound_s << " s; overshoot " << m_held.overshoot_pct
+              << " % (conditional integration), " << m_wound.overshoot_pct
+              << " % (report's integrator limits only, on the bound " << clamp_only_on_bound_s
+              << " s), " << m_small.overshoot_pct << " % (1 deg step, unsaturated); settling "
+              << m_held.settling_s << " s\n";
+    CHECK(on_bound_s > 3.0);
+    CHECK(m_held.overshoot_pct <= m_small.overshoot_pct + 5.0);
+    CHECK(m_wound.overshoot_pct > m_held.overshoot_pct + 20.0);
+    check_settled(m_held, kTarget_deg);
+  }
 }
 
 TEST_CASE("closed loop: bank step, ramp and saturation", "[control][closed_loop][bank]") {
@@ -528,7 +708,7 @@ TEST_CASE("closed loop: bank step, ramp and saturation", "[control][closed_loop]
                     {ref, x.airframe.phi_rad, d.rates.airframe.phi_rad, std::nullopt}, kDt_s);
                 u.stick_lon = altitude.step(
                     {h0, x.airframe.altitude_m, d.rates.airframe.altitude_m, x.airframe.gammaw_rad,
-                     ref, 0.0},
+                     ref, 0.0, x.airframe.tas_mps},
                     kDt_s,
                     normal_accel_upper_limit_bounds(2.0, x.airframe.gammaw_rad, x.airframe.phi_rad,
                                                     x.airframe.tas_mps));
@@ -603,7 +783,7 @@ TEST_CASE("closed loop: airspeed step and ramp", "[control][closed_loop][velocit
           flight, 240.0,
           [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
             u.stick_lon = altitude.step({h0, x.airframe.altitude_m, d.rates.airframe.altitude_m,
-                                         x.airframe.gammaw_rad, 0.0, 0.0},
+                                         x.airframe.gammaw_rad, 0.0, 0.0, x.airframe.tas_mps},
                                         kDt_s);
             u.throttle_lever = velocity.step(
                 {reference(t), x.airframe.tas_mps, d.outputs.airframe.tas_dot_mps2, std::nullopt},
@@ -631,6 +811,98 @@ TEST_CASE("closed loop: airspeed step and ramp", "[control][closed_loop][velocit
   }
 }
 
+namespace {
+
+// Fig. 11's PID with a bare integrator (no limits, no conditional
+// integration), through the same throttle profile.
+struct BareVelocityLaw {
+  VelocityGains gains;
+  ThrottleProfile profile;
+  double integral_m;
+  double step(double error_mps, double error_rate_mps2, double dt_s) {
+    integral_m += error_mps * dt_s;
+    return profile.step(gains.proportional_per_mps * error_mps + gains.integral_per_m * integral_m +
+                            gains.derivative_per_mps2 * error_rate_mps2,
+                        dt_s);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("closed loop: airspeed anti-windup against the throttle upper limit",
+          "[control][closed_loop][velocity][windup]") {
+  // With the lever limited to military power (5), a demand 30 m/s above
+  // trim for 20 s is beyond the aircraft: the lever sits on the limit and
+  // the speed error stays large. When the demand returns to the trim speed
+  // the speed must come back without the wind-up undershoot. The limit
+  // implied is that of the loop itself: the undershoot is compared with an
+  // unsaturated return of the same size (a step down from the speed
+  // reached, flown without the limit ever being met).
+  constexpr double kMilitary = 5.0;
+  constexpr double kExcess_mps = 30.0;
+  constexpr double kReturn_s = 21.0;
+  const Flight flight = trimmed_flight(kAppendixE);
+  const double h0 = flight.trimmed.state.airframe.altitude_m;
+  const double v0 = flight.trimmed.state.airframe.tas_mps;
+  const double lever0 = flight.trimmed.inputs.throttle_lever;
+  const auto fly_speed = [&](const std::function<double(double, const AircraftState&,
+                                                        const AircraftDerivative&)>& lever) {
+    AltitudeController altitude(flight.gains.altitude);
+    return fly(flight, 120.0,
+               [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
+                 u.stick_lon =
+                     altitude.step({h0, x.airframe.altitude_m, d.rates.airframe.altitude_m,
+                                    x.airframe.gammaw_rad, 0.0, 0.0, x.airframe.tas_mps},
+                                   kDt_s);
+                 u.throttle_lever = lever(t, x, d);
+               });
+  };
+  const auto demand = [&](double t) { return t >= 1.0 && t < kReturn_s ? v0 + kExcess_mps : v0; };
+  VelocityController velocity(flight.gains.velocity, lever0, kMilitary);
+  double on_limit_s = 0.0, worst_integral_term = 0.0;
+  const auto limited =
+      fly_speed([&](double t, const AircraftState& x, const AircraftDerivative& d) {
+        const double lever = velocity.step(
+            {demand(t), x.airframe.tas_mps, d.outputs.airframe.tas_dot_mps2, 0.0}, kDt_s);
+        on_limit_s += lever == kMilitary ? kDt_s : 0.0;
+        worst_integral_term = std::max(
+            worst_integral_term, flight.gains.velocity.integral_per_m * velocity.integrator_m());
+        return lever;
+      });
+  BareVelocityLaw bare{flight.gains.velocity, ThrottleProfile(lever0, kMilitary),
+                       lever0 / flight.gains.velocity.integral_per_m};
+  const auto wound = fly_speed([&](double t, const AircraftState& x, const AircraftDerivative& d) {
+    return bare.step(demand(t) - x.airframe.tas_mps, -d.outputs.airframe.tas_dot_mps2, kDt_s);
+  });
+  const auto at_return = [](const std::vector<Sample>& s) {
+    return s[static_cast<std::size_t>(kReturn_s * 60)].tas_mps;
+  };
+  const double reached = at_return(limited);
+  // The unsaturated return: the controller (no upper limit) holds the speed
+  // reached, then steps back to trim at the same instant.
+  VelocityController fresh(flight.gains.velocity, lever0);
+  const auto unsaturated =
+      fly_speed([&](double t, const AircraftState& x, const AircraftDerivative& d) {
+        const double ref = t >= 1.0 && t < kReturn_s ? std::min(reached, v0 + (t - 1.0)) : v0;
+        return fresh.step({ref, x.airframe.tas_mps, d.outputs.airframe.tas_dot_mps2, 0.0}, kDt_s);
+      });
+  const StepMetrics m_limited = step_metrics(limited, tas_of, kReturn_s, reached, v0);
+  const StepMetrics m_wound = step_metrics(wound, tas_of, kReturn_s, at_return(wound), v0);
+  const StepMetrics m_unsaturated =
+      step_metrics(unsaturated, tas_of, kReturn_s, at_return(unsaturated), v0);
+  std::cout << "[closed loop] airspeed wind-up: lever on the military limit " << on_limit_s
+            << " s, speed reached +" << reached - v0 << " m/s; undershoot after the return "
+            << m_limited.overshoot_pct << " % (integrator limits + conditional integration), "
+            << m_wound.overshoot_pct << " % (bare integrator, from +" << at_return(wound) - v0
+            << " m/s), " << m_unsaturated.overshoot_pct
+            << " % (same return, never on the limit, from +" << at_return(unsaturated) - v0
+            << " m/s); worst KVi I " << worst_integral_term << "\n";
+  CHECK(on_limit_s > 15.0);
+  CHECK(worst_integral_term <= kMilitary + 1e-9);
+  CHECK(m_limited.overshoot_pct <= m_unsaturated.overshoot_pct + 10.0);
+  CHECK(m_wound.overshoot_pct > m_limited.overshoot_pct + 20.0);
+}
+
 TEST_CASE("closed loop: the Appendix E 3 g turn, throttle chatter",
           "[control][closed_loop][velocity][chatter]") {
   // Appendix E manoeuvre 1: right turn at 3 g, banked for 18 s from 2 s,
@@ -652,7 +924,7 @@ TEST_CASE("closed loop: the Appendix E 3 g turn, throttle chatter",
             u.stick_lat = bank.step(
                 {phi_ref, x.airframe.phi_rad, d.rates.airframe.phi_rad, bank_ref.rate(t)}, kDt_s);
             u.stick_lon = altitude.step({h0, x.airframe.altitude_m, d.rates.airframe.altitude_m,
-                                         x.airframe.gammaw_rad, phi_ref, 0.0},
+                                         x.airframe.gammaw_rad, phi_ref, 0.0, x.airframe.tas_mps},
                                         kDt_s);
             u.throttle_lever = velocity.step(
                 {v0, x.airframe.tas_mps, d.outputs.airframe.tas_dot_mps2, 0.0}, kDt_s);
@@ -808,10 +1080,10 @@ TEST_CASE("closed loop: envelope scan", "[.envelope]") {
             const auto s = fly(
                 flight, 40.0,
                 [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
-                  u.stick_lon =
-                      altitude.step({h0 + ft_to_m(t < 1.0 ? 0.0 : 20.0), x.airframe.altitude_m,
-                                     d.rates.airframe.altitude_m, x.airframe.gammaw_rad, 0.0, 0.0},
-                                    kDt_s);
+                  u.stick_lon = altitude.step({h0 + ft_to_m(t < 1.0 ? 0.0 : 20.0),
+                                               x.airframe.altitude_m, d.rates.airframe.altitude_m,
+                                               x.airframe.gammaw_rad, 0.0, 0.0, x.airframe.tas_mps},
+                                              kDt_s);
                 });
             const StepMetrics m =
                 step_metrics(s, altitude_of, 1.0, m_to_ft(h0), m_to_ft(h0) + 20.0);

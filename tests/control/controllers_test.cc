@@ -12,7 +12,9 @@
 #include "f111/control/altitude_controller.h"
 #include "f111/control/bank_controller.h"
 #include "f111/control/climb_angle_controller.h"
+#include "f111/control/controller_gains.h"
 #include "f111/control/velocity_controller.h"
+#include "f111/fcs/gearing.h"
 
 namespace f111 {
 
@@ -95,6 +97,46 @@ TEST_CASE("altitude controller: PD, climb-angle feedback, bank factor", "[contro
   CHECK(controller.step(input, kDt_s) == -1.0);
 }
 
+TEST_CASE("altitude controller: the optional turn stick feed-forward is eq. 20's turn stick",
+          "[control][altitude]") {
+  // 60° bank, level, 200 m/s: load factor 2 g, 1.5 g above cos φ. Eq. 20:
+  // δlon = -1.5 (4 + g·57.2958/V) / (pitch-rate demand per stick).
+  const double v = 200.0;
+  const double expected = -1.5 * (4.0 + 9.807 * 57.29577951 / v) / kPitchRateDemandPerStick_degps;
+  CHECK(turn_stick_feedforward(deg_to_rad(60.0), 0.0, v) == Approx(expected).epsilon(1e-6));
+  CHECK(turn_stick_feedforward(0.0, deg_to_rad(10.0), v) == Approx(0.0).margin(1e-12));
+  // Capped as the bank compensation: 4 g beyond 75.52°.
+  CHECK(turn_stick_feedforward(deg_to_rad(85.0), 0.0, v) ==
+        Approx(-(4.0 - std::cos(deg_to_rad(85.0))) * (4.0 + 9.807 * 57.29577951 / v) /
+               kPitchRateDemandPerStick_degps)
+            .epsilon(1e-6));
+  // In the controller: added to the PD law only when switched on.
+  AltitudeGains gains{-0.004, -0.0104, 0.012};
+  AltitudeControllerInput input;
+  input.altitude_ref_m = 1000.0;
+  input.altitude_m = 1000.0;
+  input.climb_rate_ref_mps = 0.0;
+  input.bank_ref_rad = deg_to_rad(60.0);
+  input.tas_mps = v;
+  AltitudeController plain(gains);
+  CHECK(plain.step(input, kDt_s) == 0.0);
+  gains.turn_stick_feedforward = true;
+  AltitudeController with_feedforward(gains);
+  CHECK(with_feedforward.step(input, kDt_s) == Approx(expected).epsilon(1e-6));
+  input.tas_mps = 0.0;
+  CHECK_THROWS_AS(with_feedforward.step(input, kDt_s), InputError);
+}
+
+TEST_CASE("gain overrides: the turn stick feed-forward switch", "[control][altitude]") {
+  const ControllerGains scheduled = schedule_controller_gains(26.0, 0.7, 400.0, 35000.0);
+  CHECK_FALSE(scheduled.altitude.turn_stick_feedforward);
+  ControllerGainOverrides overrides;
+  overrides.altitude.turn_stick_feedforward = true;
+  const ControllerGains g = apply_gain_overrides(scheduled, overrides);
+  CHECK(g.altitude.turn_stick_feedforward);
+  CHECK(g.altitude.proportional_per_m == scheduled.altitude.proportional_per_m);
+}
+
 TEST_CASE("altitude controller: a reference without a rate is differenced", "[control][altitude]") {
   AltitudeController controller({0.0, -0.0104, 0.0});
   AltitudeControllerInput input;
@@ -127,19 +169,58 @@ TEST_CASE("climb angle controller: PI + γ̇ through the Butterworth", "[control
 }
 
 TEST_CASE("climb angle controller: integrator limits and bumpless reset", "[control][climb]") {
+  // No proportional or rate term: a 1° error ramps the demand at Kγi per
+  // second, the stick stays inside its travel until the integral term alone
+  // reaches -1, and the integrator stops at the report's limit -1/Kγi.
+  const ClimbAngleGains integral_only{0.0, -0.046927, 0.0};
+  ClimbAngleController ramping(integral_only);
+  const ClimbAngleControllerInput one_degree_low{deg_to_rad(1.0), 0.0, 0.0};
+  for (int k = 0; k < 60 * 60; ++k) {
+    ramping.step(one_degree_low, 1.0 / 60.0);
+  }
+  CHECK(ramping.integrator_deg_s() == Approx(1.0 / 0.046927));
+  CHECK(ramping.step(one_degree_low, 1.0 / 60.0) == Approx(-1.0));
+
   const ClimbAngleGains gains{-0.0791, -0.046927, 0.033211};
   ClimbAngleController controller(gains);
-  const ClimbAngleControllerInput far_low{deg_to_rad(30.0), 0.0, 0.0};
-  for (int k = 0; k < 6000; ++k) {
-    controller.step(far_low, 1.0 / 60.0);
-  }
-  CHECK(controller.integrator_deg_s() == Approx(1.0 / 0.046927));
-  CHECK(controller.step(far_low, 1.0 / 60.0) == -1.0);
   controller.reset(0.1);
   const ClimbAngleControllerInput level{0.0, 0.0, 0.0};
   for (int k = 0; k < 60; ++k) {
     REQUIRE(controller.step(level, 1.0 / 60.0) == Approx(0.1).margin(1e-14));
   }
+}
+
+TEST_CASE("climb angle controller: conditional integration on a saturated stick",
+          "[control][climb][windup]") {
+  // A 30° error demands -0.0791 * 30 = -2.4 stick: the filtered stick
+  // passes full aft within about 0.3 s (the Butterworth step response is
+  // 42 % at 0.2 s) and the integrator is then held, instead of winding up
+  // to -1/Kγi = 21.3 deg s over the next 0.7 s.
+  const ClimbAngleGains gains{-0.0791, -0.046927, 0.033211};
+  ClimbAngleController controller(gains);
+  const ClimbAngleControllerInput far_low{deg_to_rad(30.0), 0.0, 0.0};
+  for (int k = 0; k < 60; ++k) {
+    controller.step(far_low, 1.0 / 60.0);
+  }
+  const double held = controller.integrator_deg_s();
+  CHECK(held > 0.0);
+  CHECK(held < 30.0 * 0.3);
+  for (int k = 0; k < 6000; ++k) {
+    REQUIRE(controller.step(far_low, 1.0 / 60.0) == -1.0);
+  }
+  CHECK(controller.integrator_deg_s() == held);
+  // Against a narrower eq. 25 band the hold starts at that band's edge.
+  ClimbAngleController banded(gains);
+  const StickLonBounds band{-0.3, 0.64};
+  for (int k = 0; k < 600; ++k) {
+    REQUIRE(banded.step(far_low, 1.0 / 60.0, band) >= -0.3);
+  }
+  CHECK(banded.integrator_deg_s() < held);
+  // An error of the other sign (unwinding) is integrated at once.
+  const ClimbAngleControllerInput far_high{deg_to_rad(-30.0), 0.0, 0.0};
+  const double before = banded.integrator_deg_s();
+  banded.step(far_high, 1.0 / 60.0, band);
+  CHECK(banded.integrator_deg_s() == Approx(before - 30.0 / 60.0));
 }
 
 TEST_CASE("bank controller: PID with lateral stick positive left", "[control][bank]") {

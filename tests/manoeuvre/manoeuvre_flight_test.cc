@@ -209,6 +209,17 @@ TEST_CASE("flight: Table 8 throttle step holds altitude", "[manoeuvre][flight]")
   CHECK(f.start.altitude_ft - h_min < 5.0);
 }
 
+TEST_CASE("flight: a throttle step to a target lever (military) whatever the trim lever",
+          "[manoeuvre][flight]") {
+  ThrottleStepSpec spec{ThrottleChangeMode::kTarget, 5.0, 100.0, 2.0, 12.0};
+  auto m = make_manoeuvre(spec);
+  const Flight f = fly({30000, 55, 0.8, 2000}, *m);
+  check_bumpless(f);
+  CHECK(f.start_inputs.throttle_lever < 4.0);
+  CHECK(f.at(10.0).inputs.throttle_lever == Approx(5.0).margin(1e-9));
+  CHECK(f.at(10.0).tas_mps > f.start.tas_mps);
+}
+
 TEST_CASE("flight: Table 9 acceleration/deceleration", "[manoeuvre][flight]") {
   AccelDecelSpec spec{SpeedChangeProfile::kAccelDecel, 34.0, 10.0, 10.0, 80.0};
   auto m = make_manoeuvre(spec);

@@ -225,6 +225,29 @@ TEST_CASE("check_spec: a throttle step needs a rise time of at least 0.5 s", "[m
   CHECK(problems[0].value == "missing");
 }
 
+TEST_CASE("check_spec: a target throttle change must be a lever position", "[manoeuvre]") {
+  PushOverPullUpSpec s = table10();
+  s.throttle.change_mode = ThrottleChangeMode::kTarget;
+  s.throttle.change = 16.0;
+  auto problems = check_spec(s);
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].field == "throttle/change");
+  CHECK(problems[0].allowed == "1 to 15");
+  s.throttle.change = 5.0;
+  CHECK(check_spec(s).empty());
+  ThrottleStepSpec step{ThrottleChangeMode::kTarget, 0.5, 20.0, 5.0, 50.0};
+  problems = check_spec(step);
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].field == "throttle_change");
+}
+
+TEST_CASE("throttle_offset: absolute, percentage and target changes", "[manoeuvre]") {
+  CHECK(throttle_offset(ThrottleChangeMode::kAbsolute, 1.5, 3.0) == 1.5);
+  CHECK(throttle_offset(ThrottleChangeMode::kPercentage, 10.0, 3.0) == Approx(0.3));
+  CHECK(throttle_offset(ThrottleChangeMode::kTarget, 5.0, 3.0) == 2.0);
+  CHECK(throttle_offset(ThrottleChangeMode::kTarget, 1.0, 3.0) == -2.0);
+}
+
 TEST_CASE("check_spec: dive and climb angles and altitude bounds", "[manoeuvre]") {
   DiveClimbSpec s = table15();
   s.gamma_min_deg = 5.0;

@@ -156,6 +156,7 @@ TEST_CASE("defaults fill what a scenario leaves out", "[scenario]") {
   CHECK(s.simulation_rate_hz == 60.0);
   CHECK_FALSE(s.gain_overrides.alpha.proportional_per_deg.has_value());
   CHECK_FALSE(s.gain_overrides.altitude.proportional_per_m.has_value());
+  CHECK_FALSE(s.gain_overrides.altitude.turn_stick_feedforward);
   CHECK_FALSE(s.gain_overrides.velocity.integral_per_m.has_value());
 
   const auto& descent = nth<f111::AltitudeChangeSpec>(s, 0);
@@ -178,6 +179,7 @@ TEST_CASE("gain overrides reach their controller's fields; data_dir is relative 
   CHECK(g.altitude.proportional_per_m == -0.005);
   CHECK(g.altitude.derivative_per_mps == -0.011);
   CHECK(g.altitude.climb_angle_per_deg == 0.013);
+  CHECK(g.altitude.turn_stick_feedforward);
   CHECK(g.climb_angle.proportional_per_deg == -0.08);
   CHECK(g.climb_angle.integral_per_deg_s == -0.05);
   CHECK(g.climb_angle.climb_rate_per_degps == 0.04);

@@ -31,8 +31,15 @@ inline constexpr double kPoundsPerHourPerKgPerSecond = 7934.4;
 // Pounds (mass) to kilograms.
 inline constexpr double kKgPerPound = 0.45359237;
 
-// Knots to metres per second.
-inline constexpr double kMpsPerKnot = 1852.0 / 3600.0;
+// Knots to metres per second; a nautical mile is 1852 m.
+inline constexpr double kMetresPerNauticalMile = 1852.0;
+inline constexpr double kMpsPerKnot = kMetresPerNauticalMile / 3600.0;
+
+// The units of what the console prints (report §UNITS): SI, or British
+// (mass lb, airspeed kn, rate of climb ft/min, range nmi, thrust lbf, fuel
+// flow lb/h). Altitude is always in feet, normal acceleration in g, and the
+// library and the output files are SI whatever is chosen.
+enum class UnitSystem { kSI, kBritish };
 
 constexpr double deg_to_rad(double angle_deg) { return angle_deg * kRadPerDeg; }
 constexpr double rad_to_deg(double angle_rad) { return angle_rad * kDegPerRad; }
@@ -44,5 +51,8 @@ constexpr double lb_to_kg(double mass_lb) { return mass_lb * kKgPerPound; }
 constexpr double kg_to_lb(double mass_kg) { return mass_kg / kKgPerPound; }
 constexpr double kn_to_mps(double speed_kn) { return speed_kn * kMpsPerKnot; }
 constexpr double mps_to_kn(double speed_mps) { return speed_mps / kMpsPerKnot; }
+constexpr double N_to_lbf(double force_N) { return force_N / kNewtonsPerPoundForce; }
+constexpr double m_to_nmi(double length_m) { return length_m / kMetresPerNauticalMile; }
+constexpr double mps_to_ftpm(double speed_mps) { return m_to_ft(speed_mps) * 60.0; }
 
 }  // namespace f111

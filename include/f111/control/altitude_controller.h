@@ -12,6 +12,7 @@
 // is argued in docs/controllers.md). No integrator, so no anti-windup
 // (§3.2.2); the price is a steady droop in turns, e.g. about 16 m (52 ft)
 // in a 2 g level turn, where the stick of eq. 20 must come from the error.
+// An optional feed-forward of that stick (not in the report) removes it.
 
 namespace f111 {
 
@@ -30,7 +31,14 @@ struct AltitudeControllerInput {
   double bank_ref_rad = 0.0;     // φ_ref, not the aircraft's bank (§3.2.2)
   // ḣ_ref from the generator; if absent the reference is differenced.
   std::optional<double> climb_rate_ref_mps;
+  double tas_mps = 0.0;  // V, for the turn stick feed-forward (eq. 20) only
 };
+
+// The turn stick feed-forward (AltitudeGains::turn_stick_feedforward):
+// eq. 20's stick for the load factor cos γ / cos φ_ref that holds a level
+// turn at the reference bank, with 1/cos φ_ref capped as the bank
+// compensation (4 g). Zero for a wings-level reference.
+double turn_stick_feedforward(double bank_ref_rad, double climb_angle_rad, double tas_mps);
 
 class AltitudeController {
  public:

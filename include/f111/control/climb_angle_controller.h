@@ -5,11 +5,15 @@
 #include "f111/control/second_order_filter.h"
 
 // The climb angle controller (§3.2.3, Fig. 9):
-//   I  <- sat(I + (γ_ref - γ) dt, [0.64/Kγi, -1/Kγi])
+//   I  <- sat(I + (γ_ref - γ) dt, [0.64/Kγi, -1/Kγi])  (unless held, below)
 //   δ̃lon = Kγp (γ_ref - γ) + Kγi I + Kγd γ̇
 //   δlon = sat(F(s) δ̃lon, [-1, 0.64]),  F the Butterworth of eq. 17
 // with γ in degrees. The filter's state is never clipped: the limiter acts
-// on its output only.
+// on its output only. In addition to the report's integrator limits the
+// integrator is held while the filtered stick is beyond the band in force
+// (the physical travel narrowed by eq. 25/47/67) and the error would push
+// it further: the limits alone let the small Kγi wind up on a narrow band
+// (docs/controllers.md, "Anti-windup").
 
 namespace f111 {
 

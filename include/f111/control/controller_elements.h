@@ -24,6 +24,10 @@ struct StickLonBounds {
 // travel. Throws InputError if lower > upper.
 double limit_stick_lon(double demand, const StickLonBounds& bounds = {});
 
+// The band limit_stick_lon actually holds the stick in: both bounds clamped
+// to the physical travel. Throws InputError if lower > upper.
+StickLonBounds effective_stick_lon_bounds(const StickLonBounds& bounds);
+
 // The lateral stick limiter of Fig. 10: -1..1.
 double limit_stick_lat(double demand);
 

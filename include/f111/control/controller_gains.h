@@ -33,6 +33,11 @@ struct AltitudeGains {
   double proportional_per_m = 0.0;   // Khp, stick per m of error
   double derivative_per_mps = 0.0;   // Khd, stick per m/s of error rate
   double climb_angle_per_deg = 0.0;  // Khγ, stick per deg of γ
+  // Not the report's: add eq. 20's steady stick for the reference bank's
+  // level-turn load factor, so that a turn's stick need not come from an
+  // altitude error (docs/controllers.md, "Turn stick feed-forward"). Off
+  // in the schedule; a scenario turns it on through gain_overrides.
+  bool turn_stick_feedforward = false;
 };
 
 // Climb angle (Fig. 9): PI on the γ error plus γ̇ feedback.
@@ -113,6 +118,7 @@ struct AltitudeGainOverrides {
   std::optional<double> proportional_per_m;
   std::optional<double> derivative_per_mps;
   std::optional<double> climb_angle_per_deg;
+  bool turn_stick_feedforward = false;  // a switch, not a gain: false keeps the report's law
 };
 struct ClimbAngleGainOverrides {
   std::optional<double> proportional_per_deg;

@@ -1,6 +1,7 @@
 #pragma once
 
-// The ten discrete manoeuvre generators (report §4), one factory each;
+// The ten discrete manoeuvre generators (report §4) and the general one
+// (§5), one factory each;
 // make_manoeuvre (specs.h) dispatches to them. Each generator follows Table
 // 7's controller assignment, holds ManoeuvreStart::gains for the whole
 // manoeuvre, and starts bumplessly: every reference starts at the
@@ -35,6 +36,44 @@ std::unique_ptr<Manoeuvre> make_dive_climb(const DiveClimbSpec& spec);
 std::unique_ptr<Manoeuvre> make_altitude_change_turn(const AltitudeChangeTurnSpec& spec,
                                                      const TurnOptions& options = {});
 std::unique_ptr<Manoeuvre> make_hook_turn(const HookTurnSpec& spec);
+
+// The general manoeuvre (§5, Table 7) from its track: spec.track if
+// loaded, else read_track(spec.track_file, spec.kind) (throws InputError for
+// a bad file or a duration_s beyond the track). vbh: V, φ, h to the
+// velocity, bank and altitude controllers; vban: V, φ and a_n (eq. 21
+// through the α controller or eq. 20's stick); xyh: CartesianReference's V
+// and φ (eqs. 50–66) with the track's h, and the eq. 67 stick limit.
+std::unique_ptr<Manoeuvre> make_general(const GeneralSpec& spec);
+
+// Eq. 48's lead-lag on the preliminary a_n reference,
+//   a_n,ref(s) = (s/ω_lead + 1)/(s/ω_lag + 1) ã_n(s),  ω_lead = 3, ω_lag = 60 rad/s,
+// which eq. 49's 60 Hz coefficients are the Tustin discretisation of.
+inline constexpr double kNormalAccelLeadCorner_radps = 3.0;
+inline constexpr double kNormalAccelLagCorner_radps = 60.0;
+
+// y(k) = input_now x(k) + input_previous x(k-1) + output_previous y(k-1).
+struct LeadLagCoefficients {
+  double input_now = 0.0;
+  double input_previous = 0.0;
+  double output_previous = 0.0;
+};
+
+// Eq. 48 by Tustin at dt_s; at 1/60 s eq. 49's 13.6667, -13.0000, 0.3333.
+// Throws InputError unless dt_s > 0.
+LeadLagCoefficients normal_accel_lead_lag_coefficients(double dt_s);
+
+// The eq. 48–49 filter, at rest at its first input.
+class NormalAccelLeadLag {
+ public:
+  explicit NormalAccelLeadLag(double dt_s);
+  void reset(double value);
+  double step(double input);
+
+ private:
+  LeadLagCoefficients coefficients_;
+  double previous_input_ = 0.0;
+  double previous_output_ = 0.0;
+};
 
 // The altitude reference filter of eqs. 37–41 as designed at a start
 // condition.

@@ -1,12 +1,11 @@
 #pragma once
 
 // The design parameters of the ten discrete manoeuvres (report §4, Tables
-// 8–17), one plain struct per manoeuvre. Field names are the scenario
-// file's JSON keys (snake_case, unit suffix); a nested struct is a nested
-// JSON object ("throttle": {...}). Fields the report makes conditional on
-// an option (e.g. the bank angle of a turn specified by bank angle) are
-// std::optional: check_spec() names a missing one. Defaults are the
-// report's where it has one (K_an = 1.3, eq. 40; K_T by altitude, eq. 41).
+// 8–17) and of the general manoeuvre (§5), one plain struct per manoeuvre. Field names are the
+// scenario file's JSON keys (snake_case, unit suffix); a nested struct is a nested JSON object
+// ("throttle": {...}). Fields the report makes conditional on an option (e.g. the bank angle of a
+// turn specified by bank angle) are std::optional: check_spec() names a missing one. Defaults are
+// the report's where it has one (K_an = 1.3, eq. 40; K_T by altitude, eq. 41).
 //
 // visit_fields(spec, visitor) calls visitor(name, field, rule) for every
 // field in declaration order, so that a parser or writer can work from these names
@@ -23,6 +22,7 @@
 #include <vector>
 
 #include "f111/manoeuvre/manoeuvre.h"
+#include "f111/track/track.h"
 
 namespace f111 {
 
@@ -36,14 +36,19 @@ enum class TurnSpecification { kBankAngle, kNormalAccel };
 enum class PitchSpecification { kAlphaChange, kNormalAccel };
 // Acceleration/deceleration and back, or one way only (§4.2).
 enum class SpeedChangeProfile { kAccelDecel, kOneWay };
-// Absolute change in lever position, or percentage of the start lever.
-enum class ThrottleChangeMode { kAbsolute, kPercentage };
+// Absolute change in lever positions, percentage of the start lever, or a
+// target lever position whatever the start (e.g. "to military", §7's
+// throttle profiles, whose start lever differs from case to case).
+enum class ThrottleChangeMode { kAbsolute, kPercentage, kTarget };
 // The throttle of a manoeuvre whose velocity controller is optional (Table
 // 7): the velocity controller holds the start speed, the lever is held,
 // or a scripted step or ramp of the lever (§4.3, §4.8).
 enum class ThrottleMode { kConstantSpeed, kConstantThrottle, kStep, kRamp };
 // Which segments a dive-and-climb flies, and in which order (§4.8).
 enum class DiveClimbSequence { kDive, kClimb, kDiveClimb, kClimbDive };
+// How the V/φ/an general form flies a_n (§5.2, §3.2.6): an α reference by
+// eq. 21 for the α controller, or the steady-state stick of eq. 20.
+enum class NormalAccelMethod { kAlphaController, kStickPrediction };
 
 template <class Enum>
 struct EnumName {
@@ -64,8 +69,23 @@ inline constexpr std::array<EnumName<PitchSpecification>, 2> kPitchSpecification
      {PitchSpecification::kNormalAccel, "normal_accel"}}};
 inline constexpr std::array<EnumName<SpeedChangeProfile>, 2> kSpeedChangeProfileNames = {
     {{SpeedChangeProfile::kAccelDecel, "accel_decel"}, {SpeedChangeProfile::kOneWay, "one_way"}}};
-inline constexpr std::array<EnumName<ThrottleChangeMode>, 2> kThrottleChangeModeNames = {
-    {{ThrottleChangeMode::kAbsolute, "absolute"}, {ThrottleChangeMode::kPercentage, "percentage"}}};
+inline constexpr std::array<EnumName<ThrottleChangeMode>, 3> kThrottleChangeModeNames = {
+    {{ThrottleChangeMode::kAbsolute, "absolute"},
+     {ThrottleChangeMode::kPercentage, "percentage"},
+     {ThrottleChangeMode::kTarget, "target"}}};
+
+// The lever offset a change asks for from `start_lever`.
+constexpr double throttle_offset(ThrottleChangeMode mode, double change, double start_lever) {
+  switch (mode) {
+    case ThrottleChangeMode::kPercentage:
+      return start_lever * change / 100.0;
+    case ThrottleChangeMode::kTarget:
+      return change - start_lever;
+    case ThrottleChangeMode::kAbsolute:
+      break;
+  }
+  return change;
+}
 inline constexpr std::array<EnumName<ThrottleMode>, 4> kThrottleModeNames = {
     {{ThrottleMode::kConstantSpeed, "constant_speed"},
      {ThrottleMode::kConstantThrottle, "constant_throttle"},
@@ -76,6 +96,15 @@ inline constexpr std::array<EnumName<DiveClimbSequence>, 4> kDiveClimbSequenceNa
      {DiveClimbSequence::kClimb, "climb"},
      {DiveClimbSequence::kDiveClimb, "dive_climb"},
      {DiveClimbSequence::kClimbDive, "climb_dive"}}};
+
+inline constexpr std::array<EnumName<NormalAccelMethod>, 2> kNormalAccelMethodNames = {
+    {{NormalAccelMethod::kAlphaController, "alpha_controller"},
+     {NormalAccelMethod::kStickPrediction, "stick_prediction"}}};
+// The general forms' triplets by their track names (track_kind_name).
+inline constexpr std::array<EnumName<TrackKind>, 3> kTrackKindNames = {
+    {{TrackKind::kVelocityBankAltitude, "vbh"},
+     {TrackKind::kVelocityBankNormalAccel, "vban"},
+     {TrackKind::kCartesian, "xyh"}}};
 
 constexpr std::span<const EnumName<TurnDirection>> enum_names(TurnDirection) {
   return kTurnDirectionNames;
@@ -101,6 +130,10 @@ constexpr std::span<const EnumName<ThrottleMode>> enum_names(ThrottleMode) {
 constexpr std::span<const EnumName<DiveClimbSequence>> enum_names(DiveClimbSequence) {
   return kDiveClimbSequenceNames;
 }
+constexpr std::span<const EnumName<NormalAccelMethod>> enum_names(NormalAccelMethod) {
+  return kNormalAccelMethodNames;
+}
+constexpr std::span<const EnumName<TrackKind>> enum_names(TrackKind) { return kTrackKindNames; }
 
 template <class Enum>
 concept ManoeuvreEnum = requires(Enum value) {
@@ -156,7 +189,7 @@ inline constexpr double kDefaultZeroLiftAlpha_deg = -0.6;
 struct ThrottleSpec {
   ThrottleMode mode = ThrottleMode::kConstantSpeed;
   ThrottleChangeMode change_mode = ThrottleChangeMode::kAbsolute;
-  std::optional<double> change;       // ΔδT, lever positions or percent (step, ramp)
+  std::optional<double> change;       // ΔδT (lever positions, percent) or the target lever
   std::optional<double> delay_s;      // t0T, since the manoeuvre start (step, ramp)
   std::optional<double> rise_time_s;  // t_rT (step, ramp)
   std::optional<double> upper_limit;  // lever 1..15; absent = 15
@@ -165,7 +198,7 @@ struct ThrottleSpec {
 // 1. Level flight step change in throttle (§4.1, Table 8). Altitude held.
 struct ThrottleStepSpec {
   ThrottleChangeMode change_mode = ThrottleChangeMode::kAbsolute;
-  double throttle_change = 0.0;  // ΔδT, lever positions or percent (change_mode)
+  double throttle_change = 0.0;  // ΔδT (lever positions, percent) or target lever (change_mode)
   double hold_s = 0.0;           // t_h, the new lever held for; > duration = permanent
   double delay_s = 0.0;          // t0
   double duration_s = 0.0;       // t_d
@@ -300,16 +333,44 @@ struct HookTurnSpec {
   double duration_s = 0.0;
 };
 
+// The report's time advance of the a_n reference, the typical lag of the
+// aircraft's normal-acceleration response (§5.2).
+inline constexpr double kReportNormalAccelTimeAdvance_s = 0.6;
+
+// 11. A general manoeuvre flown from a reference trajectory file (§5,
+// Table 7): V/φ/h (§5.1), V/φ/an (§5.2) or Xe/Ye/h (§5.3). track_file is
+// relative to the scenario file; parse_scenario loads it into `track`
+// (not a scenario key). Options apply to one kind only: the a_n method,
+// lead-lag (eqs. 48–49) and time advance to vban; the ground-track
+// augmentation (eqs. 60–65) and the limits (eqs. 66–67) to xyh. A
+// scripted throttle (step, ramp) or a held lever is a vban option (§5.2);
+// vbh and xyh fly V by the velocity controller.
+struct GeneralSpec {
+  std::string track_file;
+  TrackKind kind = TrackKind::kVelocityBankAltitude;
+  ThrottleSpec throttle;  // constant_speed: the velocity controller tracks the file's V
+  NormalAccelMethod normal_accel_method = NormalAccelMethod::kAlphaController;
+  bool lead_lag_filter = false;                            // eqs. 48–49
+  double time_advance_s = 0.0;                             // 0 or the report's 0.6 s
+  double zero_lift_alpha_deg = kDefaultZeroLiftAlpha_deg;  // α_zl of eq. 21
+  bool ground_track_augmentation = false;                  // eqs. 60–65
+  std::optional<double> turn_normal_accel_limit_g;         // a_n,turn, eq. 66
+  std::optional<double> normal_accel_limit_g;              // a_n,max, eq. 67; > a_n,turn
+  std::optional<double> duration_s;                        // absent: the track's duration
+  std::shared_ptr<const Track> track;                      // loaded; not visited
+};
+
 using ManoeuvreSpec = std::variant<ThrottleStepSpec, AccelDecelSpec, PushOverPullUpSpec, PullUpSpec,
                                    LevelTurnSpec, AlphaTurnSpec, AltitudeChangeSpec, DiveClimbSpec,
-                                   AltitudeChangeTurnSpec, HookTurnSpec>;
+                                   AltitudeChangeTurnSpec, HookTurnSpec, GeneralSpec>;
 
 // The scenario type name of each spec: "throttle_step", "accel_decel",
 // "pushover_pullup", "pullup", "level_turn", "alpha_turn",
-// "altitude_change", "dive_climb", "altitude_change_turn", "hook_turn".
+// "altitude_change", "dive_climb", "altitude_change_turn", "hook_turn",
+// "general".
 std::string_view manoeuvre_type_name(const ManoeuvreSpec& spec);
 
-// All ten names in the order of the variant (and of §4).
+// All eleven names in the order of the variant (§4, then §5).
 std::span<const std::string_view> manoeuvre_type_names();
 
 // A default-constructed spec of the named type, or nothing for an unknown
@@ -325,6 +386,10 @@ struct SpecProblem {
   std::string allowed;
   std::string message;  // what is wrong, in words
 };
+
+// The problems of a general spec's loaded track against the spec: the
+// track's kind and duration_s within the track (empty without a track).
+std::vector<SpecProblem> check_general_track(const GeneralSpec& spec);
 
 // Every problem the report's rules find in a spec (empty when valid):
 // ranges, fields required by the chosen options, and the report's
@@ -480,6 +545,22 @@ void visit_fields(Spec& s, Visitor&& v) {
   v("normal_accel_g", s.normal_accel_g, FieldRule::kOptional);
   v("delay_s", s.delay_s, FieldRule::kRequired);
   v("duration_s", s.duration_s, FieldRule::kRequired);
+}
+
+template <class Spec, class Visitor>
+requires std::is_same_v<std::remove_const_t<Spec>, GeneralSpec>
+void visit_fields(Spec& s, Visitor&& v) {
+  v("track_file", s.track_file, FieldRule::kRequired);
+  v("kind", s.kind, FieldRule::kRequired);
+  v("throttle", s.throttle, FieldRule::kDefaulted);
+  v("normal_accel_method", s.normal_accel_method, FieldRule::kDefaulted);
+  v("lead_lag_filter", s.lead_lag_filter, FieldRule::kDefaulted);
+  v("time_advance_s", s.time_advance_s, FieldRule::kDefaulted);
+  v("zero_lift_alpha_deg", s.zero_lift_alpha_deg, FieldRule::kDefaulted);
+  v("ground_track_augmentation", s.ground_track_augmentation, FieldRule::kDefaulted);
+  v("turn_normal_accel_limit_g", s.turn_normal_accel_limit_g, FieldRule::kOptional);
+  v("normal_accel_limit_g", s.normal_accel_limit_g, FieldRule::kOptional);
+  v("duration_s", s.duration_s, FieldRule::kOptional);
 }
 
 }  // namespace f111

@@ -7,6 +7,7 @@
 // come from visit_fields; ranges and the report's consistency rules come
 // from check_spec, whose problems are given the JSON pointer of the field.
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -21,8 +22,26 @@ namespace f111 {
 // array). A well-formed entry is appended to `out` and checked with
 // check_spec; an entry with a problem in its keys or value types is
 // reported and not checked further (its spec would hold stand-in values).
+// When `pointers` is given it receives the JSON pointer of each spec
+// appended to `out`.
 void read_manoeuvres(const nlohmann::json& array, const std::string& pointer,
-                     std::vector<ManoeuvreSpec>& out, std::vector<ScenarioProblem>& problems);
+                     std::vector<ManoeuvreSpec>& out, std::vector<ScenarioProblem>& problems,
+                     std::vector<std::string>* pointers = nullptr);
+
+// Reads the track of every general manoeuvre of `specs` (whose entries are
+// at `pointers`), its track_file relative to the folder of `source`, into
+// the spec. A file read_track rejects is a problem at ".../track_file" with
+// the reader's message (file, line); a track the spec does not fit (kind,
+// duration_s) one at the field.
+void load_general_tracks(std::vector<ManoeuvreSpec>& specs,
+                         const std::vector<std::string>& pointers,
+                         const std::filesystem::path& source,
+                         std::vector<ScenarioProblem>& problems);
+
+// The folder-relative path of a general manoeuvre's track: track_file
+// against the folder of `source` (unchanged when absolute).
+std::filesystem::path resolved_track_file(const std::string& track_file,
+                                          const std::filesystem::path& source);
 
 // Reads one entry; nothing when it has any problem.
 std::optional<ManoeuvreSpec> read_manoeuvre(const nlohmann::json& entry, const std::string& pointer,

@@ -11,13 +11,12 @@
 #include <vector>
 
 #include "f111/common/error.h"
+#include "f111/common/units.h"
 #include "f111/control/controller_gains.h"
 #include "f111/manoeuvre/specs.h"
 #include "f111/scenario/scenario_problem.h"
 
 namespace f111 {
-
-enum class UnitSystem { kSI, kBritish };
 
 struct AircraftSpec {
   double mass_kg = 30000.0;
@@ -45,8 +44,9 @@ struct Scenario {
   double output_rate_hz = 10.0;  // samples per second in the output files, <= sim rate
   double simulation_rate_hz = 60.0;
   ControllerGainOverrides gain_overrides;
-  std::vector<ManoeuvreSpec> manoeuvres;
-  nlohmann::json raw;  // the file as read, echoed into summary.json
+  std::vector<ManoeuvreSpec> manoeuvres;        // general ones with their track loaded
+  std::vector<std::string> manoeuvre_pointers;  // the JSON pointer of each, "/manoeuvres/0", ...
+  nlohmann::json raw;                           // the file as read, echoed into summary.json
 };
 
 // The limits a scenario's values are checked against besides TrimLimits

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "f111/aircraft/aircraft.h"
+#include "f111/common/units.h"
 #include "f111/control/controller_gains.h"
 #include "f111/database/table.h"
 #include "f111/io/sample.h"
@@ -63,7 +64,9 @@ struct FlightSummary {
   double wall_time_s = 0.0;
 
   std::string BriefReport() const;
-  std::string FullReport() const;
+  // The trim, each manoeuvre's flight-condition block and the brief report,
+  // in the console units.
+  std::string FullReport(UnitSystem units = UnitSystem::kSI) const;
 };
 
 // Receives the flight as it is flown; every method has a default that does
@@ -84,8 +87,9 @@ class FlightObserver {
 // summary (failure) rather than thrown.
 FlightSummary fly(FlightPlan& plan, FlightObserver& observer);
 
-// The report's end-of-manoeuvre flight-condition block for a sample.
-std::string flight_condition_report(const Sample& sample);
+// The report's end-of-manoeuvre flight-condition block for a sample, in the
+// console units (§UNITS: British prints thrust lbf, velocity kn, Xe/Ye nmi).
+std::string flight_condition_report(const Sample& sample, UnitSystem units = UnitSystem::kSI);
 
 // summary.json: status, failure, trim, manoeuvres (type, start_time_s,
 // end_time_s, end_state keyed like all.csv), out_of_range_lookups, and the

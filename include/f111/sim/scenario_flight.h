@@ -5,6 +5,7 @@
 // the gain overrides and one generator per manoeuvre.
 
 #include <filesystem>
+#include <memory>
 
 #include "f111/scenario/scenario.h"
 #include "f111/sim/flight.h"
@@ -15,5 +16,10 @@ namespace f111 {
 // default_data_dir(). Throws
 // InputError for an unknown database variant or unreadable files.
 FlightPlan make_flight_plan(const Scenario& scenario, const std::filesystem::path& data_dir = {});
+
+// The same with a database already loaded (shared read-only, e.g. by the
+// flights of a batch); throws InputError for a null database.
+FlightPlan make_flight_plan(const Scenario& scenario,
+                            std::shared_ptr<const AircraftDatabase> database);
 
 }  // namespace f111

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "f111/aircraft/aircraft.h"
+#include "f111/common/units.h"
 #include "f111/fcs/fcs_types.h"
 
 namespace f111 {
@@ -97,8 +98,17 @@ struct TrimSummary {
 
   double max_residual() const;
   std::string BriefReport() const;  // the report's Appendix E trim block
+  // The same in the console units of §UNITS: mass lb, speed kn, thrust lbf,
+  // positions nmi (SI: identical to BriefReport()).
+  std::string BriefReport(UnitSystem units) const;
   std::string FullReport() const;
 };
+
+// The report's flight-condition block (Appendix E) in the chosen units; SI is
+// aircraft's flight_condition_block. British: thrust lbf, velocity kn, Xe and
+// Ye nmi (altitude ft and angles deg in both).
+std::string flight_condition_block(const AircraftState& state, const PilotInputs& inputs,
+                                   const AircraftOutputs& outputs, UnitSystem units);
 
 // Trims `model` at `condition`. Never throws for a condition that cannot be
 // trimmed: the summary says why. Throws InputError only for options that

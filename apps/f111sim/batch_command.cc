@@ -1,0 +1,119 @@
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "commands.h"
+#include "f111/batch/batch_run.h"
+#include "f111/batch/matrix.h"
+#include "f111/common/error.h"
+#include "f111/scenario/scenario.h"
+
+namespace f111::app {
+namespace {
+
+struct BatchCommandOptions {
+  std::string matrix;
+  std::string out_dir = "batch-out";
+  int jobs = 0;
+  std::string shard = "1/1";
+  std::string data_dir;
+  int merge = 0;
+  bool keep_going = false;
+};
+
+// With --keep-going the generated scenarios are not checked up front: an
+// invalid one fails its case only.
+Matrix read_matrix_file(const BatchCommandOptions& options) {
+  if (!options.keep_going) return load_matrix(options.matrix);
+  std::ifstream in(options.matrix);
+  if (!in) return load_matrix(options.matrix);  // names the missing file
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::vector<ScenarioProblem> problems;
+  const nlohmann::json document = parse_scenario_text(text.str(), options.matrix, problems);
+  if (!problems.empty()) throw ScenarioError(options.matrix, problems);
+  return parse_matrix(document, options.matrix);
+}
+
+class Progress {
+ public:
+  Progress() : terminal_(isatty(fileno(stderr)) != 0) {}
+  void operator()(int done, int total, const CaseResult& result) const {
+    if (terminal_) {
+      fmt::print(stderr, "\r[{}/{}] {} {} ({:.1f} s)\033[K", done, total, result.id,
+                 result.ok ? "ok" : "FAILED", result.wall_time_s);
+      if (done == total) fmt::print(stderr, "\n");
+    }
+    if (!result.ok) {
+      fmt::print(stderr, "{}f111sim batch: case {} failed: {}\n", terminal_ ? "\r\033[K" : "",
+                 result.id, result.reason);
+    }
+  }
+
+ private:
+  bool terminal_;
+};
+
+int run_batch_command(const BatchCommandOptions& options) {
+  const Matrix matrix = read_matrix_file(options);
+  const std::filesystem::path out_dir = options.out_dir;
+  if (options.merge > 0) {
+    merge_shard_indexes(matrix, out_dir, options.merge);
+    fmt::print("Merged {} shard indexes into {}\n", options.merge,
+               (out_dir / "index.csv").string());
+    return kExitOk;
+  }
+  const Shard shard = parse_shard(options.shard);
+  const std::vector<BatchCase> cases = select_shard(expand_cases(matrix), shard);
+  BatchOptions batch{out_dir, options.jobs, options.data_dir};
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<CaseResult> results = run_batch(matrix, cases, batch, Progress());
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::filesystem::path index = out_dir / index_file_name(shard);
+  write_index_file(index, matrix, results);
+  const auto failed = std::count_if(results.begin(), results.end(),
+                                    [](const CaseResult& result) { return !result.ok; });
+  fmt::print("{} cases (shard {}/{}): {} ok, {} failed; {:.2f} s wall time with {} threads\n",
+             results.size(), shard.index, shard.count, static_cast<long>(results.size()) - failed,
+             failed, wall_s, options.jobs > 0 ? fmt::format("{}", options.jobs) : "all");
+  fmt::print("Index: {}\n", index.string());
+  return failed == 0 ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+void add_batch_command(CLI::App& parent, int* exit_status) {
+  auto options = std::make_shared<BatchCommandOptions>();
+  CLI::App* cmd = parent.add_subcommand(
+      "batch",
+      "Run a scenario matrix (docs/batch.md): every case an independent flight, in parallel,\n"
+      "into --out/<case id>/, and an index CSV of the cases, their status and figures.\n"
+      "Exit status 2 for a bad matrix (every problem listed), 1 if any case failed.");
+  cmd->add_option("matrix", options->matrix, "Matrix file (JSON)")->required();
+  cmd->add_option("--out", options->out_dir,
+                  "Output folder (created if missing; default "
+                  "batch-out)");
+  cmd->add_option("--jobs", options->jobs, "Threads (default: every local core)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--shard", options->shard,
+                  "Run only slice K of N (K/N, 1-based, round-robin); its index is\n"
+                  "index.shard-K-of-N.csv");
+  cmd->add_option("--merge", options->merge,
+                  "Run nothing: join the N shard indexes in --out into index.csv")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--data-dir", options->data_dir,
+                  "Folder holding database/ (default: each scenario's, else the shipped data)");
+  cmd->add_flag("--keep-going", options->keep_going,
+                "Do not check the generated scenarios first: an invalid one fails its case only");
+  cmd->callback([options, exit_status] { *exit_status = run_batch_command(*options); });
+}
+
+}  // namespace f111::app

@@ -1,0 +1,277 @@
+#include "f111/batch/batch_run.h"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <ostream>
+#include <set>
+#include <utility>
+
+#include "f111/common/data_path.h"
+#include "f111/common/error.h"
+#include "f111/database/aircraft_database.h"
+#include "f111/io/flight_recorder.h"
+#include "f111/scenario/scenario.h"
+#include "f111/sim/flight.h"
+#include "f111/sim/scenario_flight.h"
+
+namespace f111 {
+namespace {
+
+using json = nlohmann::json;
+using DatabaseKey = std::pair<std::string, std::string>;  // data folder, variant
+using Databases = std::map<DatabaseKey, std::shared_ptr<const AircraftDatabase>>;
+
+// The scenario as make_flight_plan reads it, or the reason it cannot be.
+struct PreparedCase {
+  std::optional<Scenario> scenario;
+  std::string reason;
+  DatabaseKey database;
+};
+
+std::filesystem::path data_folder(const Scenario& scenario, const BatchOptions& options) {
+  if (!options.data_dir.empty()) return options.data_dir;
+  return scenario.aircraft.data_dir.empty() ? default_data_dir() : scenario.aircraft.data_dir;
+}
+
+PreparedCase prepare(const BatchCase& c, const Matrix& matrix, const BatchOptions& options) {
+  PreparedCase prepared;
+  try {
+    prepared.scenario = parse_scenario(c.scenario, matrix.base_source);
+    prepared.database = {data_folder(*prepared.scenario, options).string(),
+                         prepared.scenario->aircraft.database};
+  } catch (const std::exception& error) {
+    prepared.reason = fmt::format("invalid scenario: {}", error.what());
+  }
+  return prepared;
+}
+
+// Loaded once each, before the threads start; a folder that cannot be read
+// fails only the cases that use it.
+Databases load_databases(const std::vector<PreparedCase>& prepared,
+                         std::map<DatabaseKey, std::string>& load_errors) {
+  Databases databases;
+  for (const PreparedCase& p : prepared) {
+    if (!p.scenario || databases.count(p.database) || load_errors.count(p.database)) continue;
+    try {
+      databases[p.database] = std::make_shared<const AircraftDatabase>(AircraftDatabase::load(
+          std::filesystem::path(p.database.first) / "database", p.database.second));
+    } catch (const std::exception& error) {
+      load_errors[p.database] = fmt::format("database not loaded: {}", error.what());
+    }
+  }
+  return databases;
+}
+
+class RecordingObserver : public FlightObserver {
+ public:
+  explicit RecordingObserver(const std::filesystem::path& out_dir) : recorder_(out_dir) {}
+  void on_sample(const Sample& sample) override { recorder_.write(sample); }
+
+ private:
+  FlightRecorder recorder_;
+};
+
+void write_json(const std::filesystem::path& file, const json& document) {
+  std::ofstream out(file);
+  out << document.dump(2) << '\n';
+  if (!out) {
+    throw InputError({.source = "batch",
+                      .field = "output file",
+                      .value = file.string(),
+                      .allowed = "a writable folder",
+                      .problem = "cannot be written"});
+  }
+}
+
+std::vector<std::optional<double>> figures_of(const Matrix& matrix, const FlightSummary& summary) {
+  std::vector<std::optional<double>> figures;
+  for (const MatrixFigure& figure : matrix.figures) {
+    std::optional<double> value;
+    for (const ManoeuvreRecord& record : summary.manoeuvres) {
+      if (record.index == figure.manoeuvre) value = column_value(record.end, figure.column);
+    }
+    figures.push_back(value);
+  }
+  return figures;
+}
+
+std::string failure_reason(const FlightSummary& summary) {
+  const FlightFailure& failure = *summary.failure;
+  if (failure.manoeuvre == 0) return failure.reason;  // the trim
+  return fmt::format("at {:.3f} s in manoeuvre {}: {}", failure.time_s, failure.manoeuvre,
+                     failure.reason);
+}
+
+void fly_case(const Matrix& matrix, const Scenario& scenario,
+              std::shared_ptr<const AircraftDatabase> database,
+              const std::filesystem::path& case_dir, CaseResult& result) {
+  FlightPlan plan = make_flight_plan(scenario, std::move(database));
+  RecordingObserver observer(case_dir);
+  const FlightSummary summary = fly(plan, observer);
+  write_json(case_dir / "summary.json", to_json(summary, scenario.raw));
+  result.figures = figures_of(matrix, summary);
+  result.ok = summary.ok();
+  if (!result.ok) result.reason = failure_reason(summary);
+}
+
+// Never throws: whatever goes wrong is the case's failure reason.
+CaseResult run_one(const Matrix& matrix, const BatchCase& c, const PreparedCase& prepared,
+                   const Databases& databases, const std::map<DatabaseKey, std::string>& errors,
+                   const std::filesystem::path& out_dir) {
+  const auto start = std::chrono::steady_clock::now();
+  CaseResult result{c.ordinal,
+                    c.id,
+                    c.labels,
+                    false,
+                    prepared.reason,
+                    std::vector<std::optional<double>>(matrix.figures.size()),
+                    0.0};
+  try {
+    const std::filesystem::path case_dir = out_dir / c.id;
+    std::filesystem::create_directories(case_dir);
+    write_json(case_dir / "scenario.json", c.scenario);
+    if (prepared.scenario) {
+      if (auto error = errors.find(prepared.database); error != errors.end()) {
+        result.reason = error->second;
+      } else {
+        fly_case(matrix, *prepared.scenario, databases.at(prepared.database), case_dir, result);
+      }
+    }
+  } catch (const std::exception& error) {
+    result.ok = false;
+    result.reason = error.what();
+  }
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+std::string figure_text(const std::optional<double>& value) {
+  return value ? format_value(*value) : std::string();
+}
+
+std::vector<std::string> read_lines(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) lines.push_back(line);
+  }
+  return lines;
+}
+
+std::string first_field(const std::string& line) { return line.substr(0, line.find(',')); }
+
+}  // namespace
+
+std::vector<CaseResult> run_batch(const Matrix& matrix, const std::vector<BatchCase>& cases,
+                                  const BatchOptions& options, const BatchProgress& progress) {
+  std::vector<PreparedCase> prepared;
+  for (const BatchCase& c : cases) prepared.push_back(prepare(c, matrix, options));
+  std::map<DatabaseKey, std::string> load_errors;
+  const Databases databases = load_databases(prepared, load_errors);
+
+  std::vector<CaseResult> results(cases.size());
+  const int jobs = options.jobs > 0 ? options.jobs : omp_get_max_threads();
+  const int total = static_cast<int>(cases.size());
+  int done = 0;
+  // Each flight owns its plan, scratch and observer; the databases are
+  // shared const (docs/batch.md, "Thread safety").
+#pragma omp parallel for schedule(dynamic) num_threads(jobs)
+  for (int i = 0; i < total; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    results[k] = run_one(matrix, cases[k], prepared[k], databases, load_errors, options.out_dir);
+#pragma omp critical(f111_batch_progress)
+    {
+      ++done;
+      if (progress) progress(done, total, results[k]);
+    }
+  }
+  return results;
+}
+
+std::string index_file_name(Shard shard) {
+  if (shard.count == 1) return "index.csv";
+  return fmt::format("index.shard-{}-of-{}.csv", shard.index, shard.count);
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) {
+    quoted += c;
+    if (c == '"') quoted += '"';
+  }
+  return quoted + '"';
+}
+
+void write_index_csv(std::ostream& out, const Matrix& matrix,
+                     const std::vector<CaseResult>& results) {
+  out << "case_id";
+  for (const MatrixAxis& axis : matrix.axes) out << ',' << csv_field(axis.name);
+  out << ",status,reason";
+  for (const MatrixFigure& figure : matrix.figures) out << ',' << csv_field(figure.name);
+  out << '\n';
+  for (const CaseResult& result : results) {
+    out << csv_field(result.id);
+    for (const std::string& label : result.labels) out << ',' << csv_field(label);
+    out << ',' << (result.ok ? "ok" : "failed") << ',' << csv_field(result.reason);
+    for (const std::optional<double>& value : result.figures) out << ',' << figure_text(value);
+    out << '\n';
+  }
+}
+
+void write_index_file(const std::filesystem::path& file, const Matrix& matrix,
+                      const std::vector<CaseResult>& results) {
+  std::filesystem::create_directories(file.parent_path());
+  std::ofstream out(file);
+  write_index_csv(out, matrix, results);
+  if (!out) {
+    throw InputError({.source = "batch",
+                      .field = "index",
+                      .value = file.string(),
+                      .allowed = "a writable folder",
+                      .problem = "cannot be written"});
+  }
+}
+
+void merge_shard_indexes(const Matrix& matrix, const std::filesystem::path& out_dir,
+                         int shard_count) {
+  std::string header;
+  std::map<std::string, std::string> rows;  // case id → row
+  for (int k = 1; k <= shard_count; ++k) {
+    const std::filesystem::path file = out_dir / index_file_name({k, shard_count});
+    const std::vector<std::string> lines = read_lines(file);
+    if (lines.empty()) {
+      throw InputError({.source = "batch --merge",
+                        .field = "shard index",
+                        .value = file.string(),
+                        .allowed = fmt::format("the index of every shard 1..{} in {}", shard_count,
+                                               out_dir.string()),
+                        .problem = "missing or empty (has that shard run?)"});
+    }
+    header = lines.front();
+    for (std::size_t i = 1; i < lines.size(); ++i) rows[first_field(lines[i])] = lines[i];
+  }
+  std::ofstream out(out_dir / "index.csv");
+  out << header << '\n';
+  for (const BatchCase& c : expand_cases(matrix)) {
+    const auto row = rows.find(c.id);
+    if (row == rows.end()) {
+      throw InputError({.source = "batch --merge",
+                        .field = "case",
+                        .value = c.id,
+                        .allowed = "every case of the matrix in some shard's index",
+                        .problem = fmt::format("no shard of {} lists it", shard_count)});
+    }
+    out << row->second << '\n';
+  }
+}
+
+}  // namespace f111

@@ -1,0 +1,651 @@
+#include "f111/batch/matrix.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "f111/common/error.h"
+#include "f111/io/sample.h"
+#include "f111/scenario/scenario.h"
+
+namespace f111 {
+namespace {
+
+using json = nlohmann::json;
+using Pointer = json::json_pointer;
+using Problems = std::vector<ScenarioProblem>;
+
+constexpr std::array<std::string_view, 8> kMatrixKeys = {
+    "$schema", "title", "description", "base", "axes", "include_only", "exclude", "figures"};
+constexpr std::array<std::string_view, 5> kAxisKeys = {"name", "pointer", "values", "patches",
+                                                       "labels"};
+constexpr std::array<std::string_view, 3> kFigureKeys = {"name", "manoeuvre", "column"};
+// Columns of index.csv besides the axes and figures (batch_run.cc).
+constexpr std::array<std::string_view, 3> kIndexColumns = {"case_id", "status", "reason"};
+
+// Case ids list this many digits of the ordinal at least, so that a folder
+// listing sorts in case order for matrices of up to 999 cases.
+constexpr int kMinOrdinalWidth = 3;
+// A problem shared by many cases names this many of them and counts the rest.
+constexpr std::size_t kCasesNamedPerProblem = 4;
+
+template <std::size_t N>
+std::string joined(const std::array<std::string_view, N>& names) {
+  std::string text;
+  for (std::string_view name : names) {
+    if (!text.empty()) text += ", ";
+    text += name;
+  }
+  return text;
+}
+
+template <std::size_t N>
+bool contains(const std::array<std::string_view, N>& names, std::string_view name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::string value_text(const json& value) {
+  return value.is_string() ? value.get<std::string>() : value.dump();
+}
+
+std::string child(const std::string& path, std::string_view key) {
+  return (Pointer(path) / std::string(key)).to_string();
+}
+
+std::string child(const std::string& path, std::size_t index) {
+  return (Pointer(path) / index).to_string();
+}
+
+template <std::size_t N>
+void check_keys(const json& object, const std::string& path,
+                const std::array<std::string_view, N>& allowed, Problems& problems) {
+  for (const auto& [key, value] : object.items()) {
+    if (!contains(allowed, key)) {
+      problems.push_back({child(path, key), fmt::format("unknown key '{}'", key), joined(allowed)});
+    }
+  }
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct Base {
+  json document;
+  std::filesystem::path source;
+  bool ok = false;
+};
+
+Base read_base(const json& document, const std::filesystem::path& source, Problems& problems) {
+  const std::string allowed =
+      "a scenario file path relative to the matrix file's folder, or a scenario object";
+  Base base;
+  if (!document.contains("base")) {
+    problems.push_back({"/base", "missing", allowed});
+    return base;
+  }
+  const json& value = document["base"];
+  if (value.is_object()) {
+    return {value, source, true};
+  }
+  if (!value.is_string()) {
+    problems.push_back(
+        {"/base", fmt::format("{} is not a file name or object", value.dump()), allowed});
+    return base;
+  }
+  base.source = source.parent_path() / value.get<std::string>();
+  if (!std::filesystem::is_regular_file(base.source)) {
+    problems.push_back(
+        {"/base", fmt::format("'{}' is not a readable file", base.source.string()), allowed});
+    return base;
+  }
+  Problems base_problems;
+  try {
+    base.document = parse_scenario_text(read_text(base.source), base.source, base_problems);
+  } catch (const ScenarioError& error) {
+    base_problems.insert(base_problems.end(), error.problems().begin(), error.problems().end());
+  }
+  for (const ScenarioProblem& problem : base_problems) {
+    problems.push_back({"/base", format_scenario_problem(base.source, problem),
+                        "a valid scenario file (docs/scenarios.md)"});
+  }
+  base.ok = base_problems.empty();
+  return base;
+}
+
+// A pointer that parses and names a field the base has; the problem names
+// the axis, the pointer and the base file otherwise.
+bool check_pointer(const std::string& text, const std::string& path, const std::string& axis,
+                   const Base& base, Problems& problems) {
+  const std::string allowed =
+      "an RFC 6901 pointer to a field the base scenario has, e.g. /aircraft/mass_kg or "
+      "/manoeuvres/0/delay_s (give the field in the base first)";
+  try {
+    const Pointer pointer(text);
+    if (base.ok && !base.document.contains(pointer)) {
+      problems.push_back({path,
+                          fmt::format("axis '{}': pointer '{}' does not resolve in the base {}",
+                                      axis, text, base.source.string()),
+                          allowed});
+      return false;
+    }
+    return true;
+  } catch (const json::exception& error) {
+    problems.push_back(
+        {path, fmt::format("axis '{}': '{}' is not a JSON pointer ({})", axis, text, error.what()),
+         allowed});
+    return false;
+  }
+}
+
+std::vector<json> read_axis_values(const json& object, const std::string& key,
+                                   const std::string& path, Problems& problems) {
+  if (!object[key].is_array() || object[key].empty()) {
+    problems.push_back({child(path, key),
+                        fmt::format("{} is not a non-empty array", object[key].dump()),
+                        key == "values" ? "an array of scenario values"
+                                        : "an array of objects {pointer: value, ...}"});
+    return {};
+  }
+  return object[key].get<std::vector<json>>();
+}
+
+void check_patches(const MatrixAxis& axis, const std::string& path, const Base& base,
+                   Problems& problems) {
+  for (std::size_t j = 0; j < axis.values.size(); ++j) {
+    const std::string patch_path = child(child(path, "patches"), j);
+    if (!axis.values[j].is_object() || axis.values[j].empty()) {
+      problems.push_back({patch_path, fmt::format("{} is not a patch", axis.values[j].dump()),
+                          "an object {pointer: value, ...} with at least one pointer"});
+      continue;
+    }
+    for (const auto& [pointer, value] : axis.values[j].items()) {
+      check_pointer(pointer, child(patch_path, pointer), axis.name, base, problems);
+    }
+  }
+}
+
+std::vector<std::string> default_labels(const MatrixAxis& axis) {
+  std::vector<std::string> labels;
+  for (std::size_t j = 0; j < axis.values.size(); ++j) {
+    const json& value = axis.values[j];
+    const bool scalar = value.is_string() || value.is_number() || value.is_boolean();
+    labels.push_back(!axis.is_patch() && scalar ? value_text(value) : std::to_string(j + 1));
+  }
+  return labels;
+}
+
+void read_labels(const json& object, const std::string& path, MatrixAxis& axis,
+                 Problems& problems) {
+  const std::string allowed =
+      fmt::format("an array of {} distinct strings, one per value", axis.values.size());
+  if (!object.contains("labels")) {
+    axis.labels = default_labels(axis);
+  } else if (const json& labels = object["labels"];
+             !labels.is_array() || labels.size() != axis.values.size() ||
+             !std::all_of(labels.begin(), labels.end(),
+                          [](const json& label) { return label.is_string(); })) {
+    problems.push_back({child(path, "labels"),
+                        fmt::format("{} is not one string per value", labels.dump()), allowed});
+    return;
+  } else {
+    axis.labels = labels.get<std::vector<std::string>>();
+  }
+  const std::set<std::string> distinct(axis.labels.begin(), axis.labels.end());
+  if (distinct.size() != axis.labels.size()) {
+    problems.push_back(
+        {child(path, "labels"),
+         fmt::format("axis '{}': labels {} are not distinct", axis.name, json(axis.labels).dump()),
+         allowed + " (give \"labels\" when values repeat)"});
+  }
+}
+
+MatrixAxis read_axis(const json& object, const std::string& path, const Base& base,
+                     Problems& problems) {
+  MatrixAxis axis;
+  if (!object.is_object()) {
+    problems.push_back({path, fmt::format("{} is not an axis", object.dump()),
+                        "an object with name and either pointer + values or patches"});
+    return axis;
+  }
+  check_keys(object, path, kAxisKeys, problems);
+  if (object.contains("name") && object["name"].is_string() &&
+      !object["name"].get<std::string>().empty()) {
+    axis.name = object["name"].get<std::string>();
+  } else {
+    problems.push_back(
+        {child(path, "name"),
+         object.contains("name") ? object["name"].dump() + " is not a name" : "missing",
+         "a non-empty string naming the axis (an index column)"});
+  }
+  const bool has_pointer = object.contains("pointer");
+  const bool has_patches = object.contains("patches");
+  if (has_pointer == has_patches) {
+    problems.push_back(
+        {path,
+         fmt::format("axis '{}' has {}", axis.name,
+                     has_pointer ? "both pointer and patches" : "neither pointer nor patches"),
+         "\"pointer\" with \"values\", or \"patches\" (linked fields)"});
+    return axis;
+  }
+  if (has_pointer) {
+    if (!object["pointer"].is_string()) {
+      problems.push_back({child(path, "pointer"), object["pointer"].dump() + " is not a string",
+                          "a JSON pointer such as /aircraft/mass_kg"});
+      return axis;
+    }
+    axis.pointer = object["pointer"].get<std::string>();
+    if (axis.pointer.empty()) {
+      problems.push_back({child(path, "pointer"), "the whole document cannot be an axis",
+                          "a pointer to a field, e.g. /aircraft/mass_kg"});
+      return axis;
+    }
+    check_pointer(axis.pointer, child(path, "pointer"), axis.name, base, problems);
+    if (!object.contains("values")) {
+      problems.push_back({child(path, "values"), "missing", "an array of scenario values"});
+      return axis;
+    }
+    axis.values = read_axis_values(object, "values", path, problems);
+  } else {
+    if (object.contains("values")) {
+      problems.push_back({child(path, "values"), "a patch axis takes no values",
+                          "patches alone (each an object {pointer: value, ...})"});
+    }
+    axis.values = read_axis_values(object, "patches", path, problems);
+    check_patches(axis, path, base, problems);
+  }
+  if (!axis.values.empty()) read_labels(object, path, axis, problems);
+  return axis;
+}
+
+std::vector<MatrixAxis> read_axes(const json& document, const Base& base, Problems& problems) {
+  std::vector<MatrixAxis> axes;
+  if (!document.contains("axes") || !document["axes"].is_array() || document["axes"].empty()) {
+    problems.push_back(
+        {"/axes",
+         document.contains("axes") ? document["axes"].dump() + " is not a list" : "missing",
+         "a non-empty array of axes"});
+    return axes;
+  }
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < document["axes"].size(); ++i) {
+    const std::string path = child("/axes", i);
+    MatrixAxis axis = read_axis(document["axes"][i], path, base, problems);
+    if (!axis.name.empty() && !names.insert(axis.name).second) {
+      problems.push_back({child(path, "name"), fmt::format("axis name '{}' repeats", axis.name),
+                          "distinct axis names"});
+    }
+    if (contains(kIndexColumns, axis.name)) {
+      problems.push_back({child(path, "name"),
+                          fmt::format("axis name '{}' is an index column", axis.name),
+                          "any name but " + joined(kIndexColumns)});
+    }
+    axes.push_back(std::move(axis));
+  }
+  return axes;
+}
+
+std::optional<std::size_t> axis_index(const std::vector<MatrixAxis>& axes, std::string_view name) {
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    if (axes[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+std::string axis_names(const std::vector<MatrixAxis>& axes) {
+  std::string text;
+  for (const MatrixAxis& axis : axes) text += (text.empty() ? "" : ", ") + axis.name;
+  return text;
+}
+
+MatrixRule::Term read_term(const std::string& name, const json& value, const std::string& path,
+                           const std::vector<MatrixAxis>& axes, Problems& problems) {
+  const std::optional<std::size_t> axis = axis_index(axes, name);
+  if (!axis) {
+    problems.push_back(
+        {path, fmt::format("'{}' is not an axis", name), "an axis name: " + axis_names(axes)});
+    return {};
+  }
+  const std::vector<std::string>& known = axes[*axis].labels;
+  const std::string allowed =
+      "a label of axis '" + name + "' or an array of them: " + json(known).dump();
+  MatrixRule::Term term{*axis, {}};
+  const json labels = value.is_array() ? value : json::array({value});
+  for (const json& label : labels) {
+    if (!label.is_string() ||
+        std::find(known.begin(), known.end(), label.get<std::string>()) == known.end()) {
+      problems.push_back(
+          {path, fmt::format("{} is not a label of axis '{}'", label.dump(), name), allowed});
+      continue;
+    }
+    term.labels.push_back(label.get<std::string>());
+  }
+  return term;
+}
+
+std::vector<MatrixRule> read_rules(const json& document, const std::string& key,
+                                   const std::vector<MatrixAxis>& axes, Problems& problems) {
+  std::vector<MatrixRule> rules;
+  if (!document.contains(key)) return rules;
+  const std::string path = "/" + key;
+  const std::string allowed =
+      "an array of objects {axis name: label or [labels], ...} (docs/batch.md)";
+  if (!document[key].is_array()) {
+    problems.push_back({path, document[key].dump() + " is not an array", allowed});
+    return rules;
+  }
+  for (std::size_t i = 0; i < document[key].size(); ++i) {
+    const json& object = document[key][i];
+    if (!object.is_object() || object.empty()) {
+      problems.push_back({child(path, i), object.dump() + " is not a rule", allowed});
+      continue;
+    }
+    MatrixRule rule;
+    for (const auto& [name, value] : object.items()) {
+      rule.terms.push_back(read_term(name, value, child(child(path, i), name), axes, problems));
+    }
+    rules.push_back(std::move(rule));
+  }
+  return rules;
+}
+
+bool is_column(std::string_view name) {
+  for (const Column& column : all_columns()) {
+    if (column.name == name) return true;
+  }
+  return false;
+}
+
+MatrixFigure read_figure(const json& object, const std::string& path, Problems& problems) {
+  MatrixFigure figure;
+  if (!object.is_object()) {
+    problems.push_back(
+        {path, object.dump() + " is not a figure", "an object {name, manoeuvre, column}"});
+    return figure;
+  }
+  check_keys(object, path, kFigureKeys, problems);
+  if (object.contains("name") && object["name"].is_string() &&
+      !object["name"].get<std::string>().empty()) {
+    figure.name = object["name"].get<std::string>();
+  } else {
+    problems.push_back(
+        {child(path, "name"), "missing or not a string", "a non-empty string (an index column)"});
+  }
+  if (object.contains("manoeuvre") && object["manoeuvre"].is_number_integer() &&
+      object["manoeuvre"].get<int>() >= 1) {
+    figure.manoeuvre = object["manoeuvre"].get<int>();
+  } else {
+    problems.push_back({child(path, "manoeuvre"),
+                        object.contains("manoeuvre") ? object["manoeuvre"].dump() : "missing",
+                        "the 1-based index of a manoeuvre of the scenario"});
+  }
+  if (object.contains("column") && object["column"].is_string() &&
+      is_column(object["column"].get<std::string>())) {
+    figure.column = object["column"].get<std::string>();
+  } else {
+    problems.push_back({child(path, "column"),
+                        object.contains("column") ? object["column"].dump() : "missing",
+                        "an all.csv column name, e.g. tas_mps, gamma_deg, h_ft (docs/outputs.md)"});
+  }
+  return figure;
+}
+
+std::vector<MatrixFigure> read_figures(const json& document, const std::vector<MatrixAxis>& axes,
+                                       Problems& problems) {
+  std::vector<MatrixFigure> figures;
+  if (!document.contains("figures")) return figures;
+  if (!document["figures"].is_array()) {
+    problems.push_back({"/figures", document["figures"].dump() + " is not an array",
+                        "an array of {name, manoeuvre, column}"});
+    return figures;
+  }
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < document["figures"].size(); ++i) {
+    const std::string path = child("/figures", i);
+    MatrixFigure figure = read_figure(document["figures"][i], path, problems);
+    const bool clashes = contains(kIndexColumns, figure.name) || axis_index(axes, figure.name);
+    if (!figure.name.empty() && (!names.insert(figure.name).second || clashes)) {
+      problems.push_back({child(path, "name"),
+                          fmt::format("figure name '{}' repeats an index column", figure.name),
+                          "a name unlike the axes, other figures and " + joined(kIndexColumns)});
+    }
+    figures.push_back(std::move(figure));
+  }
+  return figures;
+}
+
+Matrix read_matrix(const json& document, const std::filesystem::path& source, Problems& problems) {
+  Matrix matrix;
+  matrix.source = source;
+  if (!document.is_object()) {
+    problems.push_back({"", "the matrix is not a JSON object", "an object (docs/batch.md)"});
+    return matrix;
+  }
+  check_keys(document, "", kMatrixKeys, problems);
+  if (document.contains("title")) {
+    if (document["title"].is_string()) {
+      matrix.title = document["title"].get<std::string>();
+    } else {
+      problems.push_back({"/title", document["title"].dump() + " is not a string", "a string"});
+    }
+  }
+  const Base base = read_base(document, source, problems);
+  matrix.base = base.document;
+  matrix.base_source = base.source;
+  matrix.axes = read_axes(document, base, problems);
+  matrix.include_only = read_rules(document, "include_only", matrix.axes, problems);
+  matrix.exclude = read_rules(document, "exclude", matrix.axes, problems);
+  matrix.figures = read_figures(document, matrix.axes, problems);
+  return matrix;
+}
+
+bool matches(const MatrixRule& rule, const std::vector<std::string>& labels) {
+  return std::all_of(rule.terms.begin(), rule.terms.end(), [&](const MatrixRule::Term& term) {
+    return std::find(term.labels.begin(), term.labels.end(), labels[term.axis]) !=
+           term.labels.end();
+  });
+}
+
+bool kept(const Matrix& matrix, const std::vector<std::string>& labels) {
+  const auto match = [&](const MatrixRule& rule) { return matches(rule, labels); };
+  const bool included = matrix.include_only.empty() ||
+                        std::any_of(matrix.include_only.begin(), matrix.include_only.end(), match);
+  return included && std::none_of(matrix.exclude.begin(), matrix.exclude.end(), match);
+}
+
+// Later axes override earlier ones where they set the same field.
+json apply_values(const Matrix& matrix, const std::vector<std::size_t>& value_index) {
+  json scenario = matrix.base;
+  for (std::size_t a = 0; a < matrix.axes.size(); ++a) {
+    const MatrixAxis& axis = matrix.axes[a];
+    const json& value = axis.values[value_index[a]];
+    if (!axis.is_patch()) {
+      scenario[Pointer(axis.pointer)] = value;
+      continue;
+    }
+    for (const auto& [pointer, field] : value.items()) {
+      scenario[Pointer(pointer)] = field;
+    }
+  }
+  return scenario;
+}
+
+// The combinations in product order: the last axis varies fastest.
+bool next_combination(const std::vector<MatrixAxis>& axes, std::vector<std::size_t>& index) {
+  for (std::size_t a = axes.size(); a-- > 0;) {
+    if (++index[a] < axes[a].values.size()) return true;
+    index[a] = 0;
+  }
+  return false;
+}
+
+std::string case_list(const std::vector<std::string>& ids) {
+  std::string text;
+  for (std::size_t i = 0; i < std::min(ids.size(), kCasesNamedPerProblem); ++i) {
+    text += (i == 0 ? "" : ", ") + ids[i];
+  }
+  if (ids.size() > kCasesNamedPerProblem) {
+    text += fmt::format(" and {} more", ids.size() - kCasesNamedPerProblem);
+  }
+  return text;
+}
+
+int manoeuvre_count(const json& scenario) {
+  return scenario.contains("manoeuvres") && scenario["manoeuvres"].is_array()
+             ? static_cast<int>(scenario["manoeuvres"].size())
+             : 0;
+}
+
+// Each generated scenario checked as a scenario file; a problem shared by
+// several cases is reported once with the cases named.
+void check_cases(const Matrix& matrix, Problems& problems) {
+  const std::vector<BatchCase> cases = expand_cases(matrix);
+  if (cases.empty()) {
+    problems.push_back({"/include_only", "no combination of the axes is left after the rules",
+                        "include_only and exclude rules that keep at least one case"});
+    return;
+  }
+  using Key = std::tuple<std::string, std::string, std::string>;
+  std::map<Key, std::vector<std::string>> by_problem;
+  std::vector<Key> order;
+  const auto note = [&](Key key, const std::string& id) {
+    auto [it, inserted] = by_problem.try_emplace(key);
+    if (inserted) order.push_back(key);
+    it->second.push_back(id);
+  };
+  for (const BatchCase& c : cases) {
+    for (const ScenarioProblem& problem : validate_scenario(c.scenario, matrix.base_source)) {
+      note({problem.path, problem.message, problem.allowed}, c.id);
+    }
+    for (std::size_t f = 0; f < matrix.figures.size(); ++f) {
+      if (matrix.figures[f].manoeuvre > manoeuvre_count(c.scenario)) {
+        note({child(child("/figures", f), "manoeuvre"),
+              fmt::format("figure '{}' asks for manoeuvre {} of {}", matrix.figures[f].name,
+                          matrix.figures[f].manoeuvre, manoeuvre_count(c.scenario)),
+              "a manoeuvre index the case's scenario has"},
+             c.id);
+      }
+    }
+  }
+  for (const Key& key : order) {
+    const std::vector<std::string>& ids = by_problem[key];
+    problems.push_back({std::get<0>(key),
+                        fmt::format("{} {}: {}", ids.size() == 1 ? "case" : "cases", case_list(ids),
+                                    std::get<1>(key)),
+                        std::get<2>(key)});
+  }
+}
+
+}  // namespace
+
+std::vector<ScenarioProblem> validate_matrix(const json& document,
+                                             const std::filesystem::path& source) {
+  Problems problems;
+  const Matrix matrix = read_matrix(document, source, problems);
+  if (problems.empty()) check_cases(matrix, problems);
+  return problems;
+}
+
+Matrix parse_matrix(const json& document, const std::filesystem::path& source) {
+  Problems problems;
+  Matrix matrix = read_matrix(document, source, problems);
+  if (!problems.empty()) throw ScenarioError(source, std::move(problems));
+  return matrix;
+}
+
+Matrix load_matrix(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file)) {
+    throw InputError({.source = "command line",
+                      .field = "MATRIX",
+                      .value = file.string(),
+                      .allowed = "a readable matrix file (JSON, docs/batch.md)",
+                      .problem = "no such file"});
+  }
+  Problems problems;
+  const json document = parse_scenario_text(read_text(file), file, problems);
+  Problems more = validate_matrix(document, file);
+  problems.insert(problems.end(), more.begin(), more.end());
+  if (!problems.empty()) throw ScenarioError(file, std::move(problems));
+  return parse_matrix(document, file);
+}
+
+std::string make_case_id(int ordinal, int ordinal_width, const std::vector<std::string>& labels) {
+  std::string id = fmt::format("{:0{}d}", ordinal, ordinal_width);
+  for (const std::string& label : labels) {
+    id += '-';
+    for (char c : label) {
+      const bool safe =
+          std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '.' || c == '_' || c == '+';
+      id += safe ? c : '_';
+    }
+  }
+  return id;
+}
+
+std::vector<BatchCase> expand_cases(const Matrix& matrix) {
+  std::vector<BatchCase> cases;
+  if (matrix.axes.empty()) return cases;
+  for (const MatrixAxis& axis : matrix.axes) {
+    if (axis.values.empty() || axis.labels.size() != axis.values.size()) return cases;
+  }
+  std::vector<std::size_t> index(matrix.axes.size(), 0);
+  do {
+    std::vector<std::string> labels;
+    for (std::size_t a = 0; a < matrix.axes.size(); ++a) {
+      labels.push_back(matrix.axes[a].labels[index[a]]);
+    }
+    if (kept(matrix, labels)) {
+      cases.push_back({0, {}, index, std::move(labels), apply_values(matrix, index)});
+    }
+  } while (next_combination(matrix.axes, index));
+  const int width =
+      std::max(kMinOrdinalWidth, static_cast<int>(std::to_string(cases.size()).size()));
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    cases[i].ordinal = static_cast<int>(i + 1);
+    cases[i].id = make_case_id(cases[i].ordinal, width, cases[i].labels);
+  }
+  return cases;
+}
+
+Shard parse_shard(std::string_view text, std::string_view option) {
+  Shard shard;
+  const std::size_t slash = text.find('/');
+  const auto number = [](std::string_view part, int& value) {
+    const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
+    return error == std::errc() && end == part.data() + part.size() && !part.empty();
+  };
+  const bool ok = slash != std::string_view::npos && number(text.substr(0, slash), shard.index) &&
+                  number(text.substr(slash + 1), shard.count) && shard.count >= 1 &&
+                  shard.index >= 1 && shard.index <= shard.count;
+  if (!ok) {
+    throw InputError({.source = "command line",
+                      .field = std::string(option),
+                      .value = std::string(text),
+                      .allowed = "K/N with whole numbers 1 <= K <= N, e.g. 3/8",
+                      .problem = "not a shard"});
+  }
+  return shard;
+}
+
+std::vector<BatchCase> select_shard(const std::vector<BatchCase>& cases, Shard shard) {
+  std::vector<BatchCase> selected;
+  for (std::size_t i = static_cast<std::size_t>(shard.index - 1); i < cases.size();
+       i += static_cast<std::size_t>(shard.count)) {
+    selected.push_back(cases[i]);
+  }
+  return selected;
+}
+
+}  // namespace f111

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs the build to a temporary prefix and plots a run with the installed
+# f111sim-plot, from outside the source tree (so only the installed package
+# can be found).
+set -euo pipefail
+build_dir="$1"
+run_dir="$2"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
+cd "$work"
+env -u PYTHONPATH "$work/prefix/bin/f111sim-plot" "$run_dir" --out "$work/figures" --format png
+test -s "$work/figures/$(basename "$run_dir").png"
+echo "installed f111sim-plot wrote $(basename "$run_dir").png"
