@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "commands.h"
+#include "command_support.h"
 #include "f111/atmosphere/atmosphere.h"
 
 namespace f111::app {
@@ -61,11 +61,11 @@ int run_atmosphere(const AtmosphereOptions& options) {
 }  // namespace
 
 void add_atmosphere_command(CLI::App& parent, int* exit_status) {
-  auto options = std::make_shared<AtmosphereOptions>();
-  CLI::App* cmd = parent.add_subcommand(
-      "atmosphere",
+  const auto [cmd, options] = add_command<AtmosphereOptions>(
+      parent, exit_status, "atmosphere",
       "Standard atmosphere of the report (Appendix B) at an altitude; with a Mach number or\n"
-      "true airspeed also the other one and the dynamic pressure.");
+      "true airspeed also the other one and the dynamic pressure.",
+      run_atmosphere);
   cmd->add_option("--altitude-ft", options->altitude_ft, "Altitude in feet (0 to 65000)")
       ->required();
   auto* mach = cmd->add_option("--mach", options->mach, "Mach number")->check(CLI::Range(0.0, 5.0));
@@ -76,7 +76,6 @@ void add_atmosphere_command(CLI::App& parent, int* exit_status) {
                 "Print one JSON object with keys pressure_Pa, temperature_K, density_kgpm3,\n"
                 "sound_speed_mps, mach, tas_mps, qbar_Pa (mach, tas_mps and qbar_Pa are null\n"
                 "without --mach or --tas-mps)");
-  cmd->callback([options, exit_status] { *exit_status = run_atmosphere(*options); });
 }
 
 }  // namespace f111::app

@@ -5,13 +5,13 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <memory>
 #include <sstream>
 #include <string>
 
-#include "commands.h"
+#include "command_support.h"
 #include "f111/batch/batch_run.h"
 #include "f111/batch/matrix.h"
+#include "f111/batch/report.h"
 #include "f111/common/error.h"
 #include "f111/scenario/scenario.h"
 
@@ -26,6 +26,7 @@ struct BatchCommandOptions {
   std::string data_dir;
   int merge = 0;
   bool keep_going = false;
+  bool no_plots = false;
 };
 
 // With --keep-going the generated scenarios are not checked up front: an
@@ -61,6 +62,26 @@ class Progress {
   bool terminal_;
 };
 
+// The matrix's tables, then its plots (docs/batch.md): a missing Python or
+// matplotlib fails the command after the runs and tables are written.
+int write_report(const Matrix& matrix, const std::filesystem::path& out_dir, bool plots) {
+  for (const std::filesystem::path& table : write_tables(matrix, out_dir)) {
+    fmt::print("Table: {}\n", table.string());
+  }
+  if (!plots || matrix.plots.empty()) return kExitOk;
+  const std::vector<std::string> problems = run_plots(matrix, out_dir);
+  for (const std::string& problem : problems) {
+    fmt::print(stderr, "f111sim batch: plots not made: {}\n", problem);
+  }
+  if (problems.empty()) {
+    fmt::print("Plots: {} script(s) run in {}\n", matrix.plots.size(), out_dir.string());
+    return kExitOk;
+  }
+  fmt::print(stderr, "f111sim batch: the runs, the index and the tables in {} are complete\n",
+             out_dir.string());
+  return kExitFailure;
+}
+
 int run_batch_command(const BatchCommandOptions& options) {
   const Matrix matrix = read_matrix_file(options);
   const std::filesystem::path out_dir = options.out_dir;
@@ -68,7 +89,7 @@ int run_batch_command(const BatchCommandOptions& options) {
     merge_shard_indexes(matrix, out_dir, options.merge);
     fmt::print("Merged {} shard indexes into {}\n", options.merge,
                (out_dir / "index.csv").string());
-    return kExitOk;
+    return write_report(matrix, out_dir, !options.no_plots);
   }
   const Shard shard = parse_shard(options.shard);
   const std::vector<BatchCase> cases = select_shard(expand_cases(matrix), shard);
@@ -85,18 +106,20 @@ int run_batch_command(const BatchCommandOptions& options) {
              results.size(), shard.index, shard.count, static_cast<long>(results.size()) - failed,
              failed, wall_s, options.jobs > 0 ? fmt::format("{}", options.jobs) : "all");
   fmt::print("Index: {}\n", index.string());
-  return failed == 0 ? kExitOk : kExitFailure;
+  // A shard writes no report: --merge does, from the whole index.
+  const int report = shard.count == 1 ? write_report(matrix, out_dir, !options.no_plots) : kExitOk;
+  return failed == 0 && report == kExitOk ? kExitOk : kExitFailure;
 }
 
 }  // namespace
 
 void add_batch_command(CLI::App& parent, int* exit_status) {
-  auto options = std::make_shared<BatchCommandOptions>();
-  CLI::App* cmd = parent.add_subcommand(
-      "batch",
+  const auto [cmd, options] = add_command<BatchCommandOptions>(
+      parent, exit_status, "batch",
       "Run a scenario matrix (docs/batch.md): every case an independent flight, in parallel,\n"
       "into --out/<case id>/, and an index CSV of the cases, their status and figures.\n"
-      "Exit status 2 for a bad matrix (every problem listed), 1 if any case failed.");
+      "Exit status 2 for a bad matrix (every problem listed), 1 if any case failed.",
+      run_batch_command);
   cmd->add_option("matrix", options->matrix, "Matrix file (JSON)")->required();
   cmd->add_option("--out", options->out_dir,
                   "Output folder (created if missing; default "
@@ -109,11 +132,12 @@ void add_batch_command(CLI::App& parent, int* exit_status) {
   cmd->add_option("--merge", options->merge,
                   "Run nothing: join the N shard indexes in --out into index.csv")
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--data-dir", options->data_dir,
-                  "Folder holding database/ (default: each scenario's, else the shipped data)");
+  add_data_dir_option(*cmd, options->data_dir,
+                      "Folder holding database/ (default: each scenario's, else the shipped data)");
   cmd->add_flag("--keep-going", options->keep_going,
                 "Do not check the generated scenarios first: an invalid one fails its case only");
-  cmd->callback([options, exit_status] { *exit_status = run_batch_command(*options); });
+  cmd->add_flag("--no-plots", options->no_plots,
+                "Do not run the matrix's plotting scripts (the tables are still written)");
 }
 
 }  // namespace f111::app

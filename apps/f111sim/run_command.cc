@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "commands.h"
+#include "command_support.h"
 #include "f111/common/error.h"
 #include "f111/io/flight_recorder.h"
 #include "f111/scenario/scenario.h"
@@ -77,13 +77,11 @@ int run(const RunOptions& options) {
   Scenario scenario = load_scenario(options.scenario);
   if (options.rate_hz) {
     if (!output_decimation(*options.rate_hz, scenario.output_rate_hz)) {
-      throw InputError({.source = "command line",
-                        .field = "--rate-hz",
-                        .value = fmt::format("{:g}", *options.rate_hz),
-                        .allowed = fmt::format("a whole multiple of the scenario's output rate "
-                                               "{:g} Hz, 10 to 1000 Hz",
-                                               scenario.output_rate_hz),
-                        .problem = "the output samples would not fall on simulation steps"});
+      throw option_error("--rate-hz", fmt::format("{:g}", *options.rate_hz),
+                         fmt::format("a whole multiple of the scenario's output rate "
+                                     "{:g} Hz, 10 to 1000 Hz",
+                                     scenario.output_rate_hz),
+                         "the output samples would not fall on simulation steps");
     }
     scenario.simulation_rate_hz = *options.rate_hz;
   }
@@ -100,20 +98,18 @@ int run(const RunOptions& options) {
 }  // namespace
 
 void add_run_commands(CLI::App& parent, int* exit_status) {
-  auto options = std::make_shared<RunOptions>();
-  CLI::App* cmd = parent.add_subcommand(
-      "run",
+  const auto [cmd, options] = add_command<RunOptions>(
+      parent, exit_status, "run",
       "Trim the aircraft and fly the scenario's manoeuvres; write time histories (all.csv and\n"
       "the report's long/lat/xyz/mass/drag subsets) and summary.json into --out.\n"
-      "Exit status 1 if the trim or the flight fails (the outputs so far are kept).");
+      "Exit status 1 if the trim or the flight fails (the outputs so far are kept).",
+      run);
   cmd->add_option("scenario", options->scenario, "Scenario file (JSON)")->required();
   cmd->add_option("--out", options->out_dir, "Output folder (created if missing; default out)");
   cmd->add_option("--rate-hz", options->rate_hz,
                   "Simulation rate in Hz (default: the scenario's, normally 60)")
       ->check(CLI::Range(10.0, 1000.0));
-  cmd->add_option("--data-dir", options->data_dir,
-                  "Folder holding database/ (default: the shipped data)");
-  cmd->callback([options, exit_status] { *exit_status = run(*options); });
+  add_data_dir_option(*cmd, options->data_dir);
 }
 
 }  // namespace f111::app

@@ -1,10 +1,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <memory>
 #include <string>
 
-#include "commands.h"
+#include "command_support.h"
 #include "f111/common/error.h"
 #include "f111/track/track.h"
 
@@ -21,11 +20,6 @@ struct TrackOptions {
   std::string format;
   double rate_hz = 0.0;
 };
-
-InputError option_error(std::string option, std::string value, std::string allowed) {
-  return InputError(InputErrorDetail{"command line", std::move(option), std::move(value),
-                                     std::move(allowed), "bad option value"});
-}
 
 TrackKind parse_kind(const std::string& name) {
   const std::optional<TrackKind> kind = track_kind_from_name(name);
@@ -71,8 +65,7 @@ int write_output(const TrackOptions& options, const Track& track) {
   const TrackFileFormat format = output_format(options);
   std::ofstream out(options.out);
   if (!out) {
-    throw InputError(InputErrorDetail{"command line", "--out", options.out, "a writable file",
-                                      "cannot open for writing"});
+    throw option_error("--out", options.out, "a writable file", "cannot open for writing");
   }
   write_track(out, track, format);
   out.close();
@@ -85,6 +78,9 @@ int write_output(const TrackOptions& options, const Track& track) {
 }
 
 int run_track(const TrackOptions& options) {
+  if (options.from_run.empty() && options.from_waypoints.empty() && options.check.empty()) {
+    throw CLI::ValidationError("track", "give --from-run, --from-waypoints or --check");
+  }
   const TrackKind kind = parse_kind(options.kind);
   if (!options.check.empty()) {
     print_summary(options.check, read_track(options.check, kind));
@@ -101,14 +97,14 @@ int run_track(const TrackOptions& options) {
 }  // namespace
 
 void add_track_command(CLI::App& parent, int* exit_status) {
-  auto options = std::make_shared<TrackOptions>();
-  CLI::App* cmd = parent.add_subcommand(
-      "track",
+  const auto [cmd, options] = add_command<TrackOptions>(
+      parent, exit_status, "track",
       "Make or check a reference track for a general manoeuvre (report §5): from an earlier\n"
       "run's all.csv (--from-run), from sparse waypoints smoothed by a quintic spline\n"
       "(--from-waypoints, --rate-hz), or check a track file (--check). Formats: the report's\n"
       "four-column free format (dat) or CSV with a header. See docs/tracks.md.\n"
-      "Exit status 2 for a bad file or option, with the file and line in the message.");
+      "Exit status 2 for a bad file or option, with the file and line in the message.",
+      run_track);
   auto* from_run =
       cmd->add_option("--from-run", options->from_run, "all.csv of an earlier f111sim run");
   auto* from_waypoints = cmd->add_option("--from-waypoints", options->from_waypoints,
@@ -132,12 +128,6 @@ void add_track_command(CLI::App& parent, int* exit_status) {
                                "With --from-waypoints: sample rate of the track in Hz");
   rate->needs(from_waypoints);
   from_waypoints->needs(rate);
-  cmd->callback([options, exit_status] {
-    if (options->from_run.empty() && options->from_waypoints.empty() && options->check.empty()) {
-      throw CLI::ValidationError("track", "give --from-run, --from-waypoints or --check");
-    }
-    *exit_status = run_track(*options);
-  });
 }
 
 }  // namespace f111::app

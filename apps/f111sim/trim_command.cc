@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "commands.h"
+#include "command_support.h"
 #include "f111/aircraft/aircraft.h"
 #include "f111/common/data_path.h"
 #include "f111/database/aircraft_database.h"
@@ -31,6 +31,9 @@ struct TrimOptionsCli {
 };
 
 int run_trim(const TrimOptionsCli& cli) {
+  if (!cli.mach && !cli.tas_mps) {
+    throw CLI::ValidationError("trim", "give --mach or --tas-mps");
+  }
   const std::filesystem::path data_dir =
       cli.data_dir.empty() ? default_data_dir() : std::filesystem::path(cli.data_dir);
   auto database = std::make_shared<const AircraftDatabase>(
@@ -62,11 +65,11 @@ int run_trim(const TrimOptionsCli& cli) {
 }  // namespace
 
 void add_trim_command(CLI::App& parent, int* exit_status) {
-  auto options = std::make_shared<TrimOptionsCli>();
-  CLI::App* cmd = parent.add_subcommand(
-      "trim",
+  const auto [cmd, options] = add_command<TrimOptionsCli>(
+      parent, exit_status, "trim",
       "Trim the aircraft in steady wings-level flight (report §2.4) and print the result.\n"
-      "Exit status 2 when the condition cannot be trimmed; the message says why.");
+      "Exit status 2 when the condition cannot be trimmed; the message says why.",
+      run_trim);
   cmd->add_option("--mass-kg", options->mass_kg, "Aircraft mass, kg (22600 to 40800)")->required();
   cmd->add_option("--sweep-deg", options->sweep_deg, "Wing sweep, deg (16 to 72.5)")->required();
   auto* mach = cmd->add_option("--mach", options->mach, "Trim Mach number (up to 2.5)");
@@ -76,8 +79,7 @@ void add_trim_command(CLI::App& parent, int* exit_status) {
       ->required();
   cmd->add_option("--database", options->database,
                   "Aerodynamic database variant: windtunnel (default) or flighttest");
-  cmd->add_option("--data-dir", options->data_dir,
-                  "Folder holding database/ (default: the shipped data)");
+  add_data_dir_option(*cmd, options->data_dir);
   cmd->add_option("--drag-index", options->drag_index,
                   "Weapons drag index, >= 0 (Cdw = 1e-4 x index)");
   cmd->add_flag("--json", options->json,
@@ -90,12 +92,6 @@ void add_trim_command(CLI::App& parent, int* exit_status) {
       ->transform(CLI::CheckedTransformer(std::map<std::string, UnitSystem>{
           {"SI", UnitSystem::kSI}, {"British", UnitSystem::kBritish}}));
   cmd->add_flag("--full", options->full, "Print the full report (iterations and residuals)");
-  cmd->callback([options, exit_status] {
-    if (!options->mach && !options->tas_mps) {
-      throw CLI::ValidationError("trim", "give --mach or --tas-mps");
-    }
-    *exit_status = run_trim(*options);
-  });
 }
 
 }  // namespace f111::app

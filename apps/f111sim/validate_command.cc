@@ -1,8 +1,7 @@
 #include <iostream>
-#include <memory>
 #include <string>
 
-#include "commands.h"
+#include "command_support.h"
 #include "f111/scenario/scenario.h"
 
 namespace f111::app {
@@ -18,6 +17,9 @@ std::string manoeuvre_count(std::size_t count) {
 }
 
 int run_validate(const ValidateOptions& options) {
+  if (options.scenario.empty() && !options.schema) {
+    throw CLI::ValidationError("validate", "give a scenario file (or --schema)");
+  }
   if (options.schema) {
     std::cout << scenario_json_schema().dump(2) << '\n';
     return kExitOk;
@@ -40,24 +42,18 @@ int run_validate(const ValidateOptions& options) {
 }  // namespace
 
 void add_validate_command(CLI::App& parent, int* exit_status) {
-  auto options = std::make_shared<ValidateOptions>();
-  CLI::App* cmd = parent.add_subcommand(
-      "validate",
+  const auto [cmd, options] = add_command<ValidateOptions>(
+      parent, exit_status, "validate",
       "Check a scenario file without flying it. Every problem is reported at once, one per line\n"
       "on stderr as 'FILE: /json/pointer: message; allowed: ...' (syntax errors as\n"
       "'FILE:LINE:COLUMN: ...'), with exit status 2; a valid file prints\n"
-      "'FILE: valid (N manoeuvres)' and exits 0. See docs/scenarios.md.");
+      "'FILE: valid (N manoeuvres)' and exits 0. See docs/scenarios.md.",
+      run_validate);
   auto* file = cmd->add_option("scenario", options->scenario, "Scenario file (JSON)");
   auto* schema = cmd->add_flag(
       "--schema", options->schema,
       "Print the JSON Schema of scenario files (the copy in docs/scenario.schema.json)");
   file->excludes(schema);
-  cmd->callback([options, exit_status] {
-    if (options->scenario.empty() && !options->schema) {
-      throw CLI::ValidationError("validate", "give a scenario file (or --schema)");
-    }
-    *exit_status = run_validate(*options);
-  });
 }
 
 }  // namespace f111::app

@@ -13,6 +13,7 @@
 #include <set>
 #include <utility>
 
+#include "f111/batch/figures.h"
 #include "f111/common/data_path.h"
 #include "f111/common/error.h"
 #include "f111/database/aircraft_database.h"
@@ -69,37 +70,26 @@ Databases load_databases(const std::vector<PreparedCase>& prepared,
   return databases;
 }
 
+// Writes the case's files and follows its event figures.
 class RecordingObserver : public FlightObserver {
  public:
-  explicit RecordingObserver(const std::filesystem::path& out_dir) : recorder_(out_dir) {}
-  void on_sample(const Sample& sample) override { recorder_.write(sample); }
+  RecordingObserver(const std::filesystem::path& out_dir, const Matrix& matrix)
+      : recorder_(out_dir), figures_(matrix.figures) {}
+  void on_sample(const Sample& sample) override {
+    recorder_.write(sample);
+    figures_.add(sample);
+  }
+  const CaseFigures& figures() const { return figures_; }
 
  private:
   FlightRecorder recorder_;
+  CaseFigures figures_;
 };
 
 void write_json(const std::filesystem::path& file, const json& document) {
   std::ofstream out(file);
   out << document.dump(2) << '\n';
-  if (!out) {
-    throw InputError({.source = "batch",
-                      .field = "output file",
-                      .value = file.string(),
-                      .allowed = "a writable folder",
-                      .problem = "cannot be written"});
-  }
-}
-
-std::vector<std::optional<double>> figures_of(const Matrix& matrix, const FlightSummary& summary) {
-  std::vector<std::optional<double>> figures;
-  for (const MatrixFigure& figure : matrix.figures) {
-    std::optional<double> value;
-    for (const ManoeuvreRecord& record : summary.manoeuvres) {
-      if (record.index == figure.manoeuvre) value = column_value(record.end, figure.column);
-    }
-    figures.push_back(value);
-  }
-  return figures;
+  check_written(out, file, "output file");
 }
 
 std::string failure_reason(const FlightSummary& summary) {
@@ -113,10 +103,10 @@ void fly_case(const Matrix& matrix, const Scenario& scenario,
               std::shared_ptr<const AircraftDatabase> database,
               const std::filesystem::path& case_dir, CaseResult& result) {
   FlightPlan plan = make_flight_plan(scenario, std::move(database));
-  RecordingObserver observer(case_dir);
+  RecordingObserver observer(case_dir, matrix);
   const FlightSummary summary = fly(plan, observer);
   write_json(case_dir / "summary.json", to_json(summary, scenario.raw));
-  result.figures = figures_of(matrix, summary);
+  result.figures = observer.figures().values(summary);
   result.ok = summary.ok();
   if (!result.ok) result.reason = failure_reason(summary);
 }
@@ -201,6 +191,16 @@ std::string index_file_name(Shard shard) {
   return fmt::format("index.shard-{}-of-{}.csv", shard.index, shard.count);
 }
 
+void check_written(const std::ostream& out, const std::filesystem::path& file,
+                   const std::string& what) {
+  if (out) return;
+  throw InputError({.source = "batch",
+                    .field = what,
+                    .value = file.string(),
+                    .allowed = "a writable folder",
+                    .problem = "cannot be written"});
+}
+
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string quoted = "\"";
@@ -232,13 +232,7 @@ void write_index_file(const std::filesystem::path& file, const Matrix& matrix,
   std::filesystem::create_directories(file.parent_path());
   std::ofstream out(file);
   write_index_csv(out, matrix, results);
-  if (!out) {
-    throw InputError({.source = "batch",
-                      .field = "index",
-                      .value = file.string(),
-                      .allowed = "a writable folder",
-                      .problem = "cannot be written"});
-  }
+  check_written(out, file, "index");
 }
 
 void merge_shard_indexes(const Matrix& matrix, const std::filesystem::path& out_dir,

@@ -12,8 +12,10 @@
 #include <set>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 #include "f111/common/error.h"
+#include "f111/common/units.h"
 #include "f111/io/sample.h"
 #include "f111/scenario/scenario.h"
 
@@ -24,11 +26,42 @@ using json = nlohmann::json;
 using Pointer = json::json_pointer;
 using Problems = std::vector<ScenarioProblem>;
 
-constexpr std::array<std::string_view, 8> kMatrixKeys = {
-    "$schema", "title", "description", "base", "axes", "include_only", "exclude", "figures"};
+constexpr std::array<std::string_view, 10> kMatrixKeys = {
+    "$schema",      "title",   "description", "base",   "axes",
+    "include_only", "exclude", "figures",     "tables", "plots"};
 constexpr std::array<std::string_view, 5> kAxisKeys = {"name", "pointer", "values", "patches",
                                                        "labels"};
-constexpr std::array<std::string_view, 3> kFigureKeys = {"name", "manoeuvre", "column"};
+constexpr std::array<std::string_view, 6> kFigureKeys = {"name", "manoeuvre", "column",
+                                                         "at",   "units",     "difference"};
+constexpr std::array<std::string_view, 6> kEventKeys = {"column",   "crosses", "direction",
+                                                        "extremum", "time_s",  "from_manoeuvre"};
+constexpr std::array<std::string_view, 3> kEventKinds = {"crosses", "extremum", "time_s"};
+constexpr std::array<std::string_view, 3> kDirections = {"either", "up", "down"};
+constexpr std::array<std::string_view, 2> kExtrema = {"max", "min"};
+constexpr std::array<std::string_view, 7> kTableKeys = {"name",  "title", "rows",  "columns",
+                                                        "cells", "where", "digits"};
+constexpr std::array<std::string_view, 2> kCellKeys = {"figure", "heading"};
+constexpr std::array<std::string_view, 2> kPlotKeys = {"script", "args"};
+// The most decimals a table cell may show (format_value writes 10 digits).
+constexpr int kMaxTableDigits = 9;
+
+// A figure's "units": what a column in the unit its name ends with
+// (tas_mps: mps) may be converted to, and the factor.
+struct UnitConversion {
+  std::string_view from;
+  std::string_view to;
+  double scale;
+};
+constexpr std::array<UnitConversion, 8> kUnitConversions = {{
+    {"mps", "kn", 1.0 / kMpsPerKnot},
+    {"m", "ft", kFeetPerMetre},
+    {"m", "nmi", 1.0 / kMetresPerNauticalMile},
+    {"ft", "m", kMetresPerFoot},
+    {"rad", "deg", kDegPerRad},
+    {"deg", "rad", kRadPerDeg},
+    {"kg", "lb", 1.0 / kKgPerPound},
+    {"N", "lbf", 1.0 / kNewtonsPerPoundForce},
+}};
 // Columns of index.csv besides the axes and figures (batch_run.cc).
 constexpr std::array<std::string_view, 3> kIndexColumns = {"case_id", "status", "reason"};
 
@@ -73,6 +106,21 @@ void check_keys(const json& object, const std::string& path,
       problems.push_back({child(path, key), fmt::format("unknown key '{}'", key), joined(allowed)});
     }
   }
+}
+
+// A non-empty string field, or a problem saying what it is for.
+std::string read_name(const json& object, const std::string& path, std::string_view key,
+                      const std::string& allowed, Problems& problems) {
+  const std::string name(key);
+  if (object.contains(name) && object[name].is_string() &&
+      !object[name].get<std::string>().empty()) {
+    return object[name].get<std::string>();
+  }
+  problems.push_back(
+      {child(path, key),
+       object.contains(name) ? object[name].dump() + " is not a non-empty string" : "missing",
+       allowed});
+  return {};
 }
 
 std::string read_text(const std::filesystem::path& file) {
@@ -221,15 +269,8 @@ MatrixAxis read_axis(const json& object, const std::string& path, const Base& ba
     return axis;
   }
   check_keys(object, path, kAxisKeys, problems);
-  if (object.contains("name") && object["name"].is_string() &&
-      !object["name"].get<std::string>().empty()) {
-    axis.name = object["name"].get<std::string>();
-  } else {
-    problems.push_back(
-        {child(path, "name"),
-         object.contains("name") ? object["name"].dump() + " is not a name" : "missing",
-         "a non-empty string naming the axis (an index column)"});
-  }
+  axis.name = read_name(object, path, "name",
+                        "a non-empty string naming the axis (an index column)", problems);
   const bool has_pointer = object.contains("pointer");
   const bool has_patches = object.contains("patches");
   if (has_pointer == has_patches) {
@@ -368,62 +409,409 @@ bool is_column(std::string_view name) {
   return false;
 }
 
-MatrixFigure read_figure(const json& object, const std::string& path, Problems& problems) {
+std::string column_unit(std::string_view column) {
+  const std::size_t underscore = column.rfind('_');
+  return underscore == std::string_view::npos ? std::string()
+                                              : std::string(column.substr(underscore + 1));
+}
+
+std::string read_column(const json& object, const std::string& path, Problems& problems) {
+  std::string column = read_name(object, path, "column",
+                                 "an all.csv column name, e.g. tas_mps, gamma_deg, h_ft "
+                                 "(docs/outputs.md)",
+                                 problems);
+  if (!column.empty() && !is_column(column)) {
+    problems.push_back({child(path, "column"), json(column).dump() + " is not an all.csv column",
+                        "an all.csv column name, e.g. tas_mps, gamma_deg, h_ft (docs/outputs.md)"});
+    column.clear();
+  }
+  return column;
+}
+
+std::optional<int> read_manoeuvre_number(const json& object, const std::string& path,
+                                         std::string_view key, Problems& problems) {
+  const std::string name(key);
+  if (object[name].is_number_integer() && object[name].get<int>() >= 1) {
+    return object[name].get<int>();
+  }
+  problems.push_back({child(path, key), object[name].dump() + " is not a manoeuvre number",
+                      "the 1-based index of a manoeuvre of the scenario"});
+  return std::nullopt;
+}
+
+template <std::size_t N>
+std::string read_choice(const json& object, const std::string& path, std::string_view key,
+                        const std::array<std::string_view, N>& allowed, Problems& problems) {
+  const std::string name(key);
+  if (object[name].is_string() && contains(allowed, object[name].get<std::string>())) {
+    return object[name].get<std::string>();
+  }
+  problems.push_back({child(path, key), object[name].dump() + " is not allowed", joined(allowed)});
+  return std::string(allowed.front());
+}
+
+std::optional<double> read_number(const json& object, const std::string& path, std::string_view key,
+                                  Problems& problems) {
+  const std::string name(key);
+  if (object[name].is_number()) return object[name].get<double>();
+  problems.push_back({child(path, key), object[name].dump() + " is not a number", "a number"});
+  return std::nullopt;
+}
+
+CrossingDirection direction_of(std::string_view text) {
+  if (text == "up") return CrossingDirection::kUp;
+  if (text == "down") return CrossingDirection::kDown;
+  return CrossingDirection::kEither;
+}
+
+// {"column", "crosses", "direction"?, "from_manoeuvre"?}, {"column",
+// "extremum", "from_manoeuvre"?} or {"time_s"} (t_s crossing upward).
+FigureEvent read_event(const json& object, const std::string& path, Problems& problems) {
+  FigureEvent event;
+  const std::string allowed =
+      "an object with one of crosses (with column, optional direction), extremum (with "
+      "column) or time_s, and optional from_manoeuvre";
+  if (!object.is_object()) {
+    problems.push_back({path, object.dump() + " is not an event", allowed});
+    return event;
+  }
+  check_keys(object, path, kEventKeys, problems);
+  const auto kinds = std::count_if(kEventKinds.begin(), kEventKinds.end(),
+                                   [&](std::string_view kind) { return object.contains(kind); });
+  if (kinds != 1) {
+    problems.push_back({path, "needs exactly one of " + joined(kEventKinds), allowed});
+    return event;
+  }
+  if (object.contains("from_manoeuvre")) {
+    event.from_manoeuvre =
+        read_manoeuvre_number(object, path, "from_manoeuvre", problems).value_or(0);
+  }
+  if (object.contains("time_s")) {
+    for (std::string_view key : {"column", "direction", "extremum"}) {
+      if (object.contains(key)) {
+        problems.push_back({child(path, key), "not with time_s", "time_s alone"});
+      }
+    }
+    event.column = "t_s";
+    event.level = read_number(object, path, "time_s", problems).value_or(0.0);
+    event.direction = CrossingDirection::kUp;
+    return event;
+  }
+  event.column = read_column(object, path, problems);
+  if (object.contains("extremum")) {
+    if (object.contains("direction")) {
+      problems.push_back({child(path, "direction"), "not with extremum", "crosses and direction"});
+    }
+    event.kind = read_choice(object, path, "extremum", kExtrema, problems) == "max"
+                     ? FigureEvent::Kind::kMaximum
+                     : FigureEvent::Kind::kMinimum;
+    return event;
+  }
+  event.level = read_number(object, path, "crosses", problems).value_or(0.0);
+  if (object.contains("direction")) {
+    event.direction = direction_of(read_choice(object, path, "direction", kDirections, problems));
+  }
+  return event;
+}
+
+void read_units(const json& object, const std::string& path, MatrixFigure& figure,
+                Problems& problems) {
+  figure.units = column_unit(figure.column);
+  if (!object.contains("units") || figure.column.empty()) return;
+  std::string options = figure.units.empty() ? "none (the column has no unit)" : figure.units;
+  for (const UnitConversion& conversion : kUnitConversions) {
+    if (conversion.from != figure.units) continue;
+    options += ", " + std::string(conversion.to);
+    if (object["units"].is_string() && object["units"].get<std::string>() == conversion.to) {
+      figure.units = conversion.to;
+      figure.scale = conversion.scale;
+      return;
+    }
+  }
+  if (!object["units"].is_string() || object["units"].get<std::string>() != figure.units ||
+      figure.units.empty()) {
+    problems.push_back({child(path, "units"),
+                        fmt::format("{} is not a unit column '{}' converts to",
+                                    object["units"].dump(), figure.column),
+                        options});
+  }
+}
+
+std::optional<std::size_t> figure_index(const std::vector<MatrixFigure>& figures,
+                                        std::string_view name) {
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    if (figures[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+// {"name", "difference": [a, b]}: a - b of two figures declared before it,
+// in the same unit.
+void read_difference(const json& object, const std::string& path,
+                     const std::vector<MatrixFigure>& earlier, MatrixFigure& figure,
+                     Problems& problems) {
+  figure.kind = MatrixFigure::Kind::kDifference;
+  const std::string allowed = "[minuend, subtrahend]: the names of two figures declared before";
+  for (std::string_view key : {"column", "manoeuvre", "at", "units"}) {
+    if (object.contains(key)) {
+      problems.push_back({child(path, key), "not with difference", "name and difference alone"});
+    }
+  }
+  const json& names = object["difference"];
+  if (!names.is_array() || names.size() != 2) {
+    problems.push_back({child(path, "difference"), names.dump() + " is not two names", allowed});
+    return;
+  }
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::optional<std::size_t> index =
+        names[k].is_string() ? figure_index(earlier, names[k].get<std::string>()) : std::nullopt;
+    if (!index) {
+      problems.push_back({child(child(path, "difference"), k),
+                          names[k].dump() + " is not a figure declared before", allowed});
+      return;
+    }
+    figure.difference[k] = *index;
+  }
+  const MatrixFigure& minuend = earlier[figure.difference[0]];
+  const MatrixFigure& subtrahend = earlier[figure.difference[1]];
+  figure.units = minuend.units;
+  if (minuend.units != subtrahend.units) {
+    problems.push_back({child(path, "difference"),
+                        fmt::format("'{}' is in '{}' but '{}' in '{}'", minuend.name, minuend.units,
+                                    subtrahend.name, subtrahend.units),
+                        "two figures in the same units"});
+  }
+}
+
+MatrixFigure read_figure(const json& object, const std::string& path,
+                         const std::vector<MatrixFigure>& earlier, Problems& problems) {
   MatrixFigure figure;
   if (!object.is_object()) {
-    problems.push_back(
-        {path, object.dump() + " is not a figure", "an object {name, manoeuvre, column}"});
+    problems.push_back({path, object.dump() + " is not a figure",
+                        "an object {name, column, manoeuvre or at, units?} or {name, "
+                        "difference}"});
     return figure;
   }
   check_keys(object, path, kFigureKeys, problems);
-  if (object.contains("name") && object["name"].is_string() &&
-      !object["name"].get<std::string>().empty()) {
-    figure.name = object["name"].get<std::string>();
-  } else {
-    problems.push_back(
-        {child(path, "name"), "missing or not a string", "a non-empty string (an index column)"});
+  figure.name = read_name(object, path, "name", "a non-empty string (an index column)", problems);
+  if (object.contains("difference")) {
+    read_difference(object, path, earlier, figure, problems);
+    return figure;
   }
-  if (object.contains("manoeuvre") && object["manoeuvre"].is_number_integer() &&
-      object["manoeuvre"].get<int>() >= 1) {
-    figure.manoeuvre = object["manoeuvre"].get<int>();
+  figure.column = read_column(object, path, problems);
+  if (object.contains("manoeuvre") == object.contains("at")) {
+    problems.push_back({path, "needs exactly one of manoeuvre and at",
+                        "manoeuvre (its end) or at (an event, docs/batch.md)"});
+  } else if (object.contains("at")) {
+    figure.kind = MatrixFigure::Kind::kEvent;
+    figure.at = read_event(object["at"], child(path, "at"), problems);
   } else {
-    problems.push_back({child(path, "manoeuvre"),
-                        object.contains("manoeuvre") ? object["manoeuvre"].dump() : "missing",
-                        "the 1-based index of a manoeuvre of the scenario"});
+    figure.manoeuvre = read_manoeuvre_number(object, path, "manoeuvre", problems).value_or(1);
   }
-  if (object.contains("column") && object["column"].is_string() &&
-      is_column(object["column"].get<std::string>())) {
-    figure.column = object["column"].get<std::string>();
-  } else {
-    problems.push_back({child(path, "column"),
-                        object.contains("column") ? object["column"].dump() : "missing",
-                        "an all.csv column name, e.g. tas_mps, gamma_deg, h_ft (docs/outputs.md)"});
-  }
+  read_units(object, path, figure, problems);
   return figure;
+}
+
+// An optional array of the matrix, each element read by read_one(element,
+// path, items so far).
+template <typename Item, typename ReadOne>
+std::vector<Item> read_list(const json& document, const std::string& key,
+                            const std::string& allowed, Problems& problems, ReadOne read_one) {
+  std::vector<Item> items;
+  if (!document.contains(key)) return items;
+  const std::string path = "/" + key;
+  if (!document[key].is_array()) {
+    problems.push_back({path, document[key].dump() + " is not an array", allowed});
+    return items;
+  }
+  for (std::size_t i = 0; i < document[key].size(); ++i) {
+    items.push_back(read_one(document[key][i], child(path, i), items));
+  }
+  return items;
 }
 
 std::vector<MatrixFigure> read_figures(const json& document, const std::vector<MatrixAxis>& axes,
                                        Problems& problems) {
-  std::vector<MatrixFigure> figures;
-  if (!document.contains("figures")) return figures;
-  if (!document["figures"].is_array()) {
-    problems.push_back({"/figures", document["figures"].dump() + " is not an array",
-                        "an array of {name, manoeuvre, column}"});
-    return figures;
-  }
   std::set<std::string> names;
-  for (std::size_t i = 0; i < document["figures"].size(); ++i) {
-    const std::string path = child("/figures", i);
-    MatrixFigure figure = read_figure(document["figures"][i], path, problems);
+  const auto read_one = [&](const json& object, const std::string& path,
+                            const std::vector<MatrixFigure>& earlier) {
+    MatrixFigure figure = read_figure(object, path, earlier, problems);
     const bool clashes = contains(kIndexColumns, figure.name) || axis_index(axes, figure.name);
     if (!figure.name.empty() && (!names.insert(figure.name).second || clashes)) {
       problems.push_back({child(path, "name"),
                           fmt::format("figure name '{}' repeats an index column", figure.name),
                           "a name unlike the axes, other figures and " + joined(kIndexColumns)});
     }
-    figures.push_back(std::move(figure));
+    return figure;
+  };
+  return read_list<MatrixFigure>(document, "figures", "an array of figures (docs/batch.md)",
+                                 problems, read_one);
+}
+
+std::optional<std::size_t> read_axis_name(const json& object, const std::string& path,
+                                          std::string_view key, const std::vector<MatrixAxis>& axes,
+                                          Problems& problems) {
+  const std::string allowed = "an axis name: " + axis_names(axes);
+  const std::string name = read_name(object, path, key, allowed, problems);
+  const std::optional<std::size_t> axis = axis_index(axes, name);
+  if (!name.empty() && !axis) {
+    problems.push_back({child(path, key), fmt::format("'{}' is not an axis", name), allowed});
   }
-  return figures;
+  return axis;
+}
+
+std::vector<MatrixTable::Cell> read_cells(const json& object, const std::string& path,
+                                          const std::vector<MatrixFigure>& figures,
+                                          Problems& problems) {
+  const std::string allowed = "a non-empty array of figure names or objects {figure, heading}";
+  std::vector<MatrixTable::Cell> cells;
+  if (!object.contains("cells") || !object["cells"].is_array() || object["cells"].empty()) {
+    problems.push_back({child(path, "cells"), "missing or not a non-empty array", allowed});
+    return cells;
+  }
+  for (std::size_t i = 0; i < object["cells"].size(); ++i) {
+    const std::string cell_path = child(child(path, "cells"), i);
+    const json entry =
+        object["cells"][i].is_object() ? object["cells"][i] : json{{"figure", object["cells"][i]}};
+    check_keys(entry, cell_path, kCellKeys, problems);
+    const std::string name = read_name(entry, cell_path, "figure", allowed, problems);
+    const std::optional<std::size_t> figure = figure_index(figures, name);
+    if (!name.empty() && !figure) {
+      problems.push_back(
+          {cell_path, fmt::format("'{}' is not a figure of the matrix", name), allowed});
+      continue;
+    }
+    if (figure) {
+      cells.push_back({*figure, entry.contains("heading") && entry["heading"].is_string()
+                                    ? entry["heading"].get<std::string>()
+                                    : name});
+    }
+  }
+  return cells;
+}
+
+// Every axis but the rows' and columns' must be fixed to one label, so that
+// a cell is one case.
+void check_table_axes(const MatrixTable& table, const std::string& path,
+                      const std::vector<MatrixAxis>& axes, Problems& problems) {
+  if (table.rows_axis == table.columns_axis) {
+    problems.push_back({child(path, "columns"), "the same axis as rows", "another axis"});
+  }
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    if (a == table.rows_axis || a == table.columns_axis) continue;
+    const auto term = std::find_if(table.where.terms.begin(), table.where.terms.end(),
+                                   [&](const MatrixRule::Term& t) { return t.axis == a; });
+    const bool fixed =
+        axes[a].values.size() == 1 || (term != table.where.terms.end() && term->labels.size() == 1);
+    if (!fixed) {
+      problems.push_back(
+          {child(path, "where"),
+           fmt::format("axis '{}' is neither rows, columns nor fixed to one label", axes[a].name),
+           "{axis name: label} for every other axis"});
+    }
+  }
+}
+
+bool is_file_stem(const std::string& name) {
+  return !name.empty() && name != "index" && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '.' || c == '_' || c == '-';
+  });
+}
+
+MatrixTable read_table(const json& object, const std::string& path, const Matrix& matrix,
+                       Problems& problems) {
+  MatrixTable table;
+  if (!object.is_object()) {
+    problems.push_back({path, object.dump() + " is not a table",
+                        "an object {name, rows, columns, cells, where?, title?, digits?}"});
+    return table;
+  }
+  check_keys(object, path, kTableKeys, problems);
+  table.name =
+      read_name(object, path, "name", "a file name stem ([A-Za-z0-9._-], not index)", problems);
+  if (!table.name.empty() && !is_file_stem(table.name)) {
+    problems.push_back({child(path, "name"),
+                        fmt::format("'{}' is not a file name stem", table.name),
+                        "letters, digits, '.', '_', '-' (not index)"});
+  }
+  if (object.contains("title") && object["title"].is_string()) {
+    table.title = object["title"].get<std::string>();
+  }
+  const auto rows = read_axis_name(object, path, "rows", matrix.axes, problems);
+  const auto columns = read_axis_name(object, path, "columns", matrix.axes, problems);
+  table.cells = read_cells(object, path, matrix.figures, problems);
+  if (object.contains("where")) {
+    for (const auto& [name, value] : object["where"].items()) {
+      table.where.terms.push_back(
+          read_term(name, value, child(child(path, "where"), name), matrix.axes, problems));
+    }
+  }
+  if (object.contains("digits")) {
+    if (object["digits"].is_number_integer() && object["digits"].get<int>() >= 0 &&
+        object["digits"].get<int>() <= kMaxTableDigits) {
+      table.digits = object["digits"].get<int>();
+    } else {
+      problems.push_back({child(path, "digits"), object["digits"].dump() + " is not allowed",
+                          fmt::format("a whole number 0 to {}", kMaxTableDigits)});
+    }
+  }
+  if (rows && columns) {
+    table.rows_axis = *rows;
+    table.columns_axis = *columns;
+    check_table_axes(table, path, matrix.axes, problems);
+  }
+  return table;
+}
+
+std::vector<MatrixTable> read_tables(const json& document, const Matrix& matrix,
+                                     Problems& problems) {
+  std::set<std::string> names;
+  const auto read_one = [&](const json& object, const std::string& path,
+                            const std::vector<MatrixTable>&) {
+    MatrixTable table = read_table(object, path, matrix, problems);
+    if (!table.name.empty() && !names.insert(table.name).second) {
+      problems.push_back({child(path, "name"), fmt::format("table name '{}' repeats", table.name),
+                          "distinct table names"});
+    }
+    return table;
+  };
+  return read_list<MatrixTable>(document, "tables", "an array of tables (docs/batch.md)", problems,
+                                read_one);
+}
+
+MatrixPlot read_plot(const json& object, const std::string& path, Problems& problems) {
+  MatrixPlot plot;
+  const std::string allowed = "an object {script: file name, args?: [strings]}";
+  if (!object.is_object()) {
+    problems.push_back({path, object.dump() + " is not a plot", allowed});
+    return plot;
+  }
+  check_keys(object, path, kPlotKeys, problems);
+  plot.script = read_name(object, path, "script",
+                          "a script's file name (found beside f111sim or in scripts/)", problems);
+  if (plot.script.find('/') != std::string::npos) {
+    problems.push_back({child(path, "script"), fmt::format("'{}' is a path", plot.script),
+                        "a file name alone, e.g. f111sim-plot-study"});
+  }
+  if (object.contains("args")) {
+    const json& args = object["args"];
+    if (args.is_array() &&
+        std::all_of(args.begin(), args.end(), [](const json& arg) { return arg.is_string(); })) {
+      plot.args = args.get<std::vector<std::string>>();
+    } else {
+      problems.push_back({child(path, "args"), args.dump() + " is not a list of strings", allowed});
+    }
+  }
+  return plot;
+}
+
+std::vector<MatrixPlot> read_plots(const json& document, Problems& problems) {
+  const auto read_one = [&](const json& object, const std::string& path,
+                            const std::vector<MatrixPlot>&) {
+    return read_plot(object, path, problems);
+  };
+  return read_list<MatrixPlot>(document, "plots", "an array of {script, args?}", problems,
+                               read_one);
 }
 
 Matrix read_matrix(const json& document, const std::filesystem::path& source, Problems& problems) {
@@ -448,6 +836,8 @@ Matrix read_matrix(const json& document, const std::filesystem::path& source, Pr
   matrix.include_only = read_rules(document, "include_only", matrix.axes, problems);
   matrix.exclude = read_rules(document, "exclude", matrix.axes, problems);
   matrix.figures = read_figures(document, matrix.axes, problems);
+  matrix.tables = read_tables(document, matrix, problems);
+  matrix.plots = read_plots(document, problems);
   return matrix;
 }
 
@@ -508,6 +898,19 @@ int manoeuvre_count(const json& scenario) {
              : 0;
 }
 
+// The manoeuvre a figure needs the case to have, and where the matrix says so.
+std::pair<std::string, int> figure_manoeuvre(const MatrixFigure& figure, const std::string& path) {
+  switch (figure.kind) {
+    case MatrixFigure::Kind::kManoeuvreEnd:
+      return {child(path, "manoeuvre"), figure.manoeuvre};
+    case MatrixFigure::Kind::kEvent:
+      return {child(child(path, "at"), "from_manoeuvre"), figure.at.from_manoeuvre};
+    case MatrixFigure::Kind::kDifference:
+      break;
+  }
+  return {path, 0};
+}
+
 // Each generated scenario checked as a scenario file; a problem shared by
 // several cases is reported once with the cases named.
 void check_cases(const Matrix& matrix, Problems& problems) {
@@ -530,10 +933,11 @@ void check_cases(const Matrix& matrix, Problems& problems) {
       note({problem.path, problem.message, problem.allowed}, c.id);
     }
     for (std::size_t f = 0; f < matrix.figures.size(); ++f) {
-      if (matrix.figures[f].manoeuvre > manoeuvre_count(c.scenario)) {
-        note({child(child("/figures", f), "manoeuvre"),
+      const auto [where, manoeuvre] = figure_manoeuvre(matrix.figures[f], child("/figures", f));
+      if (manoeuvre > manoeuvre_count(c.scenario)) {
+        note({where,
               fmt::format("figure '{}' asks for manoeuvre {} of {}", matrix.figures[f].name,
-                          matrix.figures[f].manoeuvre, manoeuvre_count(c.scenario)),
+                          manoeuvre, manoeuvre_count(c.scenario)),
               "a manoeuvre index the case's scenario has"},
              c.id);
       }

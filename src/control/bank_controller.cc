@@ -1,5 +1,7 @@
 #include "f111/control/bank_controller.h"
 
+#include <cmath>
+
 #include "f111/common/units.h"
 
 namespace f111 {
@@ -20,11 +22,16 @@ double BankController::step(const BankControllerInput& input, double dt_s) {
   const double held_demand =
       proportional_and_derivative + gains_.integral_per_deg_s * integrator_.value();
   if (integration_would_deepen_saturation(held_demand, gains_.integral_per_deg_s * error_deg,
-                                          -kStickLatLimit, kStickLatLimit)) {
+                                          -kStickLatLimit, kStickLatLimit) ||
+      outside_integration_band(error_deg)) {
     return limit_stick_lat(held_demand);
   }
   const double integral_deg_s = integrator_.update(error_deg, dt_s);
   return limit_stick_lat(proportional_and_derivative + gains_.integral_per_deg_s * integral_deg_s);
+}
+
+bool BankController::outside_integration_band(double error_deg) const {
+  return gains_.integrate_near_reference_only && std::abs(error_deg) > kBankIntegrationBand_deg;
 }
 
 void BankController::reset(double initial_stick_lat) {

@@ -146,6 +146,8 @@ ControllerGains apply_gain_overrides(const ControllerGains& scheduled,
   put(g.bank.proportional_per_deg, o.bank.proportional_per_deg, "bank.proportional_per_deg");
   put(g.bank.integral_per_deg_s, o.bank.integral_per_deg_s, "bank.integral_per_deg_s");
   put(g.bank.derivative_per_degps, o.bank.derivative_per_degps, "bank.derivative_per_degps");
+  g.bank.integrate_near_reference_only =
+      g.bank.integrate_near_reference_only || o.bank.integrate_near_reference_only;
   put(g.velocity.proportional_per_mps, o.velocity.proportional_per_mps,
       "velocity.proportional_per_mps");
   put(g.velocity.integral_per_m, o.velocity.integral_per_m, "velocity.integral_per_m");

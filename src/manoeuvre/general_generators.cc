@@ -60,6 +60,16 @@ double start_normal_accel_g(const ManoeuvreStart& start) {
   return an > kMinimumStartNormalAccel_g ? an : 1.0;
 }
 
+// The V and φ references of one step, with their rates where the form has
+// them (a track column's); without a rate the controllers difference the
+// reference.
+struct SpeedBankReferences {
+  double tas_mps = 0.0;
+  std::optional<double> tas_rate_mps2;
+  double bank_rad = 0.0;
+  std::optional<double> bank_rate_radps;
+};
+
 // What all three forms share: the track, the duration and the bank and
 // throttle channels.
 class GeneralBase : public GeneratorBase {
@@ -78,14 +88,24 @@ class GeneralBase : public GeneratorBase {
                                                               start.inputs.throttle_lever));
   }
 
-  double bank_stick(double bank_ref_rad, std::optional<double> rate_radps, const Measured& m,
-                    double dt_s) {
-    return bank_->step(manoeuvre_detail::bank_input(bank_ref_rad, rate_radps, m), dt_s);
+  // The start controls with the bank and throttle channels' commands for
+  // [t, t + dt), and their references.
+  ManoeuvreCommand fly_speed_and_bank(const ManoeuvreContext& c, const Measured& m,
+                                      const SpeedBankReferences& r) {
+    ManoeuvreCommand command{start_inputs(), {}};
+    command.inputs.stick_lat =
+        bank_->step(manoeuvre_detail::bank_input(r.bank_rad, r.bank_rate_radps, m), c.dt_s);
+    command.inputs.throttle_lever =
+        throttle_->step(c.time_s, c.dt_s, r.tas_mps, r.tas_rate_mps2, m);
+    command.references.tas_mps = r.tas_mps;
+    command.references.phi_rad = r.bank_rad;
+    return command;
   }
 
-  double throttle_lever(double time_s, double dt_s, double tas_ref_mps,
-                        std::optional<double> rate_mps2, const Measured& m) {
-    return throttle_->step(time_s, dt_s, tas_ref_mps, rate_mps2, m);
+  // The rate of a track column at the step's time (minmod, see track_rate).
+  template <class Column>
+  double rate_of(const ManoeuvreContext& c, Column column) const {
+    return track_rate(*track_, c.time_s, c.dt_s, column);
   }
 
   const GeneralSpec& spec() const { return spec_; }
@@ -98,39 +118,50 @@ class GeneralBase : public GeneratorBase {
   std::optional<ThrottleChannel> throttle_;
 };
 
-// §5.1: "the same controllers, except that the reference trajectories are
-// being read from a file": V to the velocity controller, φ to the bank
-// controller, h to the altitude controller with its 1/cos φ_ref gain.
-class VelocityBankAltitude final : public GeneralBase {
+// The forms that fly h (§5.1 and §5.3): the bank and throttle channels and
+// the altitude controller, whose 1/cos φ_ref gain takes the bank reference
+// flown. The track's h rate is the altitude reference's rate in both.
+class AltitudeHoldingBase : public GeneralBase {
  public:
   using GeneralBase::GeneralBase;
 
-  void start(const ManoeuvreStart& start) override {
+ protected:
+  void start_altitude_channels(const ManoeuvreStart& start) {
     start_channels(start);
     altitude_.emplace(start.gains.altitude);
   }
 
-  ManoeuvreCommand step(const ManoeuvreContext& c) override {
-    require_started();
-    const Measured m = manoeuvre_detail::measure(c);
-    const TrackPoint p = track_at(track(), c.time_s);
-    ManoeuvreCommand command{start_inputs(), {}};
+  ManoeuvreCommand fly_speed_bank_and_altitude(const ManoeuvreContext& c, const Measured& m,
+                                               const SpeedBankReferences& r, double altitude_ref_m,
+                                               const StickLonBounds& bounds = {}) {
+    ManoeuvreCommand command = fly_speed_and_bank(c, m, r);
     command.inputs.stick_lon = altitude_->step(
-        manoeuvre_detail::altitude_input(
-            p.altitude_m, track_rate(track(), c.time_s, c.dt_s, altitude_of), p.bank_rad, m),
-        c.dt_s);
-    command.inputs.stick_lat =
-        bank_stick(p.bank_rad, track_rate(track(), c.time_s, c.dt_s, bank_of), m, c.dt_s);
-    command.inputs.throttle_lever = throttle_lever(
-        c.time_s, c.dt_s, p.tas_mps, track_rate(track(), c.time_s, c.dt_s, tas_of), m);
-    command.references.tas_mps = p.tas_mps;
-    command.references.phi_rad = p.bank_rad;
-    command.references.altitude_m = p.altitude_m;
+        manoeuvre_detail::altitude_input(altitude_ref_m, rate_of(c, altitude_of), r.bank_rad, m),
+        c.dt_s, bounds);
+    command.references.altitude_m = altitude_ref_m;
     return command;
   }
 
  private:
   std::optional<AltitudeController> altitude_;
+};
+
+// §5.1: "the same controllers, except that the reference trajectories are
+// being read from a file": V to the velocity controller, φ to the bank
+// controller, h to the altitude controller with its 1/cos φ_ref gain.
+class VelocityBankAltitude final : public AltitudeHoldingBase {
+ public:
+  using AltitudeHoldingBase::AltitudeHoldingBase;
+
+  void start(const ManoeuvreStart& start) override { start_altitude_channels(start); }
+
+  ManoeuvreCommand step(const ManoeuvreContext& c) override {
+    require_started();
+    const TrackPoint p = track_at(track(), c.time_s);
+    return fly_speed_bank_and_altitude(
+        c, manoeuvre_detail::measure(c),
+        {p.tas_mps, rate_of(c, tas_of), p.bank_rad, rate_of(c, bank_of)}, p.altitude_m);
+  }
 };
 
 // §5.2: V and φ as in §5.1; a_n, after the optional time advance and the
@@ -155,7 +186,8 @@ class VelocityBankNormalAccel final : public GeneralBase {
     const TrackPoint p = track_at(track(), c.time_s);
     double an_ref = preliminary_normal_accel_g(c.time_s);
     if (spec().lead_lag_filter) an_ref = lead_lag_->step(an_ref);
-    ManoeuvreCommand command{start_inputs(), {}};
+    ManoeuvreCommand command =
+        fly_speed_and_bank(c, m, {p.tas_mps, rate_of(c, tas_of), p.bank_rad, rate_of(c, bank_of)});
     if (spec().normal_accel_method == NormalAccelMethod::kStickPrediction) {
       command.inputs.stick_lon =
           limit_stick_lon(steady_state_stick_lon(an_ref, m.gamma_rad, m.bank_rad, m.tas_mps));
@@ -164,12 +196,6 @@ class VelocityBankNormalAccel final : public GeneralBase {
       command.inputs.stick_lon = alpha_->step(manoeuvre_detail::alpha_input(alpha_ref, m), c.dt_s);
       command.references.alpha_rad = alpha_ref;
     }
-    command.inputs.stick_lat =
-        bank_stick(p.bank_rad, track_rate(track(), c.time_s, c.dt_s, bank_of), m, c.dt_s);
-    command.inputs.throttle_lever = throttle_lever(
-        c.time_s, c.dt_s, p.tas_mps, track_rate(track(), c.time_s, c.dt_s, tas_of), m);
-    command.references.tas_mps = p.tas_mps;
-    command.references.phi_rad = p.bank_rad;
     command.references.normal_accel_g = an_ref;
     return command;
   }
@@ -198,13 +224,12 @@ class VelocityBankNormalAccel final : public GeneralBase {
 // §5.3: the Cartesian track converted to V and φ references (eqs. 50–59,
 // with the optional augmentation and turn limit, eqs. 60–66), the track's
 // h to the altitude controller, whose stick the eq. 67 limit bounds.
-class CartesianTrack final : public GeneralBase {
+class CartesianTrack final : public AltitudeHoldingBase {
  public:
-  using GeneralBase::GeneralBase;
+  using AltitudeHoldingBase::AltitudeHoldingBase;
 
   void start(const ManoeuvreStart& start) override {
-    start_channels(start);
-    altitude_.emplace(start.gains.altitude);
+    start_altitude_channels(start);
     CartesianReferenceOptions options;
     options.ground_track_augmentation = spec().ground_track_augmentation;
     options.turn_normal_accel_limit_g = spec().turn_normal_accel_limit_g;
@@ -224,25 +249,16 @@ class CartesianTrack final : public GeneralBase {
       bounds = normal_accel_upper_limit_bounds(*spec().normal_accel_limit_g, m.gamma_rad,
                                                m.bank_rad, m.tas_mps);  // eq. 67
     }
-    ManoeuvreCommand command{start_inputs(), {}};
-    command.inputs.stick_lon =
-        altitude_->step(manoeuvre_detail::altitude_input(
-                            ref.altitude_ref_m, track_rate(track(), c.time_s, c.dt_s, altitude_of),
-                            ref.bank_ref_rad, m),
-                        c.dt_s, bounds);
-    command.inputs.stick_lat = bank_stick(ref.bank_ref_rad, std::nullopt, m, c.dt_s);
-    command.inputs.throttle_lever =
-        throttle_lever(c.time_s, c.dt_s, ref.tas_ref_mps, std::nullopt, m);
-    command.references.tas_mps = ref.tas_ref_mps;
-    command.references.phi_rad = ref.bank_ref_rad;
-    command.references.altitude_m = ref.altitude_ref_m;
+    // V and φ are the converter's, differenced by the controllers.
+    ManoeuvreCommand command = fly_speed_bank_and_altitude(
+        c, m, {ref.tas_ref_mps, std::nullopt, ref.bank_ref_rad, std::nullopt}, ref.altitude_ref_m,
+        bounds);
     command.references.xe_m = ref.xe_ref_m;
     command.references.ye_m = ref.ye_ref_m;
     return command;
   }
 
  private:
-  std::optional<AltitudeController> altitude_;
   std::optional<CartesianReference> cartesian_;
 };
 

@@ -41,14 +41,28 @@ std::vector<std::pair<std::string, std::string>> database_names() {
   return names;
 }
 
+// The pound limits are the kilogram ones rounded inward by less than 0.1 lb.
+constexpr double kMassLimitRounding_lb = 0.1;
+static_assert(lb_to_kg(ScenarioLimits::kMinMass_lb) >= TrimLimits::kMinMass_kg &&
+              lb_to_kg(ScenarioLimits::kMinMass_lb - kMassLimitRounding_lb) <
+                  TrimLimits::kMinMass_kg);
+static_assert(lb_to_kg(ScenarioLimits::kMaxMass_lb) <= TrimLimits::kMaxMass_kg &&
+              lb_to_kg(ScenarioLimits::kMaxMass_lb + kMassLimitRounding_lb) >
+                  TrimLimits::kMaxMass_kg);
+
 ObjectShape<AircraftSpec> aircraft_shape() {
   using L = TrimLimits;
   using S = ScenarioLimits;
-  ObjectShape<AircraftSpec> shape("The aircraft configuration (Appendix E's general data)");
+  ObjectShape<AircraftSpec> shape(
+      "The aircraft configuration (Appendix E's general data); the mass in kg or lb (exactly "
+      "one)");
   shape
-      .number("mass_kg", &AircraftSpec::mass_kg,
-              NumberRange::between(L::kMinMass_kg, L::kMaxMass_kg), "kg", Presence::kRequired,
-              "gross mass at trim, kg")
+      .alternative_number("mass_kg", &AircraftSpec::mass_kg,
+                          NumberRange::between(L::kMinMass_kg, L::kMaxMass_kg), "kg",
+                          "gross mass at trim, kg (or mass_lb)")
+      .alternative_number(
+          "mass_lb", &AircraftSpec::mass_kg, NumberRange::between(S::kMinMass_lb, S::kMaxMass_lb),
+          "lb", "gross mass at trim, lb (§UNITS; 1 lb = 0.45359237 kg; or mass_kg)", lb_to_kg)
       .number("sweep_deg", &AircraftSpec::sweep_deg,
               NumberRange::between(S::kMinSweep_deg, S::kMaxSweep_deg), "deg", Presence::kRequired,
               "wing sweep, deg")
@@ -64,43 +78,53 @@ ObjectShape<AircraftSpec> aircraft_shape() {
              [](const json& value, const std::string&, AircraftSpec& out,
                 std::vector<ScenarioProblem>&) { out.data_dir = value.get<std::string>(); })
       .number("drag_index", &AircraftSpec::drag_index, NumberRange::at_least(0.0), "",
-              Presence::kOptional, "weapons drag index (C_Dw = 1e-4 x index)");
+              Presence::kOptional, "weapons drag index (C_Dw = 1e-4 x index)")
+      .exactly_one_of({"mass_kg", "mass_lb"});
   return shape;
 }
 
-// A true airspeed above Mach 2.5 at the trim altitude (eq. B7).
-void check_trim_airspeed(const TrimSpec& trim, const std::string& pointer,
+// A true airspeed above Mach 2.5 at the trim altitude (eq. B7), told in
+// the unit of the key the file gave it with.
+void check_trim_airspeed(const TrimSpec& trim, const json& object, const std::string& pointer,
                          std::vector<ScenarioProblem>& problems) {
   if (!trim.tas_mps) {
     return;
   }
+  const bool in_knots = object.contains("tas_kn");
+  const char* key = in_knots ? "tas_kn" : "tas_mps";
+  const char* unit = in_knots ? "kn" : "m/s";
   const AtmosphereSample air = standard_atmosphere(trim.altitude_ft);
   const double mach = mach_number(air, *trim.tas_mps);
   if (mach > TrimLimits::kMaxMach) {
-    add_problem(
-        problems, json_pointer_child(pointer, "tas_mps"),
-        fmt::format("{} m/s is Mach {:.3f} at {} ft", *trim.tas_mps, mach, trim.altitude_ft),
-        fmt::format("a number > 0 and <= {:.1f} m/s (Mach {} at {} ft)",
-                    true_airspeed_mps(air, TrimLimits::kMaxMach), TrimLimits::kMaxMach,
-                    trim.altitude_ft));
+    const double limit_mps = true_airspeed_mps(air, TrimLimits::kMaxMach);
+    add_problem(problems, json_pointer_child(pointer, key),
+                fmt::format("{} {} is Mach {:.3f} at {} ft", object.at(key).get<double>(), unit,
+                            mach, trim.altitude_ft),
+                fmt::format("a number > 0 and <= {:.1f} {} (Mach {} at {} ft)",
+                            in_knots ? mps_to_kn(limit_mps) : limit_mps, unit, TrimLimits::kMaxMach,
+                            trim.altitude_ft));
   }
 }
 
 ObjectShape<TrimSpec> trim_shape() {
   using L = TrimLimits;
   ObjectShape<TrimSpec> shape(
-      "The trim condition: steady wings-level flight at a speed (Mach or true airspeed, "
-      "exactly one) and altitude");
+      "The trim condition: steady wings-level flight at a speed (Mach, or true airspeed in m/s "
+      "or kn: exactly one) and altitude");
   shape
       .number("mach", &TrimSpec::mach, NumberRange::above_up_to(0.0, L::kMaxMach), "",
               "trim Mach number")
       .number("tas_mps", &TrimSpec::tas_mps, NumberRange::above(0.0), "m/s",
               "trim true airspeed, m/s (at most Mach 2.5 at the trim altitude)")
+      .alternative_number("tas_kn", &TrimSpec::tas_mps, NumberRange::above(0.0), "kn",
+                          "trim true airspeed, kn (§UNITS; 1 kn = 1852/3600 m/s; at most Mach "
+                          "2.5 at the trim altitude)",
+                          kn_to_mps)
       .number("altitude_ft", &TrimSpec::altitude_ft,
               NumberRange::between(L::kMinAltitude_ft, L::kMaxAltitude_ft), "ft",
               Presence::kRequired, "trim altitude, ft")
-      .exactly_one_of({"mach", "tas_mps"})
-      .check({"tas_mps", "altitude_ft"}, check_trim_airspeed);
+      .exactly_one_of({"mach", "tas_mps", "tas_kn"})
+      .check({"tas_mps", "tas_kn", "altitude_ft"}, check_trim_airspeed);
   return shape;
 }
 
@@ -153,15 +177,20 @@ ObjectShape<ControllerGainOverrides> gain_overrides_shape() {
                    {"K_gamma_p, stick per deg of error", "K_gamma_i, stick per deg s",
                     "K_gamma_d, stick per deg/s of climb-angle rate"}),
                Presence::kOptional, "Climb-angle controller (Fig. 9)");
-  shape.object("bank", &G::bank,
-               overrides_shape<BankGainOverrides>(
-                   "Bank-angle controller (Fig. 10); lateral stick is positive left",
-                   {{"proportional_per_deg", &BankGainOverrides::proportional_per_deg},
-                    {"integral_per_deg_s", &BankGainOverrides::integral_per_deg_s},
-                    {"derivative_per_degps", &BankGainOverrides::derivative_per_degps}},
-                   {"K_phi_p, stick per deg of error", "K_phi_i, stick per deg s",
-                    "K_phi_d, stick per deg/s of error rate"}),
-               Presence::kOptional, "Bank-angle controller (Fig. 10)");
+  ObjectShape<BankGainOverrides> bank = overrides_shape<BankGainOverrides>(
+      "Bank-angle controller (Fig. 10); lateral stick is positive left",
+      {{"proportional_per_deg", &BankGainOverrides::proportional_per_deg},
+       {"integral_per_deg_s", &BankGainOverrides::integral_per_deg_s},
+       {"derivative_per_degps", &BankGainOverrides::derivative_per_degps}},
+      {"K_phi_p, stick per deg of error", "K_phi_i, stick per deg s",
+       "K_phi_d, stick per deg/s of error rate"});
+  bank.boolean("integrate_near_reference_only", &BankGainOverrides::integrate_near_reference_only,
+               Presence::kOptional,
+               "Not in the report: integrate the bank error only within 2 deg of the reference, "
+               "so that the roll-in does not charge the integrator (no overshoot); default false, "
+               "the report's PID (docs/controllers.md)");
+  shape.object("bank", &G::bank, std::move(bank), Presence::kOptional,
+               "Bank-angle controller (Fig. 10)");
   shape.object("velocity", &G::velocity,
                overrides_shape<VelocityGainOverrides>(
                    "True-airspeed controller (Fig. 11), lever positions",
@@ -182,7 +211,7 @@ std::string admissible_output_rates(double simulation_rate_hz) {
   return text + "... Hz (simulation_rate_hz divided by a whole number)";
 }
 
-void check_rates(const Scenario& s, const std::string& pointer,
+void check_rates(const Scenario& s, const json&, const std::string& pointer,
                  std::vector<ScenarioProblem>& problems) {
   const std::string at = json_pointer_child(pointer, "output_rate_hz");
   if (s.output_rate_hz > s.simulation_rate_hz) {
@@ -228,7 +257,8 @@ ObjectShape<Scenario> scenario_shape() {
                                                               {"British", UnitSystem::kBritish}},
               Presence::kOptional,
               "units of the console reports (§UNITS; altitude is always in feet); the file's "
-              "values are always in the units their keys name")
+              "values are always in the units their keys name, SI or British (mass_lb, tas_kn) "
+              "whatever this says")
       .number("output_rate_hz", &Scenario::output_rate_hz,
               NumberRange::above_up_to(0.0, S::kMaxSimulationRate_hz), "Hz", Presence::kOptional,
               "samples per second in the output files; simulation_rate_hz divided by a whole "

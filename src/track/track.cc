@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "f111/atmosphere/atmosphere.h"
@@ -39,26 +40,22 @@ double interpolate(const std::vector<double>& column, std::size_t lower, double 
   return column[lower] + fraction * (column[lower + 1] - column[lower]);
 }
 
+// In the order of Quantity.
+constexpr track_detail::QuantityInfo kQuantities[] = {
+    {"t_s", "", 1.0, &Track::time_s},
+    {"tas_mps", "tas_ref_mps", 1.0, &Track::tas_mps},
+    {"phi_deg", "phi_ref_deg", kRadPerDeg, &Track::bank_rad},
+    {"h_ft", "h_ref_ft", kMetresPerFoot, &Track::altitude_m},
+    {"an_g", "an_ref_g", 1.0, &Track::normal_accel_g},
+    {"xe_m", "xe_ref_m", 1.0, &Track::xe_m},
+    {"ye_m", "ye_ref_m", 1.0, &Track::ye_m},
+};
+static_assert(std::size(kQuantities) == static_cast<std::size_t>(Quantity::kYe) + 1);
+
 // The column of a quantity, for const and mutable tracks alike.
 template <typename TrackType>
 auto& column_of(TrackType& track, Quantity quantity) {
-  switch (quantity) {
-    case Quantity::kTas:
-      return track.tas_mps;
-    case Quantity::kBank:
-      return track.bank_rad;
-    case Quantity::kAltitude:
-      return track.altitude_m;
-    case Quantity::kNormalAccel:
-      return track.normal_accel_g;
-    case Quantity::kXe:
-      return track.xe_m;
-    case Quantity::kYe:
-      return track.ye_m;
-    case Quantity::kTime:
-      break;
-  }
-  return track.time_s;
+  return track.*track_detail::quantity_info(quantity).column;
 }
 
 std::string row_source(const track_detail::RowTable& table, std::size_t row) {
@@ -183,38 +180,19 @@ std::array<Quantity, 4> kind_quantities(TrackKind kind) {
   return {};
 }
 
-std::string_view canonical_name(Quantity quantity) {
-  switch (quantity) {
-    case Quantity::kTime:
-      return "t_s";
-    case Quantity::kTas:
-      return "tas_mps";
-    case Quantity::kBank:
-      return "phi_deg";
-    case Quantity::kAltitude:
-      return "h_ft";
-    case Quantity::kNormalAccel:
-      return "an_g";
-    case Quantity::kXe:
-      return "xe_m";
-    case Quantity::kYe:
-      return "ye_m";
-  }
-  return "";
+const QuantityInfo& quantity_info(Quantity quantity) {
+  return kQuantities[static_cast<std::size_t>(quantity)];
 }
 
-double file_to_si(Quantity quantity) {
-  switch (quantity) {
-    case Quantity::kBank:
-      return kRadPerDeg;
-    case Quantity::kAltitude:
-      return kMetresPerFoot;
-    default:
-      return 1.0;
-  }
-}
+std::string_view canonical_name(Quantity quantity) { return quantity_info(quantity).name; }
+
+double file_to_si(Quantity quantity) { return quantity_info(quantity).file_to_si; }
 
 std::string number_text(double value) { return fmt::format("{}", value); }
+
+RowRules track_rules(TrackKind kind) { return RowRules{minimum_track_points(kind), true}; }
+
+RowRules waypoint_rules() { return RowRules{kMinimumWaypoints, false}; }
 
 void validate_rows(const RowTable& table, TrackKind kind, const RowRules& rules) {
   check_row_count(table, kind, rules);
@@ -264,6 +242,11 @@ Track track_from_rows(const RowTable& table, TrackKind kind) {
   return track;
 }
 
+Track checked_track(const RowTable& table, TrackKind kind, const RowRules& rules) {
+  validate_rows(table, kind, rules);
+  return track_from_rows(table, kind);
+}
+
 }  // namespace track_detail
 
 std::string_view track_kind_name(TrackKind kind) {
@@ -279,8 +262,7 @@ std::string_view track_kind_name(TrackKind kind) {
 }
 
 std::optional<TrackKind> track_kind_from_name(std::string_view name) {
-  for (TrackKind kind : {TrackKind::kVelocityBankAltitude, TrackKind::kVelocityBankNormalAccel,
-                         TrackKind::kCartesian}) {
+  for (TrackKind kind : track_detail::kAllTrackKinds) {
     if (track_kind_name(kind) == name) {
       return kind;
     }
@@ -331,7 +313,7 @@ std::size_t minimum_track_points(TrackKind kind) { return kind == TrackKind::kCa
 
 void validate_track(const Track& track) {
   track_detail::validate_rows(track_detail::rows_from_track(track), track.kind,
-                              track_detail::RowRules{minimum_track_points(track.kind), true});
+                              track_detail::track_rules(track.kind));
 }
 
 }  // namespace f111

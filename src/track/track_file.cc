@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <fstream>
@@ -140,12 +141,17 @@ std::optional<double> parse_number(std::string_view token) {
   return value;
 }
 
+// A row or header line's four cells, as the format separates them.
+template <typename Cell>
+std::string join_cells(const std::array<Cell, 4>& cells, std::string_view separator) {
+  return fmt::format("{}", fmt::join(cells, separator));
+}
+
 std::string kind_columns(TrackKind kind, std::string_view separator = ", ") {
+  std::array<std::string_view, 4> names;
   const auto quantities = track_detail::kind_quantities(kind);
-  return fmt::format("{}{}{}{}{}{}{}", track_detail::canonical_name(quantities[0]), separator,
-                     track_detail::canonical_name(quantities[1]), separator,
-                     track_detail::canonical_name(quantities[2]), separator,
-                     track_detail::canonical_name(quantities[3]));
+  std::transform(quantities.begin(), quantities.end(), names.begin(), track_detail::canonical_name);
+  return join_cells(names, separator);
 }
 
 std::string line_source(const RowTable& table, int line) {
@@ -199,8 +205,7 @@ std::string accepted_header_names() {
 // The kind whose four quantities are exactly these, if any.
 std::optional<TrackKind> kind_with_quantities(std::vector<Quantity> quantities) {
   std::sort(quantities.begin(), quantities.end());
-  for (TrackKind kind : {TrackKind::kVelocityBankAltitude, TrackKind::kVelocityBankNormalAccel,
-                         TrackKind::kCartesian}) {
+  for (TrackKind kind : track_detail::kAllTrackKinds) {
     auto expected = track_detail::kind_quantities(kind);
     std::sort(expected.begin(), expected.end());
     if (std::equal(expected.begin(), expected.end(), quantities.begin(), quantities.end())) {
@@ -360,10 +365,8 @@ std::string read_file_text(const std::filesystem::path& file) {
 }  // namespace
 
 Track parse_track(std::string_view text, const std::filesystem::path& source, TrackKind kind) {
-  const RowTable table = read_rows(text, source, kind);
-  track_detail::validate_rows(table, kind,
-                              track_detail::RowRules{minimum_track_points(kind), true});
-  return track_detail::track_from_rows(table, kind);
+  return track_detail::checked_track(read_rows(text, source, kind), kind,
+                                     track_detail::track_rules(kind));
 }
 
 Track read_track(const std::filesystem::path& file, TrackKind kind) {
@@ -371,9 +374,8 @@ Track read_track(const std::filesystem::path& file, TrackKind kind) {
 }
 
 Track parse_waypoints(std::string_view text, const std::filesystem::path& source, TrackKind kind) {
-  const RowTable table = read_rows(text, source, kind);
-  track_detail::validate_rows(table, kind, track_detail::RowRules{kMinimumWaypoints, false});
-  return track_detail::track_from_rows(table, kind);
+  return track_detail::checked_track(read_rows(text, source, kind), kind,
+                                     track_detail::waypoint_rules());
 }
 
 Track read_waypoints(const std::filesystem::path& file, TrackKind kind) {
@@ -389,10 +391,9 @@ void write_track(std::ostream& out, const Track& track, TrackFileFormat format) 
   }
   out << kind_columns(track.kind, separator) << '\n';
   for (const auto& row : table.rows) {
-    out << fmt::format("{}{}{}{}{}{}{}\n", track_detail::number_text(row[0]), separator,
-                       track_detail::number_text(row[1]), separator,
-                       track_detail::number_text(row[2]), separator,
-                       track_detail::number_text(row[3]));
+    std::array<std::string, 4> texts;
+    std::transform(row.begin(), row.end(), texts.begin(), track_detail::number_text);
+    out << join_cells(texts, separator) << '\n';
   }
 }
 

@@ -22,33 +22,6 @@ using track_detail::RowTable;
 // written twice); far below the 1 ms step of the fastest simulation rate.
 constexpr double kSameTimeTolerance_s = 1e-6;
 
-// The all.csv columns of a quantity (io/sample.h all_columns()): the
-// aircraft response and, where the manoeuvre generates one, its reference.
-struct RunColumns {
-  std::string_view response;
-  std::string_view reference;
-};
-
-RunColumns run_columns(Quantity quantity) {
-  switch (quantity) {
-    case Quantity::kTime:
-      return {"t_s", ""};
-    case Quantity::kTas:
-      return {"tas_mps", "tas_ref_mps"};
-    case Quantity::kBank:
-      return {"phi_deg", "phi_ref_deg"};
-    case Quantity::kAltitude:
-      return {"h_ft", "h_ref_ft"};
-    case Quantity::kNormalAccel:
-      return {"an_g", "an_ref_g"};
-    case Quantity::kXe:
-      return {"xe_m", "xe_ref_m"};
-    case Quantity::kYe:
-      return {"ye_m", "ye_ref_m"};
-  }
-  return {};
-}
-
 std::vector<std::string> split_commas(const std::string& line) {
   std::vector<std::string> fields;
   std::size_t start = 0;
@@ -80,16 +53,18 @@ struct ColumnSource {
 
 ColumnSource locate(const std::vector<std::string>& header, const std::string& file,
                     Quantity quantity, TrackSource source) {
-  const RunColumns names = run_columns(quantity);
-  const std::optional<std::size_t> response = index_of(header, names.response);
+  // The all.csv columns of the quantity: the aircraft response and, where
+  // the manoeuvre generates one, its reference.
+  const track_detail::QuantityInfo& info = track_detail::quantity_info(quantity);
+  const std::optional<std::size_t> response = index_of(header, info.name);
   if (!response) {
     throw InputError(InputErrorDetail{
-        fmt::format("{}:1", file), "header", std::string(names.response),
+        fmt::format("{}:1", file), "header", std::string(info.name),
         "an all.csv written by f111sim run (io/sample.h all_columns())", "column missing"});
   }
   ColumnSource located{std::nullopt, *response};
-  if (source == TrackSource::kReferences && !names.reference.empty()) {
-    located.reference = index_of(header, names.reference);
+  if (source == TrackSource::kReferences && !info.run_reference_name.empty()) {
+    located.reference = index_of(header, info.run_reference_name);
   }
   return located;
 }
@@ -171,10 +146,7 @@ Track track_from_run(const std::filesystem::path& all_csv, TrackKind kind, Track
   for (auto& row : table.rows) {
     row[0] -= start_s;
   }
-  track_detail::validate_rows(table, kind,
-                              track_detail::RowRules{minimum_track_points(kind), true});
-  Track track = track_detail::track_from_rows(table, kind);
-  return track;
+  return track_detail::checked_track(table, kind, track_detail::track_rules(kind));
 }
 
 }  // namespace f111

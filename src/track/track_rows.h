@@ -17,6 +17,22 @@ namespace f111::track_detail {
 
 enum class Quantity { kTime, kTas, kBank, kAltitude, kNormalAccel, kXe, kYe };
 
+inline constexpr std::array<TrackKind, 3> kAllTrackKinds{
+    TrackKind::kVelocityBankAltitude, TrackKind::kVelocityBankNormalAccel, TrackKind::kCartesian};
+
+// What the component knows of a quantity: its column name in the file units
+// (t_s, tas_mps, phi_deg, h_ft, an_g, xe_m, ye_m), which is also the
+// all.csv column of the aircraft's response (io/sample.h all_columns());
+// the all.csv column of the manoeuvre's reference (none for time); the
+// factor from the file unit to SI; and the Track member holding it.
+struct QuantityInfo {
+  std::string_view name;
+  std::string_view run_reference_name;
+  double file_to_si;
+  std::vector<double> Track::*column;
+};
+const QuantityInfo& quantity_info(Quantity quantity);
+
 // The quantities of a kind's four columns, in the report's order (§5).
 std::array<Quantity, 4> kind_quantities(TrackKind kind);
 // The file-unit column name of a quantity: t_s, tas_mps, phi_deg, h_ft, ...
@@ -36,10 +52,16 @@ struct RowRules {
   std::size_t min_rows = 2;
   bool time_from_zero = true;
 };
+// The rules of a track of this kind; of waypoints (any time origin, enough
+// rows for the spline).
+RowRules track_rules(TrackKind kind);
+RowRules waypoint_rules();
 
 void validate_rows(const RowTable& table, TrackKind kind, const RowRules& rules);
 RowTable rows_from_track(const Track& track);
 Track track_from_rows(const RowTable& table, TrackKind kind);
+// validate_rows, then track_from_rows.
+Track checked_track(const RowTable& table, TrackKind kind, const RowRules& rules);
 
 // Shortest text that reads back as the same double.
 std::string number_text(double value);

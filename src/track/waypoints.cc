@@ -71,8 +71,7 @@ std::vector<double> sample_times(double duration_s, double rate_hz) {
 
 Track track_from_waypoints(const Track& waypoints, double rate_hz) {
   RowTable table = track_detail::rows_from_track(waypoints);
-  track_detail::validate_rows(table, waypoints.kind,
-                              track_detail::RowRules{kMinimumWaypoints, false});
+  track_detail::validate_rows(table, waypoints.kind, track_detail::waypoint_rules());
   const double duration_s = table.rows.back()[0] - table.rows.front()[0];
   check_rate(rate_hz, duration_s, table.file);
   const WaypointSpline spline = fit(table, duration_s);
@@ -86,9 +85,8 @@ Track track_from_waypoints(const Track& waypoints, double rate_hz) {
   }
   // The spline may overshoot between waypoints (bank past 90°, V below 0):
   // the sampled track must pass the same checks as a file.
-  track_detail::validate_rows(sampled, waypoints.kind,
-                              track_detail::RowRules{minimum_track_points(waypoints.kind), true});
-  Track track = track_detail::track_from_rows(sampled, waypoints.kind);
+  Track track = track_detail::checked_track(sampled, waypoints.kind,
+                                            track_detail::track_rules(waypoints.kind));
   track.source = waypoints.source;
   return track;
 }

@@ -2,25 +2,13 @@
 # The f111sim command-line contract: exit statuses, JSON keys, messages.
 #   cli_test.sh <f111sim binary> <case>
 set -uo pipefail
-bin="$1"
-case_name="$2"
-out="$(mktemp)"; err="$(mktemp)"
-trap 'rm -f "$out" "$err"' EXIT
-repo="$(cd "$(dirname "$0")/../.." && pwd)"
+source "$(dirname "$0")/../support/cli_helpers.sh"
+start_cli_test "$@"
 fixtures="$repo/tests/scenario/fixtures"
-
-expect_status() {  # expected actual
-  if [ "$1" != "$2" ]; then
-    echo "expected exit status $1, got $2"; echo "stdout:"; cat "$out"; echo "stderr:"; cat "$err"; exit 1
-  fi
-}
-expect_in() {  # file pattern
-  if ! grep -q -- "$2" "$1"; then echo "missing '$2' in:"; cat "$1"; exit 1; fi
-}
 
 case "$case_name" in
   atmosphere_json)
-    "$bin" atmosphere --altitude-ft 400 --mach 0.7 --json > "$out" 2> "$err"; expect_status 0 $?
+    run_expect 0 atmosphere --altitude-ft 400 --mach 0.7 --json
     python3 - "$out" <<'PY' || exit 1
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -31,55 +19,54 @@ assert abs(d["qbar_Pa"] - 34225.8) < 0.5, d["qbar_Pa"]
 PY
     ;;
   atmosphere_tas)
-    "$bin" atmosphere --altitude-ft 400 --tas-mps 237.736 --json > "$out" 2> "$err"; expect_status 0 $?
+    run_expect 0 atmosphere --altitude-ft 400 --tas-mps 237.736 --json
     expect_in "$out" '"mach": 0.6999'
     ;;
   atmosphere_text)
-    "$bin" atmosphere --altitude-ft 25000 > "$out" 2> "$err"; expect_status 0 $?
+    run_expect 0 atmosphere --altitude-ft 25000
     expect_in "$out" "pressure"
     ;;
   atmosphere_out_of_range)
-    "$bin" atmosphere --altitude-ft 70000 > "$out" 2> "$err"; expect_status 2 $?
+    run_expect 2 atmosphere --altitude-ft 70000
     expect_in "$err" "altitude_ft = 70000"
     expect_in "$err" "0 to 65000 ft"
     ;;
   atmosphere_negative)
-    "$bin" atmosphere --altitude-ft -5 > "$out" 2> "$err"; expect_status 2 $?
+    run_expect 2 atmosphere --altitude-ft -5
     expect_in "$err" "altitude_ft = -5"
     ;;
   atmosphere_both_speeds)
-    "$bin" atmosphere --altitude-ft 400 --mach 0.7 --tas-mps 200 > "$out" 2> "$err"; expect_status 2 $?
+    run_expect 2 atmosphere --altitude-ft 400 --mach 0.7 --tas-mps 200
     expect_in "$err" "excludes"
     ;;
   atmosphere_missing_altitude)
-    "$bin" atmosphere --mach 0.7 > "$out" 2> "$err"; expect_status 2 $?
+    run_expect 2 atmosphere --mach 0.7
     expect_in "$err" "altitude-ft"
     ;;
   atmosphere_not_a_number)
-    "$bin" atmosphere --altitude-ft high > "$out" 2> "$err"; expect_status 2 $?
+    run_expect 2 atmosphere --altitude-ft high
     expect_in "$err" "high"
     ;;
   no_subcommand)
-    "$bin" > "$out" 2> "$err"; expect_status 2 $?
+    run_expect 2
     ;;
   unknown_subcommand)
-    "$bin" fly > "$out" 2> "$err"; expect_status 2 $?
+    run_expect 2 fly
     expect_in "$err" "fly"
     ;;
   help)
-    "$bin" --help > "$out" 2> "$err"; expect_status 0 $?
+    run_expect 0 --help
     for sub in atmosphere trim run validate; do expect_in "$out" "$sub"; done
     for sub in atmosphere trim run validate; do
-      "$bin" "$sub" --help > "$out" 2> "$err"; expect_status 0 $?
+      run_expect 0 "$sub" --help
     done
     ;;
   version)
-    "$bin" --version > "$out" 2> "$err"; expect_status 0 $?
+    run_expect 0 --version
     expect_in "$out" "f111sim [0-9]"
     ;;
   trim_json)
-    "$bin" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 --json > "$out" 2> "$err"
-    expect_status 0 $?
+    run_expect 0 trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 --json
     python3 - "$out" <<'PY' || exit 1
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -99,59 +86,51 @@ assert d["max_residual"] < 1e-8
 PY
     ;;
   trim_text)
-    "$bin" trim --mass-kg 30000 --sweep-deg 26 --tas-mps 237.74 --altitude-ft 400 > "$out" 2> "$err"
-    expect_status 0 $?
+    run_expect 0 trim --mass-kg 30000 --sweep-deg 26 --tas-mps 237.74 --altitude-ft 400
     expect_in "$out" "Longitudinal Stick"
     expect_in "$out" "Thrust (N)"
     expect_in "$out" "Alt (ft)"
     ;;
   trim_mass_out_of_range)
-    "$bin" trim --mass-kg 20000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 > "$out" 2> "$err"
-    expect_status 2 $?
+    run_expect 2 trim --mass-kg 20000 --sweep-deg 26 --mach 0.7 --altitude-ft 400
     expect_in "$err" "mass 20000 kg is outside 22600 to 40800 kg"
     ;;
   trim_sweep_out_of_range)
-    "$bin" trim --mass-kg 30000 --sweep-deg 80 --mach 0.7 --altitude-ft 400 > "$out" 2> "$err"
-    expect_status 2 $?
+    run_expect 2 trim --mass-kg 30000 --sweep-deg 80 --mach 0.7 --altitude-ft 400
     expect_in "$err" "sweep_deg = 80"
     expect_in "$err" "16 to 72.5"
     ;;
   trim_insufficient_thrust)
-    "$bin" trim --mass-kg 40800 --sweep-deg 16 --mach 0.9 --altitude-ft 100 --drag-index 1500 > "$out" 2> "$err"
-    expect_status 2 $?
+    run_expect 2 trim --mass-kg 40800 --sweep-deg 16 --mach 0.9 --altitude-ft 100 --drag-index 1500
     expect_in "$err" "not enough thrust"
     ;;
   trim_lift_limit)
-    "$bin" trim --mass-kg 40800 --sweep-deg 72.5 --mach 0.3 --altitude-ft 45000 > "$out" 2> "$err"
-    expect_status 2 $?
+    run_expect 2 trim --mass-kg 40800 --sweep-deg 72.5 --mach 0.3 --altitude-ft 45000
     expect_in "$err" "lift"
     ;;
   trim_missing_speed)
-    "$bin" trim --mass-kg 30000 --sweep-deg 26 --altitude-ft 400 > "$out" 2> "$err"
-    expect_status 2 $?
+    run_expect 2 trim --mass-kg 30000 --sweep-deg 26 --altitude-ft 400
     expect_in "$err" "--mach or --tas-mps"
     ;;
   trim_unknown_database)
-    "$bin" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 --database real > "$out" 2> "$err"
-    expect_status 2 $?
+    run_expect 2 trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 --database real
     expect_in "$err" "real"
     expect_in "$err" "windtunnel"
     ;;
   trim_negative_drag_index)
-    "$bin" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 --drag-index -3 > "$out" 2> "$err"
-    expect_status 2 $?
+    run_expect 2 trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 --drag-index -3
     expect_in "$err" "drag_index = -3"
     ;;
   validate_valid)
-    "$bin" validate "$repo/data/scenarios/appendix_e.json" > "$out" 2> "$err"; expect_status 0 $?
+    run_expect 0 validate "$repo/data/scenarios/appendix_e.json"
     expect_in "$out" "appendix_e.json: valid (2 manoeuvres)"
     ;;
   validate_every_manoeuvre_type)
-    "$bin" validate "$fixtures/valid/every_manoeuvre.json" > "$out" 2> "$err"; expect_status 0 $?
+    run_expect 0 validate "$fixtures/valid/every_manoeuvre.json"
     expect_in "$out" "every_manoeuvre.json: valid (10 manoeuvres)"
     ;;
   validate_all_problems)
-    "$bin" validate "$fixtures/invalid/several_problems.json" > "$out" 2> "$err"; expect_status 2 $?
+    run_expect 2 validate "$fixtures/invalid/several_problems.json"
     f="$fixtures/invalid/several_problems.json"
     expect_in "$err" "^$f: /aircraft/mass_kg: 50000 kg is out of range; allowed: a number from 22600 to 40800 kg$"
     expect_in "$err" "^$f: /aircraft/database: unknown value \"wind_tunnel\" (did you mean \"windtunnel\"?)"
@@ -163,31 +142,28 @@ PY
     if [ "$(grep -c "^$f: /" "$err")" != 8 ]; then echo "expected 8 problem lines:"; cat "$err"; exit 1; fi
     ;;
   validate_ill_formed_manoeuvre)
-    "$bin" validate "$fixtures/invalid_semantic/fall_before_rise.json" > "$out" 2> "$err"
-    expect_status 2 $?
+    run_expect 2 validate "$fixtures/invalid_semantic/fall_before_rise.json"
     expect_in "$err" "fall_before_rise.json: /manoeuvres/0/fall_time_s: .*fall time.*; allowed: >= rise_time_s (3)"
     ;;
   validate_syntax_error)
-    "$bin" validate "$fixtures/invalid/syntax_error.json" > "$out" 2> "$err"; expect_status 2 $?
+    run_expect 2 validate "$fixtures/invalid/syntax_error.json"
     expect_in "$err" "syntax_error.json:3:10: JSON syntax error"
     ;;
   validate_missing_file)
-    "$bin" validate /no/such/scenario.json > "$out" 2> "$err"; expect_status 2 $?
+    run_expect 2 validate /no/such/scenario.json
     expect_in "$err" "/no/such/scenario.json: (document): no such file"
     ;;
   validate_no_file)
-    "$bin" validate > "$out" 2> "$err"; expect_status 2 $?
+    run_expect 2 validate
     expect_in "$err" "scenario file"
     ;;
   run_rejects_invalid_scenario)
-    "$bin" run "$fixtures/invalid/several_problems.json" --out "$(dirname "$out")/run_invalid" \
-      > "$out" 2> "$err"
-    expect_status 2 $?
+    run_expect 2 run "$fixtures/invalid/several_problems.json" --out "$work/run_invalid"
     expect_in "$err" "several_problems.json: /aircraft/mass_kg: 50000 kg is out of range"
     expect_in "$err" "several_problems.json: /manoeuvres/1/bank_deg"
     ;;
   validate_schema)
-    "$bin" validate --schema > "$out" 2> "$err"; expect_status 0 $?
+    run_expect 0 validate --schema
     python3 - "$out" "$repo/docs/scenario.schema.json" <<'PY' || exit 1
 import json, sys
 printed, published = (json.load(open(p)) for p in sys.argv[1:3])

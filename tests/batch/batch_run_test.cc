@@ -1,6 +1,7 @@
 #include "f111/batch/batch_run.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -31,7 +32,13 @@ Matrix three_case_matrix() {
       {"axes", {{{"name", "mach"}, {"pointer", "/trim/mach"}, {"values", {0.7, 1.6, 0.8}}}}},
       {"figures",
        {{{"name", "V_end"}, {"manoeuvre", 1}, {"column", "tas_mps"}},
-        {{"name", "h_end_ft"}, {"manoeuvre", 1}, {"column", "h_ft"}}}}};
+        {{"name", "h_end_ft"}, {"manoeuvre", 1}, {"column", "h_ft"}},
+        {{"name", "V_start_kn"}, {"column", "tas_mps"}, {"at", {{"time_s", 0}}}, {"units", "kn"}},
+        {{"name", "V_end_kn"}, {"manoeuvre", 1}, {"column", "tas_mps"}, {"units", "kn"}},
+        {{"name", "V_gain_kn"}, {"difference", {"V_end_kn", "V_start_kn"}}},
+        {{"name", "t_at_h_3000ft"},
+         {"column", "t_s"},
+         {"at", {{"column", "h_ft"}, {"crosses", 3000}}}}}}};
   return parse_matrix(document, kSourceDir / "data/scenarios/matrix.json");
 }
 
@@ -67,6 +74,14 @@ TEST_CASE("a case whose trim fails is recorded and does not stop the others", "[
   CHECK(*results[2].figures[0] == Approx(0.8 * sound_mps).epsilon(0.01));
   CHECK(*results[2].figures[1] == Approx(2000.0).margin(5.0));
   CHECK_FALSE(results[1].figures[0].has_value());
+  // At t = 0 the trimmed speed, in knots (1 kn = 1852/3600 m/s); the altitude hold keeps the
+  // speed, so the gain over the manoeuvre is small, and the flight never climbs to 3000 ft.
+  REQUIRE(results[2].figures[2].has_value());
+  CHECK(*results[2].figures[2] == Approx(0.8 * sound_mps * 3600.0 / 1852.0).epsilon(0.01));
+  CHECK(*results[2].figures[3] == Approx(*results[2].figures[0] * 3600.0 / 1852.0));
+  CHECK(*results[2].figures[4] == Approx(*results[2].figures[3] - *results[2].figures[2]));
+  CHECK(std::abs(*results[2].figures[4]) < 5.0);
+  CHECK_FALSE(results[2].figures[5].has_value());
   for (const CaseResult& result : results) {
     CHECK(std::filesystem::is_regular_file(out / result.id / "scenario.json"));
   }
@@ -80,7 +95,8 @@ TEST_CASE("a case whose trim fails is recorded and does not stop the others", "[
   std::getline(lines, header);
   std::getline(lines, first);
   std::getline(lines, second);
-  CHECK(header == "case_id,mach,status,reason,V_end,h_end_ft");
+  CHECK(header ==
+        "case_id,mach,status,reason,V_end,h_end_ft,V_start_kn,V_end_kn,V_gain_kn,t_at_h_3000ft");
   CHECK(first.rfind("001-0.7,0.7,ok,,", 0) == 0);
   CHECK(second.rfind("002-1.6,1.6,failed,", 0) == 0);
   CHECK(second.substr(second.size() - 2) == ",,");  // no figures for a failed case
@@ -94,7 +110,7 @@ TEST_CASE("shard indexes merge into the whole index in case order", "[batch]") {
   std::filesystem::create_directories(out);
   std::vector<CaseResult> all;
   for (const BatchCase& c : cases) {
-    all.push_back({c.ordinal, c.id, c.labels, true, "", {1.0, 2.0}, 0.0});
+    all.push_back({c.ordinal, c.id, c.labels, true, "", {1.0, 2.0, 3.0, 4.0, 1.0, {}}, 0.0});
   }
   // Shard 1 of 2 holds cases 1 and 3, shard 2 case 2.
   write_index_file(out / index_file_name({1, 2}), matrix, {all[0], all[2]});

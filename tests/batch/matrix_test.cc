@@ -9,6 +9,7 @@
 
 #include "f111/common/error.h"
 #include "f111/scenario/scenario.h"
+#include "matrix_fixture.h"
 
 namespace f111 {
 namespace {
@@ -16,16 +17,9 @@ namespace {
 using json = nlohmann::json;
 using Pointer = json::json_pointer;
 
-const std::filesystem::path kSourceDir = F111_TEST_SOURCE_DIR;
-// The matrix is "in" the scenarios folder so that a base file name resolves there.
-const std::filesystem::path kMatrixFile = kSourceDir / "data/scenarios/test_matrix.json";
-
-json base_scenario() {
-  std::ifstream in(kSourceDir / "data/scenarios/table08_throttle_step.json");
-  json base = json::parse(in);
-  base.erase("$schema");
-  return base;
-}
+using test::base_scenario;
+using test::kMatrixFile;
+using test::kSourceDir;
 
 json matrix_with(json axes) { return {{"base", base_scenario()}, {"axes", std::move(axes)}}; }
 

@@ -1,5 +1,7 @@
-"""The trends §7 of DSTO-RR-0129 states, asserted on the study's table
-(OUT/velocity_bleed_off_table.csv of `f111sim-plot-study OUT`; OUT from F111_STUDY_OUT)."""
+"""The trends §7 of DSTO-RR-0129 states, asserted on the airspeed-loss table that
+`f111sim batch data/studies/velocity_bleed_off.json --out OUT` writes (OUT/airspeed_loss.csv,
+rows = case, columns "loss_<angle>_kn:<profile>") and on the approach figures of OUT/index.csv;
+OUT from F111_STUDY_OUT."""
 
 import csv
 import os
@@ -7,6 +9,7 @@ import unittest
 from pathlib import Path
 
 ANGLES = ("15", "30", "45")
+PROFILES = "ABCD"
 # Table 19 pairs differing only in drag (Cdw 0 -> 0.01) and only in mass (60 000 -> 80 000 lb).
 MORE_DRAG = (("1", "4"), ("2", "5"), ("3", "6"))
 MORE_MASS = (("4", "7"), ("5", "8"), ("6", "9"))
@@ -17,15 +20,32 @@ ADVANCED_CASES = ("1", "2", "3", "5", "6", "8", "9")
 MIN_DIFFERENCE_KN = 0.2
 
 
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
 def load_table():
+    """{(case, profile): row}: the index row (status, approach figures) and the table's losses
+    (an empty table cell is a combination Table 19 does not list)."""
     out = Path(os.environ["F111_STUDY_OUT"])
-    with open(out / "velocity_bleed_off_table.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
-    return {(r["case"], r["profile"]): r for r in rows}
+    table = {}
+    for row in read_csv(out / "index.csv"):
+        table[(row["case"], row["profile"])] = dict(row)
+    for row in read_csv(out / "airspeed_loss.csv"):
+        for p in PROFILES:
+            for angle in ANGLES:
+                cell = row[f"loss_{angle}_kn:{p}"]
+                key = (row["case"], p)
+                if cell:
+                    table[key][f"table_loss_{angle}_kn"] = cell
+                else:
+                    assert key not in table, f"{key} flew but has no airspeed_loss cell"
+    return table
 
 
 def loss(row, angle):
-    return float(row[f"loss_{angle}_kn"])
+    return float(row[f"table_loss_{angle}_kn"])
 
 
 class VelocityBleedOffTrends(unittest.TestCase):
@@ -38,12 +58,16 @@ class VelocityBleedOffTrends(unittest.TestCase):
         for key, row in self.table.items():
             self.assertEqual(row["status"], "ok", key)
             self.assertGreater(float(row["gamma_max_deg"]), 45.0, key)
+            for angle in ANGLES:
+                # The table's cell is the index's V(tp) - V(gamma).
+                self.assertAlmostEqual(loss(row, angle), float(row["v_tp_kn"])
+                                       - float(row[f"tas_at_gamma_{angle}_kn"]), delta=1e-6)
 
     def test_loss_falls_as_thrust_rises(self):
         # A > B > C, D at each climb angle, same case.
         for case in map(str, range(1, 10)):
             for angle in ANGLES:
-                losses = {p: loss(self.table[(case, p)], angle) for p in "ABCD"
+                losses = {p: loss(self.table[(case, p)], angle) for p in PROFILES
                           if (case, p) in self.table}
                 ordered = [p for p in "AB" if p in losses]
                 for higher, lower in zip(ordered, ordered[1:]):
@@ -73,7 +97,7 @@ class VelocityBleedOffTrends(unittest.TestCase):
 
     def test_more_drag_loses_more_speed(self):
         for clean, draggy in MORE_DRAG:
-            for p in "ABCD":
+            for p in PROFILES:
                 if (clean, p) in self.table and (draggy, p) in self.table:
                     for angle in ANGLES:
                         self.assertGreater(loss(self.table[(draggy, p)], angle),
@@ -87,7 +111,7 @@ class VelocityBleedOffTrends(unittest.TestCase):
         # 0.1 kn: docs/velocity_bleed_off.md).
         mass_effects, drag_effects = [], []
         for (light, heavy), (clean, _) in zip(MORE_MASS, MORE_DRAG):
-            for p in "ABCD":
+            for p in PROFILES:
                 keys = [(light, p), (heavy, p), (clean, p)]
                 if not all(k in self.table for k in keys):
                     continue

@@ -236,6 +236,38 @@ struct TurnBankReference {
   }
 };
 
+// The three loops of the report's level turn (§4.5): bank on eq. 29's
+// reference, altitude held at the trim altitude (the bank reference sets
+// its compensation), airspeed held at the trim speed.
+struct LevelTurnLoops {
+  LevelTurnLoops(const Flight& flight, const TurnBankReference& reference,
+                 const AltitudeGains& altitude_gains, const BankGains& bank_gains)
+      : bank_ref(reference),
+        h0_m(flight.trimmed.state.airframe.altitude_m),
+        v0_mps(flight.trimmed.state.airframe.tas_mps),
+        altitude(altitude_gains),
+        bank(bank_gains),
+        velocity(flight.gains.velocity, flight.trimmed.inputs.throttle_lever) {}
+
+  void step(double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
+    const double phi_ref = bank_ref.at(t);
+    u.stick_lat =
+        bank.step({phi_ref, x.airframe.phi_rad, d.rates.airframe.phi_rad, bank_ref.rate(t)}, kDt_s);
+    u.stick_lon = altitude.step({h0_m, x.airframe.altitude_m, d.rates.airframe.altitude_m,
+                                 x.airframe.gammaw_rad, phi_ref, 0.0, x.airframe.tas_mps},
+                                kDt_s);
+    u.throttle_lever =
+        velocity.step({v0_mps, x.airframe.tas_mps, d.outputs.airframe.tas_dot_mps2, 0.0}, kDt_s);
+  }
+
+  TurnBankReference bank_ref;
+  double h0_m;
+  double v0_mps;
+  AltitudeController altitude;
+  BankController bank;
+  VelocityController velocity;
+};
+
 }  // namespace
 
 TEST_CASE("closed loop: alpha step and ramp", "[control][closed_loop][alpha]") {
@@ -462,25 +494,15 @@ struct TurnHoldResult {
 TurnHoldResult fly_60_deg_turn(const TestCondition& c, bool feedforward) {
   const Flight flight = trimmed_flight(c);
   const double h0 = flight.trimmed.state.airframe.altitude_m;
-  const double v0 = flight.trimmed.state.airframe.tas_mps;
-  const TurnBankReference bank_ref{deg_to_rad(60.0), 2.0, 42.0};
   AltitudeGains altitude_gains = flight.gains.altitude;
   altitude_gains.turn_stick_feedforward = feedforward;
-  AltitudeController altitude(altitude_gains);
-  BankController bank(flight.gains.bank);
-  VelocityController velocity(flight.gains.velocity, flight.trimmed.inputs.throttle_lever);
+  LevelTurnLoops loops(flight, {deg_to_rad(60.0), 2.0, 42.0}, altitude_gains, flight.gains.bank);
   TurnHoldResult result;
   const auto s = fly(
       flight, 52.0,
       [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
-        const double phi_ref = bank_ref.at(t);
-        u.stick_lat = bank.step(
-            {phi_ref, x.airframe.phi_rad, d.rates.airframe.phi_rad, bank_ref.rate(t)}, kDt_s);
-        u.stick_lon = altitude.step({h0, x.airframe.altitude_m, d.rates.airframe.altitude_m,
-                                     x.airframe.gammaw_rad, phi_ref, 0.0, x.airframe.tas_mps},
-                                    kDt_s);
-        u.throttle_lever =
-            velocity.step({v0, x.airframe.tas_mps, d.outputs.airframe.tas_dot_mps2, 0.0}, kDt_s);
+        loops.step(t, x, d, u);
+        const double phi_ref = loops.bank_ref.at(t);
         if (t > 30.0 && t < 40.0) {
           const double stick =
               steady_state_stick_lon(2.0, 0.0, deg_to_rad(60.0), x.airframe.tas_mps);
@@ -691,29 +713,38 @@ TEST_CASE("closed loop: climb angle anti-windup against the eq. 25 stick bound",
   }
 }
 
+namespace {
+
+// A bank step at 1 s from trim. The altitude controller keeps the aircraft
+// level, within the eq. 67 limit of 2 g, which keeps it clear of the stall
+// during the roll.
+StepMetrics bank_step_metrics(const Flight& flight, const BankGains& gains, double target_deg) {
+  const double h0 = flight.trimmed.state.airframe.altitude_m;
+  BankController bank(gains);
+  AltitudeController altitude(flight.gains.altitude);
+  const auto s =
+      fly(flight, 25.0,
+          [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
+            const double ref = deg_to_rad(t < 1.0 ? 0.0 : target_deg);
+            u.stick_lat =
+                bank.step({ref, x.airframe.phi_rad, d.rates.airframe.phi_rad, std::nullopt}, kDt_s);
+            u.stick_lon = altitude.step(
+                {h0, x.airframe.altitude_m, d.rates.airframe.altitude_m, x.airframe.gammaw_rad, ref,
+                 0.0, x.airframe.tas_mps},
+                kDt_s,
+                normal_accel_upper_limit_bounds(2.0, x.airframe.gammaw_rad, x.airframe.phi_rad,
+                                                x.airframe.tas_mps));
+          });
+  return step_metrics(s, bank_of, 1.0, 0.0, target_deg);
+}
+
+}  // namespace
+
 TEST_CASE("closed loop: bank step, ramp and saturation", "[control][closed_loop][bank]") {
   for (const TestCondition& c : kConditions) {
     const Flight flight = trimmed_flight(c);
-    const double h0 = flight.trimmed.state.airframe.altitude_m;
-    // The altitude controller keeps the aircraft level, within the eq. 67
-    // limit of 2 g, which keeps it clear of the stall during the roll.
     const auto bank_step = [&](double target_deg) {
-      BankController bank(flight.gains.bank);
-      AltitudeController altitude(flight.gains.altitude);
-      const auto s =
-          fly(flight, 25.0,
-              [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
-                const double ref = deg_to_rad(t < 1.0 ? 0.0 : target_deg);
-                u.stick_lat = bank.step(
-                    {ref, x.airframe.phi_rad, d.rates.airframe.phi_rad, std::nullopt}, kDt_s);
-                u.stick_lon = altitude.step(
-                    {h0, x.airframe.altitude_m, d.rates.airframe.altitude_m, x.airframe.gammaw_rad,
-                     ref, 0.0, x.airframe.tas_mps},
-                    kDt_s,
-                    normal_accel_upper_limit_bounds(2.0, x.airframe.gammaw_rad, x.airframe.phi_rad,
-                                                    x.airframe.tas_mps));
-              });
-      return step_metrics(s, bank_of, 1.0, 0.0, target_deg);
+      return bank_step_metrics(flight, flight.gains.bank, target_deg);
     };
     const StepMetrics small = bank_step(30.0);
     report(std::string(c.name) + " bank +30 deg step", small);
@@ -903,33 +934,51 @@ TEST_CASE("closed loop: airspeed anti-windup against the throttle upper limit",
   CHECK(m_wound.overshoot_pct > m_limited.overshoot_pct + 20.0);
 }
 
+namespace {
+
+struct AppendixETurn {
+  std::vector<Sample> samples;
+  double end_heading_deg = 0.0;
+  // ∫ (g/V) tan φ_ref dt at the flown V: the heading of an aircraft that
+  // flies eq. 29's bank reference exactly, level (docs/manoeuvres.md).
+  double reference_heading_deg = 0.0;
+  double peak_bank_deg = 0.0;
+};
+
+// Appendix E manoeuvre 1: right turn at 3 g (φ_ss = 70.53°), banked for
+// 18 s from 2 s, flown for 30 s with the altitude, bank and airspeed
+// controllers.
+AppendixETurn fly_appendix_e_turn(const Flight& flight, const BankGains& bank_gains) {
+  LevelTurnLoops loops(flight, {std::acos(1.0 / 3.0), 2.0, 20.0}, flight.gains.altitude,
+                       bank_gains);
+  AppendixETurn turn;
+  turn.samples =
+      fly(flight, 1799.0 / 60.0,
+          [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
+            loops.step(t, x, d, u);
+            turn.end_heading_deg = rad_to_deg(x.airframe.psi_rad);
+          });
+  for (std::size_t k = 0; k + 1 < turn.samples.size(); ++k) {
+    const Sample& x = turn.samples[k];
+    turn.reference_heading_deg +=
+        rad_to_deg(kGravity_mps2 / x.tas_mps * std::tan(loops.bank_ref.at(x.t_s))) * kDt_s;
+    turn.peak_bank_deg = std::max(turn.peak_bank_deg, x.bank_deg);
+  }
+  return turn;
+}
+
+}  // namespace
+
 TEST_CASE("closed loop: the Appendix E 3 g turn, throttle chatter",
           "[control][closed_loop][velocity][chatter]") {
-  // Appendix E manoeuvre 1: right turn at 3 g, banked for 18 s from 2 s,
-  // flown for 30 s with the altitude, bank and airspeed controllers. The
-  // turn's drag needs afterburner, so the lever meets the gaps between
+  // The turn's drag needs afterburner, so the lever meets the gaps between
   // zones: the chatter of §3.2.5, allowed but bounded.
   const Flight flight = trimmed_flight(kAppendixE);
   const double h0 = flight.trimmed.state.airframe.altitude_m;
   const double v0 = flight.trimmed.state.airframe.tas_mps;
-  const TurnBankReference bank_ref{std::acos(1.0 / 3.0), 2.0, 20.0};
-  AltitudeController altitude(flight.gains.altitude);
-  BankController bank(flight.gains.bank);
-  VelocityController velocity(flight.gains.velocity, flight.trimmed.inputs.throttle_lever);
-  double heading_deg = 0.0;
-  const auto s =
-      fly(flight, 1799.0 / 60.0,
-          [&](double t, const AircraftState& x, const AircraftDerivative& d, PilotInputs& u) {
-            const double phi_ref = bank_ref.at(t);
-            u.stick_lat = bank.step(
-                {phi_ref, x.airframe.phi_rad, d.rates.airframe.phi_rad, bank_ref.rate(t)}, kDt_s);
-            u.stick_lon = altitude.step({h0, x.airframe.altitude_m, d.rates.airframe.altitude_m,
-                                         x.airframe.gammaw_rad, phi_ref, 0.0, x.airframe.tas_mps},
-                                        kDt_s);
-            u.throttle_lever = velocity.step(
-                {v0, x.airframe.tas_mps, d.outputs.airframe.tas_dot_mps2, 0.0}, kDt_s);
-            heading_deg = rad_to_deg(x.airframe.psi_rad);
-          });
+  const AppendixETurn turn = fly_appendix_e_turn(flight, flight.gains.bank);
+  const std::vector<Sample>& s = turn.samples;
+  const double heading_deg = turn.end_heading_deg;
   double worst_speed_error = 0.0, worst_altitude_error = 0.0, max_lever = 0.0;
   for (const Sample& x : s) {
     worst_speed_error = std::max(worst_speed_error, std::abs(x.tas_mps - v0));
@@ -952,6 +1001,57 @@ TEST_CASE("closed loop: the Appendix E 3 g turn, throttle chatter",
   CHECK(worst_altitude_error <
         1.25 * m_to_ft(steady_state_stick_lon(3.0, 0.0, std::acos(1.0 / 3.0), v0) /
                        (3.0 * flight.gains.altitude.proportional_per_m)));
+}
+
+TEST_CASE("closed loop: bank integrator held outside the band, Appendix E roll-in",
+          "[control][closed_loop][bank][roll_in]") {
+  // The report's PID (Fig. 10) integrates the roll-in lag of eq. 29's
+  // smooth reference with the stick far from its limit, and holds the
+  // aircraft above φ_ss for seconds: the Appendix E heading excess
+  // (docs/manoeuvres.md). With the band rule the integrator stays at its
+  // start value until |e| ≤ 2°, so the roll-in is the PD's and the turn
+  // gains the heading of the reference itself.
+  const Flight flight = trimmed_flight(kAppendixE);
+  const double bank_ss_deg = rad_to_deg(std::acos(1.0 / 3.0));
+  BankGains banded = flight.gains.bank;
+  banded.integrate_near_reference_only = true;
+  BankGains pd_only = flight.gains.bank;
+  pd_only.integral_per_deg_s = 0.0;
+  const AppendixETurn report_pid = fly_appendix_e_turn(flight, flight.gains.bank);
+  const AppendixETurn band = fly_appendix_e_turn(flight, banded);
+  const AppendixETurn pd = fly_appendix_e_turn(flight, pd_only);
+  for (const auto& [name, turn] : {std::pair{"report's PID", &report_pid},
+                                   std::pair{"band rule", &band}, std::pair{"Kphi_i = 0", &pd}}) {
+    std::cout << "[closed loop] Appendix E roll-in to " << bank_ss_deg << " deg, " << name
+              << ": peak bank " << turn->peak_bank_deg << " deg (overshoot "
+              << turn->peak_bank_deg - bank_ss_deg << " deg), end heading " << turn->end_heading_deg
+              << " deg, reference's " << turn->reference_heading_deg << " deg\n";
+  }
+  CHECK(report_pid.peak_bank_deg - bank_ss_deg > 3.0);
+  CHECK(report_pid.end_heading_deg - report_pid.reference_heading_deg > 5.0);
+  CHECK(band.peak_bank_deg - bank_ss_deg < 0.25 * (report_pid.peak_bank_deg - bank_ss_deg));
+  CHECK(pd.peak_bank_deg <= band.peak_bank_deg);
+  CHECK(band.end_heading_deg == Approx(band.reference_heading_deg).margin(1.5));
+}
+
+TEST_CASE("closed loop: bank 60 deg step with the integrator band",
+          "[control][closed_loop][bank][roll_in]") {
+  // A 60° step saturates the stick at first (Kφp·60 = −1.5); the band rule
+  // holds the integrator for the rest of the rise too, so the overshoot is
+  // no larger than the report's PID's and the step still settles. At
+  // 10 000 ft, where 60° level (2 g) is within reach and there is height to
+  // sink while the altitude loop catches up.
+  for (const TestCondition& c : kThreeGConditions) {
+    const Flight flight = trimmed_flight(c);
+    BankGains banded = flight.gains.bank;
+    banded.integrate_near_reference_only = true;
+    const StepMetrics report_pid = bank_step_metrics(flight, flight.gains.bank, 60.0);
+    const StepMetrics band = bank_step_metrics(flight, banded, 60.0);
+    report(std::string(c.name) + " bank +60 deg step, report's PID", report_pid);
+    report(std::string(c.name) + " bank +60 deg step, band rule", band);
+    check_settled(band, 60.0);
+    CHECK(band.overshoot_pct <= report_pid.overshoot_pct);
+  }
 }
 
 TEST_CASE("closed loop: eq. 20 flies a 3 g turn", "[control][closed_loop][normal_accel]") {

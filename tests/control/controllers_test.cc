@@ -258,6 +258,50 @@ TEST_CASE("bank controller: no integration while saturated deeper", "[control][b
   CHECK(integrator_limits_for_output(-0.0057143, -1.0, 1.0).upper == Approx(1.0 / 0.0057143));
 }
 
+TEST_CASE("bank controller: integrator held outside the band when switched on", "[control][bank]") {
+  BankGains gains{-0.025, -0.0057143, -0.01};
+  gains.integrate_near_reference_only = true;
+  BankController controller(gains);
+  controller.reset(0.1);  // preloaded: I = 0.1 / Kφi = -17.5 deg s
+  const double preload_deg_s = 0.1 / -0.0057143;
+  BankControllerInput input;
+  input.bank_ref_rate_radps = 0.0;
+  // 10° of error, stick unsaturated (-0.25 + 0.1): held at the preload.
+  input.bank_ref_rad = deg_to_rad(10.0);
+  for (int k = 0; k < 30; ++k) {
+    CHECK(controller.step(input, kDt_s) == Approx(-0.25 + 0.1));
+  }
+  CHECK(controller.integrator_deg_s() == Approx(preload_deg_s));
+  // Just outside the band (-2.5°), either sign: still held.
+  input.bank_ref_rad = 0.0;
+  input.bank_rad = deg_to_rad(2.5);
+  CHECK(controller.step(input, kDt_s) == Approx(0.0625 + 0.1));
+  CHECK(controller.integrator_deg_s() == Approx(preload_deg_s));
+  // Inside the band (1.5°) it integrates: I = -17.5 + 1.5/60 deg s.
+  input.bank_rad = deg_to_rad(-1.5);
+  const double integrated = preload_deg_s + 1.5 * kDt_s;
+  CHECK(controller.step(input, kDt_s) == Approx(-0.0375 - 0.0057143 * integrated));
+  CHECK(controller.integrator_deg_s() == Approx(integrated));
+  // Switched off (the schedule's default), the same 10° error integrates.
+  BankController report_pid(BankGains{-0.025, -0.0057143, -0.01});
+  input.bank_ref_rad = deg_to_rad(10.0);
+  input.bank_rad = 0.0;
+  report_pid.step(input, kDt_s);
+  CHECK(report_pid.integrator_deg_s() == Approx(10.0 * kDt_s));
+  CHECK(kBankIntegrationBand_deg == 2.0);
+}
+
+TEST_CASE("gain overrides: the bank integrator band switch", "[control][bank]") {
+  ControllerGains scheduled;
+  scheduled.bank = {-0.025, -0.0057143, -0.01};
+  CHECK_FALSE(apply_gain_overrides(scheduled, {}).bank.integrate_near_reference_only);
+  ControllerGainOverrides overrides;
+  overrides.bank.integrate_near_reference_only = true;
+  const ControllerGains switched = apply_gain_overrides(scheduled, overrides);
+  CHECK(switched.bank.integrate_near_reference_only);
+  CHECK(switched.bank.integral_per_deg_s == -0.0057143);
+}
+
 TEST_CASE("velocity controller: bumpless PID through the throttle profile", "[control][velocity]") {
   VelocityController controller({0.5, 0.2, 0.0001}, 3.08215);
   VelocityControllerInput input{237.74, 237.74, 0.0, 0.0};

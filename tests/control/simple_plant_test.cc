@@ -372,6 +372,64 @@ TEST_CASE("simple plant: bank step and anti-windup", "[control][simple_plant][ba
   CHECK(overshoot_pct[2] <= overshoot_pct[0] + 2.0);
 }
 
+TEST_CASE("simple plant: bank roll-in on eq. 29's reference, integrator band",
+          "[control][simple_plant][bank]") {
+  // Eq. 29: φ_ref = φ_ss (1 - (1 + ωn t) e^(-ωn t)), ωn = 1.5 rad/s, to the
+  // 70.53° of a 3 g turn. This plant needs no stick to hold a bank, so the
+  // PD alone ends on φ_ss; the integrator can only add an overshoot by what
+  // it charges on the roll-in lag.
+  constexpr double kBankSs_deg = 70.5288;
+  constexpr double kOmega_radps = 1.5;
+  const auto reference = [](double t) {
+    return kBankSs_deg * (1.0 - (1.0 + kOmega_radps * t) * std::exp(-kOmega_radps * t));
+  };
+  const auto reference_rate = [](double t) {
+    return kBankSs_deg * kOmega_radps * kOmega_radps * t * std::exp(-kOmega_radps * t);
+  };
+  struct RollIn {
+    double peak_deg = 0.0;
+    double final_deg = 0.0;
+    bool held_until_in_band = true;
+  };
+  const auto roll_in = [&](const BankGains& gains) {
+    BankController bank(gains);
+    RollIn r;
+    bool entered_band = false;
+    const auto h = fly(trim_state(), 20.0, [&](double t, const State& x, const State& d) {
+      entered_band = entered_band || std::abs(reference(t) - x[kBank]) <= kBankIntegrationBand_deg;
+      Controls u;
+      u.stick_lat = bank.step({deg_to_rad(reference(t)), deg_to_rad(x[kBank]), deg_to_rad(d[kBank]),
+                               deg_to_rad(reference_rate(t))},
+                              kDt_s);
+      if (!entered_band && bank.integrator_deg_s() != 0.0 && t > 0.0) {
+        r.held_until_in_band = false;
+      }
+      return u;
+    });
+    for (const State& x : h) {
+      r.peak_deg = std::max(r.peak_deg, x[kBank]);
+    }
+    r.final_deg = h.back()[kBank];
+    return r;
+  };
+  BankGains banded = kGains.bank;
+  banded.integrate_near_reference_only = true;
+  BankGains pd_only = kGains.bank;
+  pd_only.integral_per_deg_s = 0.0;
+  const RollIn report_pid = roll_in(kGains.bank);
+  const RollIn band = roll_in(banded);
+  const RollIn pd = roll_in(pd_only);
+  std::cout << "[simple plant] roll-in to 70.5 deg: peak " << report_pid.peak_deg
+            << " deg (report's PID), " << band.peak_deg << " deg (band rule), " << pd.peak_deg
+            << " deg (Kphi_i = 0)\n";
+  CHECK(band.held_until_in_band);
+  // The rule's purpose: at least three quarters of the roll-in overshoot
+  // gone; what is left is the integrator's charge inside the band.
+  CHECK(band.peak_deg - kBankSs_deg < 0.25 * (report_pid.peak_deg - kBankSs_deg));
+  CHECK(pd.peak_deg <= band.peak_deg);
+  CHECK(band.final_deg == Approx(kBankSs_deg).margin(0.01 * kBankSs_deg));
+}
+
 TEST_CASE("simple plant: airspeed step with the throttle profile",
           "[control][simple_plant][velocity]") {
   VelocityController velocity(kGains.velocity, kTrimLever);

@@ -4,9 +4,9 @@
 set -euo pipefail
 build_dir="$1"
 source_dir="$2"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
+source "$(dirname "$0")/../support/cli_helpers.sh"
+make_work_dir
+install_to_work_prefix "$build_dir"
 cmake -S "$source_dir/examples/consumer" -B "$work/consumer" \
   -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log"
 cmake --build "$work/consumer" > "$work/build.log"

@@ -371,6 +371,121 @@ TEST_CASE("augmentation through the converter: a track ahead and to the right",
   CHECK(rad_to_deg(out.bank_ref_rad) == Approx(11.015977).margin(1e-6));
 }
 
+// A point-mass aircraft flying the augmented references of a straight
+// north track whose reference point runs `offset_m` east of it: bank and
+// speed followed exactly, or the bank through a first-order lag of
+// `bank_lag_s`. Returns the cross-track error (east, reference minus
+// aircraft) at each 60 Hz step.
+std::vector<double> augmented_offset_flight(double offset_m, double tas_mps, double duration_s,
+                                            double bank_lag_s) {
+  CartesianReference converter(make_options(true, std::nullopt), kDt60_s);
+  converter.reset(tas_mps, 0.0, 0.0, 0.0);
+  double xe_m = 0.0, ye_m = 0.0, heading_rad = 0.0, bank_rad = 0.0, speed_mps = tas_mps;
+  std::vector<double> cross_track_m;
+  for (int k = 0; k * kDt60_s < duration_s; ++k) {
+    const double t = k * kDt60_s;
+    const CartesianReferenceOutput out = converter.step(
+        cartesian_point(tas_mps * t, offset_m, 1000.0), xe_m, ye_m, heading_rad, speed_mps);
+    cross_track_m.push_back(offset_m - ye_m);
+    bank_rad = bank_lag_s > 0.0 ? bank_rad + (out.bank_ref_rad - bank_rad) * kDt60_s / bank_lag_s
+                                : out.bank_ref_rad;
+    speed_mps = out.tas_ref_mps;
+    // Symplectic Euler: the heading first, then the position with it.
+    heading_rad += kGravity_mps2 * std::tan(bank_rad) / speed_mps * kDt60_s;
+    xe_m += speed_mps * std::cos(heading_rad) * kDt60_s;
+    ye_m += speed_mps * std::sin(heading_rad) * kDt60_s;
+  }
+  return cross_track_m;
+}
+
+// The half period of ÿ = -a(y), a(y) = g tan Δφ(y) with eqs 63 and 65 at
+// zero bank written out by hand (Δφ = 0.2 · rd·atan(rd · y / (V T_ψ)) deg),
+// swinging between ±amplitude: 2 ∫ dy / √(2 (U(A) - U(y))), U' = a, by the
+// substitution y = A sin θ (which removes the end singularity).
+double conservative_half_period_s(double amplitude_m, double tas_mps) {
+  const auto accel = [tas_mps](double y_m) {
+    const double bank_deg =
+        0.2 * rad_to_deg(std::atan(rad_to_deg(y_m / (tas_mps * kAugmentationTimeConstant_s))));
+    return kGravity_mps2 * std::tan(deg_to_rad(bank_deg));
+  };
+  const auto potential = [&accel](double y_m) {
+    constexpr int kSteps = 2000;
+    double sum = 0.0;
+    for (int i = 0; i < kSteps; ++i) sum += accel((i + 0.5) * y_m / kSteps);
+    return sum * y_m / kSteps;
+  };
+  const double top = potential(amplitude_m);
+  constexpr int kAngles = 400;
+  double half_period_s = 0.0;
+  for (int i = 0; i < kAngles; ++i) {
+    const double theta = (i + 0.5) * (kPi / 2.0) / kAngles;
+    const double y_m = amplitude_m * std::sin(theta);
+    half_period_s += amplitude_m * std::cos(theta) / std::sqrt(2.0 * (top - potential(y_m)));
+  }
+  return 2.0 * half_period_s * (kPi / 2.0) / kAngles;
+}
+
+// Zero crossings (interpolated times) and the largest |e| between them.
+struct Swings {
+  std::vector<double> crossings_s;
+  std::vector<double> extremes_m;
+};
+Swings swings(const std::vector<double>& e) {
+  Swings s;
+  double extreme = 0.0;
+  for (std::size_t k = 1; k < e.size(); ++k) {
+    extreme = std::max(extreme, std::abs(e[k]));
+    if (e[k - 1] > 0.0 && e[k] <= 0.0) {
+      const double fraction = e[k - 1] / (e[k - 1] - e[k]);
+      s.crossings_s.push_back((static_cast<double>(k - 1) + fraction) * kDt60_s);
+    } else if (e[k - 1] < 0.0 && e[k] >= 0.0) {
+      const double fraction = -e[k - 1] / (e[k] - e[k - 1]);
+      s.crossings_s.push_back((static_cast<double>(k - 1) + fraction) * kDt60_s);
+    } else {
+      continue;
+    }
+    s.extremes_m.push_back(extreme);
+    extreme = 0.0;
+  }
+  return s;
+}
+
+TEST_CASE("eqs 60-65 feed back position only: an ideal aircraft swings about the track",
+          "[manoeuvre][cartesian]") {
+  // With bank and speed followed exactly, the cross-track error obeys
+  // ÿ = -g tan Δφ(y), a conservative oscillator: the offset is crossed and
+  // the swing keeps its amplitude. This is why the augmented Table 18
+  // flights keep swinging by about the first turn's offset
+  // (docs/cartesian_reference.md).
+  const double offset_m = 150.0;
+  const double tas_mps = 230.0;
+  const Swings ideal = swings(augmented_offset_flight(offset_m, tas_mps, 200.0, 0.0));
+  REQUIRE(ideal.crossings_s.size() >= 6);
+  const double expected_half_period_s = conservative_half_period_s(offset_m, tas_mps);
+  // The swing decays by under 1 % a half period: only the pursuit geometry
+  // damps (the aircraft, flying at an angle to the track, drops behind the
+  // reference point, and eq. 60 along its own heading then leads the
+  // error a little). Its envelope halves in about 90 half periods.
+  CHECK(ideal.extremes_m[1] == Approx(offset_m).epsilon(0.01));
+  for (std::size_t i = 1; i < ideal.crossings_s.size(); ++i) {
+    CHECK(ideal.crossings_s[i] - ideal.crossings_s[i - 1] ==
+          Approx(expected_half_period_s).epsilon(0.03));
+    if (i > 1) {
+      CHECK(ideal.extremes_m[i] <= ideal.extremes_m[i - 1]);
+      CHECK(ideal.extremes_m[i] > 0.99 * ideal.extremes_m[i - 1]);
+    }
+  }
+  // A bank lag only adds energy (the bank comes late on each swing): with
+  // 0.25 s, about our aircraft's measured lag, the swing grows.
+  const Swings lagged = swings(augmented_offset_flight(offset_m, tas_mps, 200.0, 0.25));
+  REQUIRE(lagged.extremes_m.size() >= 6);
+  WARN("augmented loop, ideal aircraft: half period "
+       << expected_half_period_s << " s (quadrature), swings " << ideal.extremes_m[1] << " .. "
+       << ideal.extremes_m.back() << " m; with a 0.25 s bank lag " << lagged.extremes_m.back()
+       << " m");
+  CHECK(lagged.extremes_m[5] > ideal.extremes_m[5]);
+}
+
 TEST_CASE("eq. 66: the turn limit truncates the bank with the turn's sign",
           "[manoeuvre][cartesian]") {
   CHECK(rad_to_deg(turn_bank_limit_rad(3.0)) == Approx(70.5288).margin(1e-4));

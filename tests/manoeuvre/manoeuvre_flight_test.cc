@@ -400,9 +400,10 @@ TEST_CASE("flight: Table 15 climb then dive", "[manoeuvre][flight]") {
                       << " ft, a_n " << f.min_of(accel) << " to " << f.max_of(accel) << " g, V "
                       << f.min_of(tas) << " to " << f.max_of(tas) << ", end γ "
                       << f.samples.back().gamma_deg);
-  // The climb-angle loop overshoots and cycles between the eq. 25 stick
-  // bounds on this model (docs/manoeuvres.md); the reference's bounds and
-  // angles are still reached.
+  // With the climb-angle controller's conditional integration on the eq. 25
+  // band (docs/controllers.md, "Anti-windup") γ peaks at 21.8° against
+  // γ_max 20° and dips to −23.9° against γ_min −25°; the reference's bounds
+  // and angles are reached.
   CHECK(f.at(20.0).gamma_deg > 15.0);
   CHECK(f.max_of(gamma) > 19.0);
   CHECK(f.min_of(gamma) < -22.0);

@@ -5,9 +5,9 @@
 set -euo pipefail
 build_dir="$1"
 run_dir="$2"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
+source "$(dirname "$0")/../support/cli_helpers.sh"
+make_work_dir
+install_to_work_prefix "$build_dir"
 cd "$work"
 env -u PYTHONPATH "$work/prefix/bin/f111sim-plot" "$run_dir" --out "$work/figures" --format png
 test -s "$work/figures/$(basename "$run_dir").png"

@@ -112,7 +112,7 @@ TEST_CASE("a value of the wrong type is reported with what is allowed", "[scenar
     const auto p = only_problem(d);
     CHECK(p.path == "/trim");
     CHECK_THAT(p.message, Equals("expected an object, got an array"));
-    CHECK_THAT(p.allowed, Contains("mach, tas_mps or altitude_ft"));
+    CHECK_THAT(p.allowed, Contains("mach, tas_mps, tas_kn or altitude_ft"));
   }
   SECTION("the nested throttle object") {
     json d = valid_document();
@@ -177,8 +177,8 @@ TEST_CASE("a missing required parameter is reported at the pointer it belongs at
     d["trim"].erase("mach");
     const auto p = only_problem(d);
     CHECK(p.path == "/trim");
-    CHECK_THAT(p.message, Equals("missing \"mach\" or \"tas_mps\""));
-    CHECK_THAT(p.allowed, Equals("exactly one of \"mach\" or \"tas_mps\""));
+    CHECK_THAT(p.message, Equals("missing \"mach\", \"tas_mps\" or \"tas_kn\""));
+    CHECK_THAT(p.allowed, Equals("exactly one of \"mach\", \"tas_mps\" or \"tas_kn\""));
   }
   SECTION("both trim speeds") {
     json d = valid_document();
@@ -186,6 +186,38 @@ TEST_CASE("a missing required parameter is reported at the pointer it belongs at
     const auto p = only_problem(d);
     CHECK(p.path == "/trim/tas_mps");
     CHECK_THAT(p.message, Equals("\"tas_mps\" given together with \"mach\""));
+  }
+  SECTION("neither mass") {
+    json d = valid_document();
+    d["aircraft"].erase("mass_kg");
+    const auto p = only_problem(d);
+    CHECK(p.path == "/aircraft");
+    CHECK_THAT(p.message, Equals("missing \"mass_kg\" or \"mass_lb\""));
+    CHECK_THAT(p.allowed, Equals("exactly one of \"mass_kg\" or \"mass_lb\""));
+  }
+  SECTION("both masses") {
+    json d = valid_document();
+    d["aircraft"]["mass_lb"] = 66138.7;
+    const auto p = only_problem(d);
+    CHECK(p.path == "/aircraft/mass_lb");
+    CHECK_THAT(p.message, Equals("\"mass_lb\" given together with \"mass_kg\""));
+  }
+  SECTION("a trim speed in knots with the Mach number") {
+    json d = valid_document();
+    d["trim"]["tas_kn"] = 462.12;
+    const auto p = only_problem(d);
+    CHECK(p.path == "/trim/tas_kn");
+    CHECK_THAT(p.message, Equals("\"tas_kn\" given together with \"mach\""));
+    CHECK_THAT(p.allowed, Equals("exactly one of \"mach\", \"tas_mps\" or \"tas_kn\""));
+  }
+  SECTION("both true airspeeds") {
+    json d = valid_document();
+    d["trim"].erase("mach");
+    d["trim"]["tas_mps"] = 237.74;
+    d["trim"]["tas_kn"] = 462.12;
+    const auto p = only_problem(d);
+    CHECK(p.path == "/trim/tas_kn");
+    CHECK_THAT(p.message, Equals("\"tas_kn\" given together with \"tas_mps\""));
   }
   SECTION("the aircraft") {
     json d = valid_document();
@@ -217,6 +249,15 @@ TEST_CASE("a value out of range names the range", "[scenario]") {
       {"/aircraft/sweep_deg", 80, "80 deg is out of range", "a number from 16 to 72.5 deg"},
       {"/aircraft/sweep_deg", 15.9, "15.9 deg is out of range", "a number from 16 to 72.5 deg"},
       {"/aircraft/drag_index", -3, "-3 is out of range", "a number >= 0"},
+      // The kg limits converted with 1 lb = 0.45359237 kg: 22600 kg = 49824.471 lb and
+      // 40800 kg = 89948.603 lb, rounded inward to 0.1 lb.
+      {"/aircraft/mass_lb", 200000, "200000 lb is out of range",
+       "a number from 49824.5 to 89948.6 lb"},
+      {"/aircraft/mass_lb", 49824.4, "49824.4 lb is out of range",
+       "a number from 49824.5 to 89948.6 lb"},
+      {"/aircraft/mass_lb", 89948.7, "89948.7 lb is out of range",
+       "a number from 49824.5 to 89948.6 lb"},
+      {"/trim/tas_kn", 0, "0 kn is out of range", "a number > 0 kn"},
       {"/trim/mach", 2.6, "2.6 is out of range", "a number > 0 and <= 2.5"},
       {"/trim/mach", 0, "0 is out of range", "a number > 0 and <= 2.5"},
       {"/trim/altitude_ft", 9, "9 ft is out of range", "a number from 10 to 50000 ft"},
@@ -226,6 +267,13 @@ TEST_CASE("a value out of range names the range", "[scenario]") {
   };
   for (const Case& c : cases) {
     json d = valid_document();
+    const std::string pointer = c.pointer;
+    // A British key replaces its SI alternative.
+    if (pointer == "/aircraft/mass_lb") {
+      d["aircraft"].erase("mass_kg");
+    } else if (pointer == "/trim/tas_kn") {
+      d["trim"].erase("mach");
+    }
     d[json::json_pointer(c.pointer)] = c.value;
     const auto p = only_problem(d);
     CHECK(p.path == c.pointer);
@@ -254,6 +302,29 @@ TEST_CASE("a value out of range names the range", "[scenario]") {
     CHECK(p.path == "/trim/tas_mps");
     CHECK_THAT(p.message, Equals("900 m/s is Mach 2.650 at 400 ft"));
     CHECK_THAT(p.allowed, Equals("a number > 0 and <= 849.1 m/s (Mach 2.5 at 400 ft)"));
+  }
+  SECTION("the mass bounds in lb are allowed and convert to masses inside the kg limits") {
+    json d = valid_document();
+    d["aircraft"].erase("mass_kg");
+    for (const double mass_lb : {49824.5, 89948.6}) {
+      d["aircraft"]["mass_lb"] = mass_lb;
+      CHECK(f111::validate_scenario(d).empty());
+      const double mass_kg = f111::parse_scenario(d, "bounds.json").aircraft.mass_kg;
+      // 49824.5 lb = 22600.013 kg and 89948.6 lb = 40799.999 kg by hand.
+      CHECK(mass_kg >= 22600.0);
+      CHECK(mass_kg <= 40800.0);
+    }
+  }
+  SECTION("a true airspeed in knots above Mach 2.5, told in knots") {
+    // 1750 kn = 1750 * 1852 / 3600 = 900.28 m/s, Mach 2.651 at 400 ft (a = 339.62 m/s, as
+    // above); Mach 2.5 is 849.06 m/s = 1650.4 kn.
+    json d = valid_document();
+    d["trim"].erase("mach");
+    d["trim"]["tas_kn"] = 1750;
+    const auto p = only_problem(d);
+    CHECK(p.path == "/trim/tas_kn");
+    CHECK_THAT(p.message, Equals("1750 kn is Mach 2.651 at 400 ft"));
+    CHECK_THAT(p.allowed, Equals("a number > 0 and <= 1650.4 kn (Mach 2.5 at 400 ft)"));
   }
   SECTION("the output rate above the simulation rate") {
     json d = valid_document();

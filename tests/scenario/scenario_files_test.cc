@@ -65,6 +65,10 @@ TEST_CASE("every invalid fixture is rejected with the problems it was written fo
       {"invalid/out_of_range.json", {"/aircraft/sweep_deg"}},
       {"invalid/unknown_manoeuvre_type.json", {"/manoeuvres/0/type"}},
       {"invalid/both_speeds.json", {"/trim/tas_mps"}},
+      {"invalid/both_masses.json", {"/aircraft/mass_lb"}},
+      {"invalid/mass_lb_out_of_range.json", {"/aircraft/mass_lb"}},
+      {"invalid/tas_kn_with_mach.json", {"/trim/tas_kn"}},
+      {"invalid/no_mass.json", {"/aircraft"}},
       {"invalid/no_speed.json", {"/trim"}},
       {"invalid/empty_manoeuvres.json", {"/manoeuvres"}},
       {"invalid/unknown_units.json", {"/units"}},
@@ -81,6 +85,7 @@ TEST_CASE("every invalid fixture is rejected with the problems it was written fo
       {"invalid_semantic/output_rate_not_divisor.json", {"/output_rate_hz"}},
       {"invalid_semantic/output_rate_above_simulation.json", {"/output_rate_hz"}},
       {"invalid_semantic/airspeed_above_mach_limit.json", {"/trim/tas_mps"}},
+      {"invalid_semantic/airspeed_kn_above_mach_limit.json", {"/trim/tas_kn"}},
       {"invalid_semantic/duplicate_key.json", {"/aircraft/mass_kg"}},
       {"invalid_semantic/missing_data_dir.json", {"/aircraft/data_dir"}},
   };
@@ -124,15 +129,23 @@ TEST_CASE("the schema states the validator's keys, requirements, ranges and defa
   CHECK(schema.at("additionalProperties") == false);
   CHECK(schema.at("required") == json({"aircraft", "trim", "manoeuvres"}));
   const json& aircraft = schema.at("properties").at("aircraft");
-  CHECK(aircraft.at("required") == json({"mass_kg", "sweep_deg"}));
+  CHECK(aircraft.at("required") == json({"sweep_deg"}));
+  CHECK(aircraft.at("oneOf") ==
+        json::parse(R"([{"required": ["mass_kg"]}, {"required": ["mass_lb"]}])"));
   CHECK(aircraft.at("properties").at("mass_kg").at("minimum") == 22600.0);
   CHECK(aircraft.at("properties").at("mass_kg").at("maximum") == 40800.0);
+  CHECK_FALSE(aircraft.at("properties").at("mass_kg").contains("default"));
+  // 22600 kg / 0.45359237 = 49824.471 lb and 40800 kg = 89948.603 lb, rounded inward.
+  CHECK(aircraft.at("properties").at("mass_lb").at("minimum") == 49824.5);
+  CHECK(aircraft.at("properties").at("mass_lb").at("maximum") == 89948.6);
   CHECK(aircraft.at("properties").at("database").at("enum") == json({"windtunnel", "flighttest"}));
   CHECK(aircraft.at("properties").at("database").at("default") == "windtunnel");
   const json& trim = schema.at("properties").at("trim");
   CHECK(trim.at("properties").at("mach").at("exclusiveMinimum") == 0.0);
   CHECK(trim.at("properties").at("mach").at("maximum") == 2.5);
-  CHECK(trim.at("oneOf") == json::parse(R"([{"required": ["mach"]}, {"required": ["tas_mps"]}])"));
+  CHECK(trim.at("properties").at("tas_kn").at("exclusiveMinimum") == 0.0);
+  CHECK(trim.at("oneOf") == json::parse(R"([{"required": ["mach"]}, {"required": ["tas_mps"]},
+                                            {"required": ["tas_kn"]}])"));
   CHECK(schema.at("properties").at("output_rate_hz").at("default") == 10.0);
   CHECK(schema.at("properties").at("simulation_rate_hz").at("default") == 60.0);
   CHECK(schema.at("properties").at("units").at("default") == "SI");

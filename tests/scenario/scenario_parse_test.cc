@@ -186,6 +186,7 @@ TEST_CASE("gain overrides reach their controller's fields; data_dir is relative 
   CHECK(g.bank.proportional_per_deg == -0.02);
   CHECK(g.bank.integral_per_deg_s == -0.006);
   CHECK(g.bank.derivative_per_degps == -0.011);
+  CHECK(g.bank.integrate_near_reference_only);
   CHECK(g.velocity.proportional_per_mps == 0.4);
   CHECK(g.velocity.integral_per_m == 0.1);
   CHECK(g.velocity.derivative_per_mps2 == 0.0002);
@@ -226,4 +227,67 @@ TEST_CASE("output every k-th step: the decimation of the rates", "[scenario]") {
   CHECK_FALSE(f111::output_decimation(60.0, 25.0).has_value());
   CHECK_FALSE(f111::output_decimation(60.0, 120.0).has_value());
   CHECK_FALSE(f111::output_decimation(60.0, 0.0).has_value());
+}
+
+TEST_CASE("British keys (mass_lb, tas_kn) read into the SI scenario", "[scenario][units]") {
+  const std::filesystem::path data = std::filesystem::path(F111_TEST_SOURCE_DIR) / "data/scenarios";
+  const f111::Scenario british = f111::load_scenario(data / "appendix_e_british.json");
+  const f111::Scenario si = f111::load_scenario(data / "appendix_e.json");
+
+  // By hand: 66138.7 lb * 0.45359237 kg/lb = 30000.00968 kg (30000 kg is 66138.679 lb);
+  // 462.12 kn * 1852 m / 3600 s = 237.735067 m/s (Mach 0.7 at 400 ft is 237.736 m/s).
+  CHECK(british.aircraft.mass_kg == Approx(30000.009681719).epsilon(1e-12));
+  CHECK_FALSE(british.trim.mach.has_value());
+  REQUIRE(british.trim.tas_mps.has_value());
+  CHECK(*british.trim.tas_mps == Approx(237.735066667).epsilon(1e-11));
+  CHECK(british.units == f111::UnitSystem::kBritish);
+
+  // Everything else is Appendix E's, field by field.
+  CHECK(british.aircraft.mass_kg == Approx(si.aircraft.mass_kg).epsilon(1e-6));
+  CHECK(british.aircraft.sweep_deg == si.aircraft.sweep_deg);
+  CHECK(british.aircraft.database == si.aircraft.database);
+  CHECK(british.aircraft.drag_index == si.aircraft.drag_index);
+  CHECK(british.trim.altitude_ft == si.trim.altitude_ft);
+  CHECK(british.output_rate_hz == si.output_rate_hz);
+  CHECK(british.simulation_rate_hz == si.simulation_rate_hz);
+  CHECK(british.manoeuvre_pointers == si.manoeuvre_pointers);
+  REQUIRE(british.manoeuvres.size() == si.manoeuvres.size());
+  CHECK(british.raw.at("manoeuvres") == si.raw.at("manoeuvres"));
+  const auto& turn = nth<f111::LevelTurnSpec>(british, 0);
+  CHECK(turn.normal_accel_g == nth<f111::LevelTurnSpec>(si, 0).normal_accel_g);
+  const auto& climb_turn = nth<f111::AltitudeChangeTurnSpec>(british, 1);
+  CHECK(climb_turn.altitude_change_ft == 2000.0);
+  CHECK(climb_turn.throttle.upper_limit == 13.0);
+}
+
+TEST_CASE("a British key gives exactly what its hand-converted SI key gives", "[scenario][units]") {
+  // 50 000 lb = 22679.6185 kg; 500 kn = 257.222222 m/s (exact pound and knot).
+  const auto document = [](nlohmann::json aircraft, nlohmann::json trim, const char* units) {
+    aircraft["sweep_deg"] = 26;
+    trim["altitude_ft"] = 1000;
+    return nlohmann::json{{"aircraft", aircraft},
+                          {"trim", trim},
+                          {"units", units},
+                          {"manoeuvres",
+                           {{{"type", "throttle_step"},
+                             {"change_mode", "absolute"},
+                             {"throttle_change", 1},
+                             {"hold_s", 10},
+                             {"delay_s", 0},
+                             {"duration_s", 10}}}}};
+  };
+  const f111::Scenario british =
+      f111::parse_scenario(document({{"mass_lb", 50000}}, {{"tas_kn", 500}}, "SI"), "b.json");
+  const f111::Scenario si = f111::parse_scenario(
+      document({{"mass_kg", 22679.6185}}, {{"tas_mps", 257.222222222222}}, "SI"), "s.json");
+  CHECK(british.aircraft.mass_kg == Approx(si.aircraft.mass_kg).epsilon(1e-12));
+  CHECK(*british.trim.tas_mps == Approx(*si.trim.tas_mps).epsilon(1e-12));
+  // The keys name the units: "units" changes the console only, never a value.
+  const f111::Scenario british_console =
+      f111::parse_scenario(document({{"mass_lb", 50000}}, {{"tas_kn", 500}}, "British"), "c.json");
+  CHECK(british_console.aircraft.mass_kg == british.aircraft.mass_kg);
+  CHECK(*british_console.trim.tas_mps == *british.trim.tas_mps);
+  const f111::Scenario si_keys_british_console = f111::parse_scenario(
+      document({{"mass_kg", 22679.6185}}, {{"tas_mps", 257.222222222222}}, "British"), "d.json");
+  CHECK(si_keys_british_console.aircraft.mass_kg == 22679.6185);
 }

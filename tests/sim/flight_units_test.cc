@@ -1,8 +1,13 @@
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
 #include <string>
 
+#include "f111/scenario/scenario.h"
 #include "f111/sim/flight.h"
+#include "f111/sim/scenario_flight.h"
 #include "f111/trim/trim.h"
+#include "support/model_fixture.h"
 
 namespace {
 
@@ -92,4 +97,52 @@ TEST_CASE("full flight report follows the console units", "[sim][units]") {
   summary.manoeuvres.push_back(record);
   CHECK(contains(summary.FullReport(f111::UnitSystem::kBritish), "Vel (kn)     500.000"));
   CHECK(contains(summary.FullReport(), "Vel (m/s)    257.222"));
+}
+
+namespace {
+
+f111::TrimSummary trim_of(const f111::Scenario& scenario) {
+  const f111::FlightPlan plan =
+      f111::make_flight_plan(scenario, f111::test::shipped_database(scenario.aircraft.database));
+  const f111::AircraftModel model = f111::test::make_model(
+      scenario.aircraft.database, scenario.aircraft.sweep_deg, scenario.aircraft.drag_index);
+  const f111::TrimSummary summary = f111::trim(model, plan.trim);
+  REQUIRE(summary.converged());
+  return summary;
+}
+
+f111::Scenario shipped_scenario(const char* name) {
+  return f111::load_scenario(std::filesystem::path(F111_TEST_SOURCE_DIR) / "data/scenarios" / name);
+}
+
+}  // namespace
+
+TEST_CASE("Appendix E in British units trims as the SI Appendix E does", "[sim][units]") {
+  const f111::TrimSummary british = trim_of(shipped_scenario("appendix_e_british.json"));
+  const f111::TrimSummary si = trim_of(shipped_scenario("appendix_e.json"));
+
+  // The British file's numbers by hand: 462.12 kn = 237.735067 m/s, Mach 0.699997 at 400 ft
+  // (a = 339.6229 m/s, eqs. B4-B6); 66138.7 lb = 30000.0097 kg.
+  CHECK(british.state.airframe.tas_mps == Approx(237.735066667).epsilon(1e-9));
+  CHECK(british.state.airframe.mass_kg == Approx(30000.009681719).epsilon(1e-12));
+  CHECK(british.outputs.mach == Approx(237.735066667 / 339.622860779).epsilon(1e-6));
+
+  // Against Mach 0.7 (237.736003 m/s) and 30000 kg the speed is 3.94e-6 lower and the mass
+  // 3.2e-7 higher, so the lift coefficient W / (q S) is 8.2e-6 higher: alpha above its
+  // zero-lift value and the elevator move by about that fraction. 3e-5 leaves room for the
+  // drag and thrust terms, a fraction of it.
+  constexpr double kLiftCoefficientChange = 8.2e-6;
+  constexpr double kAllowed = 3e-5;
+  INFO("alpha " << british.state.airframe.alpha_rad << " vs " << si.state.airframe.alpha_rad);
+  CHECK(british.state.airframe.alpha_rad == Approx(si.state.airframe.alpha_rad).epsilon(kAllowed));
+  CHECK(std::abs(british.state.airframe.alpha_rad / si.state.airframe.alpha_rad - 1.0) >
+        0.1 * kLiftCoefficientChange);  // not the very same trim: the file's speed is its own
+  CHECK(british.inputs.throttle_lever == Approx(si.inputs.throttle_lever).epsilon(kAllowed));
+  CHECK(british.state.airframe.theta_rad == Approx(si.state.airframe.theta_rad).epsilon(kAllowed));
+
+  // The console of the British file (the report's units) and of the SI one.
+  const std::string console = british.BriefReport(f111::UnitSystem::kBritish);
+  INFO(console);
+  CHECK(contains(console, "Trim: mass 66139 lb, sweep 26 deg, Mach 0.7000 (462.12 kn), 400 ft"));
+  CHECK(contains(si.BriefReport(f111::UnitSystem::kBritish), "(462.12 kn)"));
 }

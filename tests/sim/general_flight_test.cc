@@ -177,9 +177,40 @@ TEST_CASE("vban: a_n follows its reference with a scale factor near 1 by both me
   }
 }
 
+// The distance from the aircraft at `s` to the reference ground track, the
+// polyline of every sample's reference point (nearest point, whatever its
+// time). The report's Figures 26–27 plot ground tracks, Ye against Xe, so
+// "coincides with the reference ground track" is this distance, without
+// the along-track (timing) part of ground_track_error_m. The last segment
+// (straight and level) is taken as continuing, since an aircraft ahead of
+// its reference point at the end is past the polyline's last point.
+double path_distance_m(const std::vector<Sample>& samples, const Sample& s) {
+  double best = 1e300;
+  for (std::size_t k = 1; k < samples.size(); ++k) {
+    const double ax = samples[k - 1].references.xe_m;
+    const double ay = samples[k - 1].references.ye_m;
+    const double dx = samples[k].references.xe_m - ax;
+    const double dy = samples[k].references.ye_m - ay;
+    const double length2 = dx * dx + dy * dy;
+    const double upper = k + 1 == samples.size() ? 1e300 : 1.0;
+    const double along =
+        length2 > 0.0
+            ? std::clamp(((x(s).xe_m - ax) * dx + (x(s).ye_m - ay) * dy) / length2, 0.0, upper)
+            : 0.0;
+    best = std::min(best, std::hypot(x(s).xe_m - ax - along * dx, x(s).ye_m - ay - along * dy));
+  }
+  return best;
+}
+
+// The first manoeuvre of the Table 18 flight (the 3 g turn) ends here.
+constexpr double kFirstTurnEnd_s = 29.98;
+
 struct CartesianFigures {
   double final_error_m = 0.0;
   double max_error_m = 0.0;
+  double final_path_distance_m = 0.0;
+  double first_turn_path_distance_m = 0.0;  // the largest while in the 3 g turn
+  double later_path_distance_m = 0.0;       // the largest after it
   double max_bank_ref_deg = 0.0;
   double max_bank_deg = 0.0;
   double max_an_g = 0.0;
@@ -195,9 +226,17 @@ CartesianFigures cartesian_figures(const std::string& name) {
   f.max_bank_deg =
       max_of(samples, [](const Sample& s) { return std::abs(rad_to_deg(x(s).phi_rad)); });
   f.max_an_g = max_of(samples, [](const Sample& s) { return s.outputs.airframe.normal_accel_g; });
+  f.final_path_distance_m = path_distance_m(samples, samples.back());
+  for (std::size_t k = 0; k < samples.size(); k += 6) {  // every 0.1 s
+    double& worst = samples[k].time_s < kFirstTurnEnd_s ? f.first_turn_path_distance_m
+                                                        : f.later_path_distance_m;
+    worst = std::max(worst, path_distance_m(samples, samples[k]));
+  }
   WARN(name << ": ground-track error final " << f.final_error_m << " m, max " << f.max_error_m
-            << " m; max |phi_ref| " << f.max_bank_ref_deg << " deg, max |phi| " << f.max_bank_deg
-            << " deg, max an " << f.max_an_g << " g");
+            << " m; distance to the reference ground track final " << f.final_path_distance_m
+            << " m, max in the 3 g turn " << f.first_turn_path_distance_m << " m, after it "
+            << f.later_path_distance_m << " m; max |phi_ref| " << f.max_bank_ref_deg
+            << " deg, max |phi| " << f.max_bank_deg << " deg, max an " << f.max_an_g << " g");
   return f;
 }
 
@@ -212,8 +251,20 @@ TEST_CASE("xyh with 3 g / 4 g limits: constraints hold; augmentation closes the 
   constexpr double kOverallLimitMargin_g = 0.3;
   CHECK(open.max_an_g < 4.0 + kOverallLimitMargin_g);
   CHECK(closed.max_an_g < 4.0 + kOverallLimitMargin_g);
-  // "Coincides with the reference ground track" at the end.
+  // "Coincides with the reference ground track" at the end is not reached:
+  // eqs 60-65 feed back position only, a nearly conservative loop (the
+  // [cartesian] test of an ideal aircraft), so the offset the 3 g turn's
+  // truncation leaves (about 120 m) is crossed and swung through again with
+  // a ~40 s period rather than removed; the final value is where that swing
+  // is at 80 s (docs/cartesian_reference.md). Asserted: the track is closed
+  // to a fraction of the open-loop departure, and the swing after the turn
+  // is no larger than the turn's offset (allowing our 0.2-0.3 s roll lag's
+  // slow growth), i.e. the loop holds the aircraft on the track's scale.
   CHECK(closed.final_error_m < 0.25 * open.final_error_m);
+  CHECK(closed.final_path_distance_m < 0.25 * open.final_path_distance_m);
+  CHECK(closed.later_path_distance_m < 1.25 * closed.first_turn_path_distance_m);
+  // Without augmentation the track diverges toward the end (Figure 26).
+  CHECK(open.later_path_distance_m > 2.0 * open.first_turn_path_distance_m);
 }
 
 TEST_CASE("xyh with 5 g limits: the departure the report describes appears", "[general][e2e]") {

@@ -10,9 +10,12 @@
 
 #include "f111/common/error.h"
 #include "f111/track/track.h"
+#include "input_error_of.h"
 
 namespace f111 {
 namespace {
+
+using test::input_error_of;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kFt = 0.3048;
@@ -70,23 +73,17 @@ TEST_CASE("track_from_run with the response ignores the references", "[track]") 
 
 TEST_CASE("track_from_run rejects a file without the columns or with bad values", "[track]") {
   const auto missing = write_file("no_h.csv", "t_s,tas_mps,phi_deg\n0,200,0\n1,200,0\n");
-  try {
-    track_from_run(missing, TrackKind::kVelocityBankAltitude, TrackSource::kResponse);
-    FAIL("accepted");
-  } catch (const InputError& e) {
-    CHECK(e.detail().value == "h_ft");
-    CHECK(e.detail().source == missing.string() + ":1");
-  }
+  const auto no_h = input_error_of(
+      [&] { track_from_run(missing, TrackKind::kVelocityBankAltitude, TrackSource::kResponse); });
+  CHECK(no_h.value == "h_ft");
+  CHECK(no_h.source == missing.string() + ":1");
   const auto steep = write_file("steep.csv",
                                 "t_s,tas_mps,phi_deg,h_ft\n0,200,0,400\n"
                                 "1,200,95,400\n");
-  try {
-    track_from_run(steep, TrackKind::kVelocityBankAltitude, TrackSource::kReferences);
-    FAIL("accepted");
-  } catch (const InputError& e) {
-    CHECK(e.detail().source == steep.string() + ":3");
-    CHECK(e.detail().value == "95");
-  }
+  const auto too_steep = input_error_of(
+      [&] { track_from_run(steep, TrackKind::kVelocityBankAltitude, TrackSource::kReferences); });
+  CHECK(too_steep.source == steep.string() + ":3");
+  CHECK(too_steep.value == "95");
 }
 
 // Waypoints of a climbing, banking, accelerating flight at uneven times.
@@ -180,13 +177,9 @@ TEST_CASE("waypoints unsorted, too few or at a bad rate are rejected", "[track]"
   for (auto column : {&Track::time_s, &Track::tas_mps, &Track::bank_rad, &Track::altitude_m}) {
     (waypoints.*column).resize(kMinimumWaypoints - 1);
   }
-  try {
-    track_from_waypoints(waypoints, 10.0);
-    FAIL("accepted");
-  } catch (const InputError& e) {
-    CHECK(e.detail().field == "rows");
-    CHECK(e.detail().value == "5");
-  }
+  const auto too_few = input_error_of([&] { track_from_waypoints(waypoints, 10.0); });
+  CHECK(too_few.field == "rows");
+  CHECK(too_few.value == "5");
   CHECK_THROWS_AS(track_from_waypoints(climb_waypoints(), 0.0), InputError);
   CHECK_THROWS_AS(track_from_waypoints(climb_waypoints(), std::nan("")), InputError);
 }
@@ -198,15 +191,13 @@ TEST_CASE("a waypoint file need not start at zero but must be ordered", "[track]
   const Track waypoints = parse_waypoints(text, "w.dat", TrackKind::kVelocityBankAltitude);
   CHECK(waypoints.time_s.front() == 10.0);
   CHECK(track_from_waypoints(waypoints, 5.0).size() == 51);
-  try {
+  const auto unordered = input_error_of([] {
     parse_waypoints(
         "10 230 0 400\n9 230 0 400\n11 230 0 400\n12 230 0 400\n13 230 0 400\n"
         "14 230 0 400\n",
         "w.dat", TrackKind::kVelocityBankAltitude);
-    FAIL("accepted");
-  } catch (const InputError& e) {
-    CHECK(e.detail().source == "w.dat:2");
-  }
+  });
+  CHECK(unordered.source == "w.dat:2");
 }
 
 }  // namespace

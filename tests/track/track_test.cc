@@ -4,31 +4,55 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <numbers>
 #include <sstream>
 #include <string>
 
 #include "f111/common/error.h"
 #include "f111/common/units.h"
+#include "input_error_of.h"
 
 namespace f111 {
 namespace {
 
 using Catch::Matchers::Contains;
-
-InputErrorDetail error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& e) {
-    return e.detail();
-  }
-  FAIL("no InputError thrown");
-  return {};
-}
+using test::input_error_of;
 
 InputErrorDetail parse_error(const std::string& text, TrackKind kind) {
-  return error_of([&] { parse_track(text, "t.dat", kind); });
+  return input_error_of([&] { parse_track(text, "t.dat", kind); });
+}
+
+// What the rejection of a track text must say; an empty field is not
+// checked. The problem is prose: only a phrase of it is checked.
+struct Rejection {
+  std::string source{};
+  std::string field{};
+  std::string value{};
+  std::string allowed{};
+  std::string problem_phrase{};
+};
+
+// Parses `text` as "t.dat", expecting the rejection; returns its detail
+// for further checks.
+InputErrorDetail check_rejected(const std::string& text, TrackKind kind,
+                                const Rejection& expected) {
+  const InputErrorDetail e = parse_error(text, kind);
+  if (!expected.source.empty()) {
+    CHECK(e.source == expected.source);
+  }
+  if (!expected.field.empty()) {
+    CHECK(e.field == expected.field);
+  }
+  if (!expected.value.empty()) {
+    CHECK(e.value == expected.value);
+  }
+  if (!expected.allowed.empty()) {
+    CHECK(e.allowed == expected.allowed);
+  }
+  if (!expected.problem_phrase.empty()) {
+    CHECK_THAT(e.problem, Contains(expected.problem_phrase));
+  }
+  return e;
 }
 
 constexpr TrackKind kVbh = TrackKind::kVelocityBankAltitude;
@@ -116,95 +140,79 @@ TEST_CASE("track_at interpolates linearly and clamps at the ends", "[track]") {
 
 TEST_CASE("bad track rows are rejected naming file, line, column and value", "[track]") {
   SECTION("time not from zero") {
-    const auto e = parse_error("# c\n0.5 200 0 400\n1 200 0 400\n", kVbh);
-    CHECK(e.source == "t.dat:2");
-    CHECK(e.field == "column 1 (t_s)");
-    CHECK(e.value == "0.5");
-    CHECK(e.allowed == "0 s");
+    check_rejected(
+        "# c\n0.5 200 0 400\n1 200 0 400\n", kVbh,
+        {.source = "t.dat:2", .field = "column 1 (t_s)", .value = "0.5", .allowed = "0 s"});
   }
   SECTION("time not strictly increasing") {
-    const auto e = parse_error("0 200 0 400\n1 200 0 400\n1 200 0 400\n", kVbh);
-    CHECK(e.source == "t.dat:3");
-    CHECK(e.value == "1");
-    CHECK_THAT(e.problem, Contains("strictly increasing"));
+    check_rejected("0 200 0 400\n1 200 0 400\n1 200 0 400\n", kVbh,
+                   {.source = "t.dat:3", .value = "1", .problem_phrase = "strictly increasing"});
   }
   SECTION("bank at the altitude form's singularity") {
-    const auto e = parse_error("0 200 0 400\n1 200 90 400\n", kVbh);
-    CHECK(e.source == "t.dat:2");
-    CHECK(e.field == "column 3 (phi_deg)");
-    CHECK(e.value == "90");
-    CHECK(e.allowed == "-90 < phi_deg < 90");
+    check_rejected("0 200 0 400\n1 200 90 400\n", kVbh,
+                   {.source = "t.dat:2",
+                    .field = "column 3 (phi_deg)",
+                    .value = "90",
+                    .allowed = "-90 < phi_deg < 90"});
     CHECK_NOTHROW(parse_track("0 200 0 1\n1 200 90 1\n", "t", kVban));
-    CHECK(parse_error("0 200 0 1\n1 200 -180.5 1\n", kVban).value == "-180.5");
+    check_rejected("0 200 0 1\n1 200 -180.5 1\n", kVban, {.value = "-180.5"});
   }
   SECTION("non-positive airspeed") {
-    const auto e = parse_error("0 200 0 400\n1 0 0 400\n", kVbh);
-    CHECK(e.field == "column 2 (tas_mps)");
-    CHECK(e.allowed == "> 0 m/s");
+    check_rejected("0 200 0 400\n1 0 0 400\n", kVbh,
+                   {.field = "column 2 (tas_mps)", .allowed = "> 0 m/s"});
   }
   SECTION("altitude outside the atmosphere") {
-    CHECK(parse_error("0 200 0 -5\n1 200 0 400\n", kVbh).source == "t.dat:1");
+    check_rejected("0 200 0 -5\n1 200 0 400\n", kVbh, {.source = "t.dat:1"});
   }
   SECTION("normal acceleration that cannot be meant") {
-    CHECK(parse_error("0 200 0 1\n1 200 0 400\n", kVban).field == "column 4 (an_g)");
+    check_rejected("0 200 0 1\n1 200 0 400\n", kVban, {.field = "column 4 (an_g)"});
   }
   SECTION("not finite") {
-    const auto e = parse_error("0 200 0 400\n1 200 nan 400\n", kVbh);
-    CHECK(e.value == "nan");
-    CHECK(e.allowed == "a finite number");
-    CHECK(parse_error("0 200 0 400\n1 inf 0 400\n", kVbh).field == "column 2 (tas_mps)");
+    check_rejected("0 200 0 400\n1 200 nan 400\n", kVbh,
+                   {.value = "nan", .allowed = "a finite number"});
+    check_rejected("0 200 0 400\n1 inf 0 400\n", kVbh, {.field = "column 2 (tas_mps)"});
   }
   SECTION("not a number") {
-    const auto e = parse_error("0 200 0 400\n1 200 ten 400\n", kVbh);
-    CHECK(e.source == "t.dat:2");
-    CHECK(e.value == "ten");
-    CHECK(e.field == "column 3 (phi_deg)");
+    check_rejected("0 200 0 400\n1 200 ten 400\n", kVbh,
+                   {.source = "t.dat:2", .field = "column 3 (phi_deg)", .value = "ten"});
   }
   SECTION("wrong column count") {
-    const auto e = parse_error("0 200 0 400\n1 200 0\n", kVbh);
-    CHECK(e.source == "t.dat:2");
-    CHECK(e.field == "columns");
-    CHECK(e.value == "3");
+    const auto e = check_rejected("0 200 0 400\n1 200 0\n", kVbh,
+                                  {.source = "t.dat:2", .field = "columns", .value = "3"});
     CHECK_THAT(e.allowed, Contains("t_s, tas_mps, phi_deg, h_ft"));
   }
   SECTION("too few rows") {
-    const auto e = parse_error("# only one\n0 200 0 400\n", kVbh);
-    CHECK(e.source == "t.dat");
-    CHECK(e.field == "rows");
-    CHECK(e.value == "1");
-    CHECK(parse_error("", kVbh).value == "0");
-    CHECK(parse_error("0 0 0 400\n1 10 0 400\n", kXyh).value == "2");
+    check_rejected("# only one\n0 200 0 400\n", kVbh,
+                   {.source = "t.dat", .field = "rows", .value = "1"});
+    check_rejected("", kVbh, {.value = "0"});
+    check_rejected("0 0 0 400\n1 10 0 400\n", kXyh, {.value = "2"});
   }
 }
 
 TEST_CASE("columns that do not match the kind are rejected saying what they look like", "[track]") {
   SECTION("CSV header of a vban track read as vbh") {
-    const auto e = parse_error("t_s,tas_mps,phi_deg,an_g\n0,200,0,1\n1,200,0,1\n", kVbh);
-    CHECK(e.source == "t.dat:1");
-    CHECK(e.field == "header");
-    CHECK_THAT(e.problem, Contains("kind vban, not vbh"));
+    check_rejected(
+        "t_s,tas_mps,phi_deg,an_g\n0,200,0,1\n1,200,0,1\n", kVbh,
+        {.source = "t.dat:1", .field = "header", .problem_phrase = "kind vban, not vbh"});
   }
   SECTION("CSV header with an all.csv's extra columns") {
-    const auto e =
-        parse_error("t_s,tas_mps,phi_deg,h_ft,an_g\n0,200,0,400,1\n1,200,0,400,1\n", kVbh);
-    CHECK(e.field == "header");
+    check_rejected("t_s,tas_mps,phi_deg,h_ft,an_g\n0,200,0,400,1\n1,200,0,400,1\n", kVbh,
+                   {.field = "header"});
   }
   SECTION("unknown and repeated CSV columns") {
-    CHECK(parse_error("t_s,speed,phi_deg,h_ft\n", kVbh).value == "speed");
-    CHECK(parse_error("t_s,h_m,phi_deg,h_ft\n", kVbh).value == "h_ft");
+    check_rejected("t_s,speed,phi_deg,h_ft\n", kVbh, {.value = "speed"});
+    check_rejected("t_s,h_m,phi_deg,h_ft\n", kVbh, {.value = "h_ft"});
   }
   SECTION("CSV without a header") {
-    CHECK(parse_error("0,200,0,400\n1,200,0,400\n", kVbh).field == "header");
+    check_rejected("0,200,0,400\n1,200,0,400\n", kVbh, {.field = "header"});
   }
   SECTION("CSV row with a missing value") {
-    const auto e = parse_error("t_s,tas_mps,phi_deg,h_ft\n0,200,0,400\n1,200,0\n", kVbh);
-    CHECK(e.source == "t.dat:3");
-    CHECK(e.value == "3");
+    check_rejected("t_s,tas_mps,phi_deg,h_ft\n0,200,0,400\n1,200,0\n", kVbh,
+                   {.source = "t.dat:3", .value = "3"});
   }
   SECTION("four-column file whose header comment declares another kind") {
-    const auto e = parse_error("# t_s xe_m ye_m h_ft\n0 0 0 400\n1 20 0 400\n", kVbh);
-    CHECK(e.source == "t.dat:1");
-    CHECK_THAT(e.problem, Contains("kind xyh"));
+    check_rejected("# t_s xe_m ye_m h_ft\n0 0 0 400\n1 20 0 400\n", kVbh,
+                   {.source = "t.dat:1", .problem_phrase = "kind xyh"});
   }
 }
 
@@ -220,9 +228,9 @@ TEST_CASE("tracks written in both formats read back the same", "[track]") {
   track.kind = kXyh;
   track.source = "made";
   track.time_s = {0.0, 0.1, 1.0 / 3.0, 7.25};
+  track.altitude_m = {121.92, 200.0 / 3.0, 1000.0, 19000.0};
   track.xe_m = {0.0, 12.345678901234, -3.0e4, 1e-7};
   track.ye_m = {0.0, -1.0 / 7.0, 2.5e5, 3.0};
-  track.altitude_m = {121.92, 200.0 / 3.0, 1000.0, 19000.0};
   for (TrackFileFormat format : {TrackFileFormat::kFourColumn, TrackFileFormat::kCsv}) {
     std::ostringstream text;
     write_track(text, track, format);
@@ -260,12 +268,12 @@ TEST_CASE("validate_track applies the file rules to assembled tracks", "[track]"
   track.altitude_m = {100.0, 100.0, 100.0};
   CHECK_NOTHROW(validate_track(track));
   track.bank_rad[2] = 1.6;  // 91.7°
-  const auto e = error_of([&] { validate_track(track); });
+  const auto e = input_error_of([&] { validate_track(track); });
   CHECK(e.source == "made row 3");
   CHECK(e.field == "phi_deg");
   track.bank_rad[2] = 0.0;
   track.altitude_m.pop_back();
-  CHECK(error_of([&] { validate_track(track); }).field == "h_ft");
+  CHECK(input_error_of([&] { validate_track(track); }).field == "h_ft");
 }
 
 }  // namespace

@@ -48,7 +48,8 @@ std::vector<CaseResult> run_batch(const Matrix& matrix, const std::vector<BatchC
 std::string index_file_name(Shard shard);
 
 // The index: case_id, one column per axis (labels), status (ok | failed),
-// reason, one column per figure (empty when the manoeuvre was not reached).
+// reason, one column per figure (empty when its manoeuvre was not reached or
+// its event did not happen).
 void write_index_csv(std::ostream& out, const Matrix& matrix,
                      const std::vector<CaseResult>& results);
 void write_index_file(const std::filesystem::path& file, const Matrix& matrix,
@@ -62,5 +63,9 @@ void merge_shard_indexes(const Matrix& matrix, const std::filesystem::path& out_
 
 // A CSV field, quoted when it holds a comma, quote or line break.
 std::string csv_field(const std::string& text);
+
+// Throws InputError (source "batch", field `what`) when `out` failed.
+void check_written(const std::ostream& out, const std::filesystem::path& file,
+                   const std::string& what);
 
 }  // namespace f111

@@ -5,6 +5,7 @@
 // run as the full product of the axes, narrowed by include-only and exclude
 // rules, and split into shards for job schedulers.
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -39,12 +40,60 @@ struct MatrixRule {
   std::vector<Term> terms;
 };
 
-// An end-of-manoeuvre figure of the index: `column` (an all.csv column) of
-// the state manoeuvre `manoeuvre` (1-based) ended in.
-struct MatrixFigure {
-  std::string name;
-  int manoeuvre = 1;
+// Where an event figure is taken: the first sample pair where `column`
+// crosses `level` (the figure linearly interpolated between them), or the
+// sample where `column` is largest or smallest; only samples of manoeuvre
+// `from_manoeuvre` (1-based) and later count, every sample when it is 0.
+enum class CrossingDirection { kEither, kUp, kDown };
+struct FigureEvent {
+  enum class Kind { kCrossing, kMaximum, kMinimum };
+  Kind kind = Kind::kCrossing;
   std::string column;
+  double level = 0.0;
+  CrossingDirection direction = CrossingDirection::kEither;
+  int from_manoeuvre = 0;
+};
+
+// A figure of the index (docs/batch.md, "Figures"): `column` (an all.csv
+// column) at the end of manoeuvre `manoeuvre` (1-based), or at an event, or
+// the difference of two figures declared before it. `units` is the
+// column's own unit (its name's suffix) unless the matrix converts it;
+// `scale` takes the column's value to `units`.
+struct MatrixFigure {
+  enum class Kind { kManoeuvreEnd, kEvent, kDifference };
+  std::string name;
+  Kind kind = Kind::kManoeuvreEnd;
+  std::string column;
+  int manoeuvre = 1;
+  FigureEvent at;
+  std::array<std::size_t, 2> difference{};  // figures[first] - figures[second]
+  std::string units;
+  double scale = 1.0;
+};
+
+// A report table (OUT/<name>.csv and .md) of index figures: one row per
+// label of `rows_axis`, and per cell figure one column per label of
+// `columns_axis`. `where` fixes every other axis to one label.
+struct MatrixTable {
+  struct Cell {
+    std::size_t figure = 0;
+    std::string heading;
+  };
+  std::string name;
+  std::string title;
+  std::size_t rows_axis = 0;
+  std::size_t columns_axis = 0;
+  std::vector<Cell> cells;
+  MatrixRule where;
+  int digits = 1;
+};
+
+// A plotting script run after the tables with the output folder as its
+// first argument: a file name found next to the f111sim executable or in
+// the source tree's scripts/ folder (docs/batch.md, "Plots").
+struct MatrixPlot {
+  std::string script;
+  std::vector<std::string> args;
 };
 
 struct Matrix {
@@ -56,6 +105,8 @@ struct Matrix {
   std::vector<MatrixRule> include_only;  // empty: every combination
   std::vector<MatrixRule> exclude;
   std::vector<MatrixFigure> figures;
+  std::vector<MatrixTable> tables;
+  std::vector<MatrixPlot> plots;
 };
 
 struct BatchCase {

@@ -15,6 +15,12 @@
 // further into saturation. A large bank step saturates the stick for a
 // second or so, long enough to wind the bare integrator up into a visible
 // overshoot.
+//
+// Optionally (BankGains::integrate_near_reference_only, not the report's),
+// the integrator is also held while |e| > kBankIntegrationBand_deg: the
+// PD flies the roll-in, the integrator only trims the steady bank. Without
+// it a smooth eq. 29 roll-in to 70.5° overshoots by 3.8° with the stick
+// unsaturated.
 
 namespace f111 {
 
@@ -41,6 +47,8 @@ class BankController {
   double integrator_deg_s() const { return integrator_.value(); }
 
  private:
+  bool outside_integration_band(double error_deg) const;
+
   BankGains gains_;
   LimitedIntegrator integrator_;
   ReferenceRate reference_rate_;

@@ -53,7 +53,19 @@ struct BankGains {
   double proportional_per_deg = 0.0;  // Kφp
   double integral_per_deg_s = 0.0;    // Kφi
   double derivative_per_degps = 0.0;  // Kφd
+  // Not the report's: integrate only while |φ_ref − φ| is within
+  // kBankIntegrationBand_deg, so that the integrator trims the steady bank
+  // error and does not charge on the roll-in lag (docs/controllers.md,
+  // "Bank integrator during the roll-in"). Off in the schedule: switched on,
+  // the Table 12 4 g turn overshoots to 5.2 g through eq. 35 unless the bank
+  // reference is held to §3.2.2's 75.5°.
+  bool integrate_near_reference_only = false;
 };
+
+// The band of that rule: wide enough to hold the PD-only steady error of a
+// 4 g turn (about 0.05 holding stick / |Kφp| = 2°), narrow enough to leave
+// out the roll-in lag (up to 9° in the Appendix E turn).
+inline constexpr double kBankIntegrationBand_deg = 2.0;
 
 // True airspeed (Fig. 11): PID on the speed error to a throttle lever
 // demand (lever units 1..15).
@@ -129,6 +141,7 @@ struct BankGainOverrides {
   std::optional<double> proportional_per_deg;
   std::optional<double> integral_per_deg_s;
   std::optional<double> derivative_per_degps;
+  bool integrate_near_reference_only = false;  // a switch: false keeps the report's PID
 };
 struct VelocityGainOverrides {
   std::optional<double> proportional_per_mps;

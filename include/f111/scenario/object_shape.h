@@ -188,6 +188,25 @@ class ObjectShape {
                std::move(assign), std::move(default_value));
   }
 
+  // One key of an exactly_one_of group, read into a plain or optional
+  // number member; it has no default of its own. `to_member` converts a
+  // value given in another unit than the member's (a British key such as
+  // "mass_lb" for a kg member, docs/scenarios.md); absent: no conversion.
+  template <class Member>
+  ObjectShape& alternative_number(std::string key, Member Spec::*member, NumberRange range,
+                                  std::string unit, std::string description,
+                                  double (*to_member)(double) = nullptr) {
+    ValueRule rule{ValueKind::kNumber, range, std::move(unit), {}, {}, {}, 0};
+    return add(
+        {std::move(key), std::move(rule), Presence::kOptional, std::move(description), {}},
+        [member, to_member](const nlohmann::json& v, const std::string&, Spec& out,
+                            std::vector<ScenarioProblem>&) {
+          const double value = v.get<double>();
+          out.*member = to_member == nullptr ? value : to_member(value);
+        },
+        nullptr);
+  }
+
   // A nested object read into a member by its own shape.
   template <class Sub>
   ObjectShape& object(std::string key, Sub Spec::*member, ObjectShape<Sub> shape, Presence presence,
@@ -221,9 +240,11 @@ class ObjectShape {
   }
 
   // A rule across several keys that the schema cannot express. It runs
-  // only when none of the keys it depends on had a problem.
-  using Check = std::function<void(const Spec&, const std::string& pointer,
-                                   std::vector<ScenarioProblem>& problems)>;
+  // only when none of the keys it depends on had a problem, with the
+  // object as read (`object`, to tell which of alternative keys was given).
+  using Check =
+      std::function<void(const Spec&, const nlohmann::json& object, const std::string& pointer,
+                         std::vector<ScenarioProblem>& problems)>;
   ObjectShape& check(std::vector<std::string> depends_on, Check rule) {
     checks_.push_back({std::move(depends_on), std::move(rule)});
     return *this;
@@ -247,7 +268,7 @@ class ObjectShape {
     }
     for (const auto& [depends_on, rule] : checks_) {
       if (!any_problem_under(problems, before, pointer, depends_on)) {
-        rule(out, pointer, problems);
+        rule(out, value, pointer, problems);
       }
     }
   }

@@ -3,6 +3,11 @@
 // A scenario (report §6, Appendix E): the aircraft, the trim condition, the
 // units for the console, the output rate, optional controller gain
 // overrides, and an ordered list of manoeuvres.
+//
+// Every value of a file is in the unit its key names; mass and trim speed
+// also have British keys (§UNITS: "mass_lb", "tas_kn"), converted to the SI
+// members below when read, so a Scenario is SI whatever the file used
+// (docs/scenarios.md, "Units").
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -19,7 +24,7 @@
 namespace f111 {
 
 struct AircraftSpec {
-  double mass_kg = 30000.0;
+  double mass_kg = 30000.0;  // from "mass_kg" or "mass_lb"
   double sweep_deg = 26.0;
   std::string database = "windtunnel";  // "windtunnel" | "flighttest" (kAeroVariants)
   double drag_index = 0.0;
@@ -31,7 +36,7 @@ struct AircraftSpec {
 
 struct TrimSpec {
   std::optional<double> mach;
-  std::optional<double> tas_mps;
+  std::optional<double> tas_mps;  // from "tas_mps" or "tas_kn"
   double altitude_ft = 400.0;
 };
 
@@ -50,8 +55,14 @@ struct Scenario {
 };
 
 // The limits a scenario's values are checked against besides TrimLimits
-// (mass, Mach, altitude; docs/scenarios.md).
+// (mass in kg, Mach, altitude; docs/scenarios.md).
 struct ScenarioLimits {
+  // TrimLimits' mass range for "mass_lb": the kg limits converted with the
+  // exact pound and rounded inward to 0.1 lb, so that every mass_lb
+  // accepted is a mass trim accepts (the report's rounded "49 800 lb and
+  // 90 000 lb", §2.1, are not: 49 800 lb is 22 588.9 kg).
+  static constexpr double kMinMass_lb = 49824.5;
+  static constexpr double kMaxMass_lb = 89948.6;
   // The wing sweep range (§2.2; Appendix E's trim prompt).
   static constexpr double kMinSweep_deg = 16.0;
   static constexpr double kMaxSweep_deg = 72.5;
