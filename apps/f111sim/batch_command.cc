@@ -86,10 +86,14 @@ int run_batch_command(const BatchCommandOptions& options) {
   const Matrix matrix = read_matrix_file(options);
   const std::filesystem::path out_dir = options.out_dir;
   if (options.merge > 0) {
-    merge_shard_indexes(matrix, out_dir, options.merge);
-    fmt::print("Merged {} shard indexes into {}\n", options.merge,
-               (out_dir / "index.csv").string());
-    return write_report(matrix, out_dir, !options.no_plots);
+    const std::vector<CaseResult> merged = merge_shard_indexes(matrix, out_dir, options.merge);
+    const auto failed = std::count_if(merged.begin(), merged.end(),
+                                      [](const CaseResult& result) { return !result.ok; });
+    fmt::print("Merged {} shard indexes into {}: {} cases, {} failed\n", options.merge,
+               (out_dir / "index.csv").string(), merged.size(), failed);
+    const int report = write_report(matrix, out_dir, !options.no_plots);
+    // The same contract as an unsharded run: 1 if any case failed.
+    return failed == 0 && report == kExitOk ? kExitOk : kExitFailure;
   }
   const Shard shard = parse_shard(options.shard);
   const std::vector<BatchCase> cases = select_shard(expand_cases(matrix), shard);

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "f111/batch/figures.h"
+#include "f111/batch/report.h"
 #include "f111/common/data_path.h"
 #include "f111/common/error.h"
 #include "f111/database/aircraft_database.h"
@@ -147,17 +148,6 @@ std::string figure_text(const std::optional<double>& value) {
   return value ? format_value(*value) : std::string();
 }
 
-std::vector<std::string> read_lines(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) lines.push_back(line);
-  }
-  return lines;
-}
-
-std::string first_field(const std::string& line) { return line.substr(0, line.find(',')); }
-
 }  // namespace
 
 std::vector<CaseResult> run_batch(const Matrix& matrix, const std::vector<BatchCase>& cases,
@@ -235,37 +225,39 @@ void write_index_file(const std::filesystem::path& file, const Matrix& matrix,
   check_written(out, file, "index");
 }
 
-void merge_shard_indexes(const Matrix& matrix, const std::filesystem::path& out_dir,
-                         int shard_count) {
-  std::string header;
-  std::map<std::string, std::string> rows;  // case id → row
+std::vector<CaseResult> merge_shard_indexes(const Matrix& matrix,
+                                            const std::filesystem::path& out_dir, int shard_count) {
+  // Read as CSV records, not lines: a quoted failure reason may hold a
+  // line break.
+  std::map<std::string, CaseResult> by_id;
   for (int k = 1; k <= shard_count; ++k) {
     const std::filesystem::path file = out_dir / index_file_name({k, shard_count});
-    const std::vector<std::string> lines = read_lines(file);
-    if (lines.empty()) {
+    if (!std::filesystem::is_regular_file(file)) {
       throw InputError({.source = "batch --merge",
                         .field = "shard index",
                         .value = file.string(),
                         .allowed = fmt::format("the index of every shard 1..{} in {}", shard_count,
                                                out_dir.string()),
-                        .problem = "missing or empty (has that shard run?)"});
+                        .problem = "missing (has that shard run?)"});
     }
-    header = lines.front();
-    for (std::size_t i = 1; i < lines.size(); ++i) rows[first_field(lines[i])] = lines[i];
+    for (CaseResult& result : read_index_file(file, matrix)) {
+      by_id[result.id] = std::move(result);
+    }
   }
-  std::ofstream out(out_dir / "index.csv");
-  out << header << '\n';
+  std::vector<CaseResult> merged;
   for (const BatchCase& c : expand_cases(matrix)) {
-    const auto row = rows.find(c.id);
-    if (row == rows.end()) {
+    const auto found = by_id.find(c.id);
+    if (found == by_id.end()) {
       throw InputError({.source = "batch --merge",
                         .field = "case",
                         .value = c.id,
                         .allowed = "every case of the matrix in some shard's index",
                         .problem = fmt::format("no shard of {} lists it", shard_count)});
     }
-    out << row->second << '\n';
+    merged.push_back(found->second);
   }
+  write_index_file(out_dir / "index.csv", matrix, merged);
+  return merged;
 }
 
 }  // namespace f111

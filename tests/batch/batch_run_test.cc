@@ -112,11 +112,20 @@ TEST_CASE("shard indexes merge into the whole index in case order", "[batch]") {
   for (const BatchCase& c : cases) {
     all.push_back({c.ordinal, c.id, c.labels, true, "", {1.0, 2.0, 3.0, 4.0, 1.0, {}}, 0.0});
   }
+  // Case 2 failed, with a reason that spans two lines (quoted in the CSV).
+  all[1].ok = false;
+  all[1].reason = "trim failed: insufficient thrust,\nthrust 120 kN needed";
+  all[1].figures = {{}, {}, {}, {}, {}, {}};
   // Shard 1 of 2 holds cases 1 and 3, shard 2 case 2.
   write_index_file(out / index_file_name({1, 2}), matrix, {all[0], all[2]});
   CHECK_THROWS_AS(merge_shard_indexes(matrix, out, 2), InputError);  // shard 2 missing
   write_index_file(out / index_file_name({2, 2}), matrix, {all[1]});
-  merge_shard_indexes(matrix, out, 2);
+  const std::vector<CaseResult> merged = merge_shard_indexes(matrix, out, 2);
+  REQUIRE(merged.size() == 3);
+  CHECK(merged[0].ok);
+  CHECK_FALSE(merged[1].ok);
+  CHECK(merged[1].reason == all[1].reason);
+  CHECK(merged[2].id == all[2].id);
   std::ostringstream whole;
   write_index_csv(whole, matrix, all);
   CHECK(read(out / "index.csv") == whole.str());

@@ -56,10 +56,11 @@ void write_index_file(const std::filesystem::path& file, const Matrix& matrix,
                       const std::vector<CaseResult>& results);
 
 // Joins out_dir's index.shard-K-of-N.csv (K = 1..shard_count) into
-// out_dir/index.csv in case order. Throws InputError naming the missing
-// shard file or the first case no shard lists.
-void merge_shard_indexes(const Matrix& matrix, const std::filesystem::path& out_dir,
-                         int shard_count);
+// out_dir/index.csv in case order and returns the merged cases. Throws
+// InputError naming the missing shard file or the first case no shard
+// lists.
+std::vector<CaseResult> merge_shard_indexes(const Matrix& matrix,
+                                            const std::filesystem::path& out_dir, int shard_count);
 
 // A CSV field, quoted when it holds a comma, quote or line break.
 std::string csv_field(const std::string& text);
