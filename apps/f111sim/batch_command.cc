@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "command_support.h"
@@ -13,7 +11,6 @@
 #include "f111/batch/matrix.h"
 #include "f111/batch/report.h"
 #include "f111/common/error.h"
-#include "f111/scenario/scenario.h"
 
 namespace f111::app {
 namespace {
@@ -28,20 +25,6 @@ struct BatchCommandOptions {
   bool keep_going = false;
   bool no_plots = false;
 };
-
-// With --keep-going the generated scenarios are not checked up front: an
-// invalid one fails its case only.
-Matrix read_matrix_file(const BatchCommandOptions& options) {
-  if (!options.keep_going) return load_matrix(options.matrix);
-  std::ifstream in(options.matrix);
-  if (!in) return load_matrix(options.matrix);  // names the missing file
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::vector<ScenarioProblem> problems;
-  const nlohmann::json document = parse_scenario_text(text.str(), options.matrix, problems);
-  if (!problems.empty()) throw ScenarioError(options.matrix, problems);
-  return parse_matrix(document, options.matrix);
-}
 
 class Progress {
  public:
@@ -83,7 +66,9 @@ int write_report(const Matrix& matrix, const std::filesystem::path& out_dir, boo
 }
 
 int run_batch_command(const BatchCommandOptions& options) {
-  const Matrix matrix = read_matrix_file(options);
+  // With --keep-going the generated scenarios are not checked up front: an
+  // invalid one fails its case only.
+  const Matrix matrix = load_matrix(options.matrix, !options.keep_going);
   const std::filesystem::path out_dir = options.out_dir;
   if (options.merge > 0) {
     const std::vector<CaseResult> merged = merge_shard_indexes(matrix, out_dir, options.merge);

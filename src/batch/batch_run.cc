@@ -201,12 +201,21 @@ std::string csv_field(const std::string& text) {
   return quoted + '"';
 }
 
+std::vector<std::string> index_columns(const Matrix& matrix) {
+  std::vector<std::string> columns = {"case_id"};
+  for (const MatrixAxis& axis : matrix.axes) columns.push_back(axis.name);
+  columns.insert(columns.end(), {"status", "reason"});
+  for (const MatrixFigure& figure : matrix.figures) columns.push_back(figure.name);
+  return columns;
+}
+
 void write_index_csv(std::ostream& out, const Matrix& matrix,
                      const std::vector<CaseResult>& results) {
-  out << "case_id";
-  for (const MatrixAxis& axis : matrix.axes) out << ',' << csv_field(axis.name);
-  out << ",status,reason";
-  for (const MatrixFigure& figure : matrix.figures) out << ',' << csv_field(figure.name);
+  const char* separator = "";
+  for (const std::string& column : index_columns(matrix)) {
+    out << separator << csv_field(column);
+    separator = ",";
+  }
   out << '\n';
   for (const CaseResult& result : results) {
     out << csv_field(result.id);

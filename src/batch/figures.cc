@@ -1,5 +1,8 @@
 #include "f111/batch/figures.h"
 
+#include <stdexcept>
+#include <string>
+#include <string_view>
 #include <utility>
 
 namespace f111 {
@@ -17,6 +20,15 @@ bool crosses(double before, double after, double level, CrossingDirection direct
       break;
   }
   return up || down;
+}
+
+// The reader of column `name`; throws std::out_of_range for an unknown one
+// (as column_value).
+decltype(Column::value) column_reader(std::string_view name) {
+  for (const Column& column : all_columns()) {
+    if (column.name == name) return column.value;
+  }
+  throw std::out_of_range("no output column named " + std::string(name));
 }
 
 std::optional<double> difference(const std::optional<double>& a, const std::optional<double>& b) {
@@ -61,17 +73,18 @@ void EventTracker::add_extremum(double watched, double value) {
 
 CaseFigures::CaseFigures(const std::vector<MatrixFigure>& figures) : figures_(figures) {
   for (const MatrixFigure& figure : figures_) {
-    trackers_.push_back(figure.kind == MatrixFigure::Kind::kEvent
-                            ? std::optional<EventTracker>(EventTracker(figure.at))
+    followed_.push_back(figure.kind == MatrixFigure::Kind::kEvent
+                            ? std::optional<Followed>(Followed{EventTracker(figure.at),
+                                                               column_reader(figure.at.column),
+                                                               column_reader(figure.column)})
                             : std::nullopt);
   }
 }
 
 void CaseFigures::add(const Sample& sample) {
-  for (std::size_t f = 0; f < figures_.size(); ++f) {
-    if (!trackers_[f]) continue;
-    trackers_[f]->add(sample.manoeuvre, column_value(sample, figures_[f].at.column),
-                      column_value(sample, figures_[f].column));
+  for (std::optional<Followed>& followed : followed_) {
+    if (!followed) continue;
+    followed->tracker.add(sample.manoeuvre, followed->watched(sample), followed->value(sample));
   }
 }
 
@@ -88,7 +101,7 @@ std::vector<std::optional<double>> CaseFigures::values(const FlightSummary& summ
         }
         break;
       case MatrixFigure::Kind::kEvent:
-        if (trackers_[f]->value()) values[f] = *trackers_[f]->value() * figure.scale;
+        if (const auto value = followed_[f]->tracker.value()) values[f] = *value * figure.scale;
         break;
       case MatrixFigure::Kind::kDifference:
         // Declared after both of its figures (parse_matrix), so they are set.

@@ -841,15 +841,8 @@ Matrix read_matrix(const json& document, const std::filesystem::path& source, Pr
   return matrix;
 }
 
-bool matches(const MatrixRule& rule, const std::vector<std::string>& labels) {
-  return std::all_of(rule.terms.begin(), rule.terms.end(), [&](const MatrixRule::Term& term) {
-    return std::find(term.labels.begin(), term.labels.end(), labels[term.axis]) !=
-           term.labels.end();
-  });
-}
-
 bool kept(const Matrix& matrix, const std::vector<std::string>& labels) {
-  const auto match = [&](const MatrixRule& rule) { return matches(rule, labels); };
+  const auto match = [&](const MatrixRule& rule) { return rule_matches(rule, labels); };
   const bool included = matrix.include_only.empty() ||
                         std::any_of(matrix.include_only.begin(), matrix.include_only.end(), match);
   return included && std::none_of(matrix.exclude.begin(), matrix.exclude.end(), match);
@@ -954,6 +947,13 @@ void check_cases(const Matrix& matrix, Problems& problems) {
 
 }  // namespace
 
+bool rule_matches(const MatrixRule& rule, const std::vector<std::string>& labels) {
+  return std::all_of(rule.terms.begin(), rule.terms.end(), [&](const MatrixRule::Term& term) {
+    return std::find(term.labels.begin(), term.labels.end(), labels[term.axis]) !=
+           term.labels.end();
+  });
+}
+
 std::vector<ScenarioProblem> validate_matrix(const json& document,
                                              const std::filesystem::path& source) {
   Problems problems;
@@ -969,7 +969,7 @@ Matrix parse_matrix(const json& document, const std::filesystem::path& source) {
   return matrix;
 }
 
-Matrix load_matrix(const std::filesystem::path& file) {
+Matrix load_matrix(const std::filesystem::path& file, bool check_cases_too) {
   if (!std::filesystem::is_regular_file(file)) {
     throw InputError({.source = "command line",
                       .field = "MATRIX",
@@ -979,10 +979,17 @@ Matrix load_matrix(const std::filesystem::path& file) {
   }
   Problems problems;
   const json document = parse_scenario_text(read_text(file), file, problems);
-  Problems more = validate_matrix(document, file);
+  if (!check_cases_too) {
+    if (!problems.empty()) throw ScenarioError(file, std::move(problems));
+    return parse_matrix(document, file);
+  }
+  // validate_matrix's problems, from one reading of the matrix (and its base).
+  Problems more;
+  Matrix matrix = read_matrix(document, file, more);
+  if (more.empty()) check_cases(matrix, more);
   problems.insert(problems.end(), more.begin(), more.end());
   if (!problems.empty()) throw ScenarioError(file, std::move(problems));
-  return parse_matrix(document, file);
+  return matrix;
 }
 
 std::string make_case_id(int ordinal, int ordinal_width, const std::vector<std::string>& labels) {

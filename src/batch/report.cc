@@ -29,14 +29,6 @@ InputError index_error(const std::filesystem::path& file, const std::string& val
                      .problem = problem});
 }
 
-std::vector<std::string> index_header(const Matrix& matrix) {
-  std::vector<std::string> header = {"case_id"};
-  for (const MatrixAxis& axis : matrix.axes) header.push_back(axis.name);
-  header.insert(header.end(), {"status", "reason"});
-  for (const MatrixFigure& figure : matrix.figures) header.push_back(figure.name);
-  return header;
-}
-
 std::optional<double> figure_value(const std::string& text) {
   if (text.empty()) return std::nullopt;
   return text == "nan" ? std::nan("") : std::stod(text);
@@ -63,18 +55,11 @@ std::string read_text(const std::filesystem::path& file) {
   return text.str();
 }
 
-bool label_matches(const MatrixRule& where, const std::vector<std::string>& labels) {
-  return std::all_of(where.terms.begin(), where.terms.end(), [&](const MatrixRule::Term& term) {
-    return std::find(term.labels.begin(), term.labels.end(), labels[term.axis]) !=
-           term.labels.end();
-  });
-}
-
 const CaseResult* case_at(const MatrixTable& table, const std::vector<CaseResult>& results,
                           const std::string& row, const std::string& column) {
   for (const CaseResult& result : results) {
     if (result.labels[table.rows_axis] == row && result.labels[table.columns_axis] == column &&
-        label_matches(table.where, result.labels)) {
+        rule_matches(table.where, result.labels)) {
       return &result;
     }
   }
@@ -150,7 +135,7 @@ std::vector<CaseResult> read_index_file(const std::filesystem::path& file, const
     throw index_error(file, "", "missing (run the cases, or --merge the shards, first)");
   }
   const std::vector<std::vector<std::string>> records = parse_csv(read_text(file));
-  const std::vector<std::string> header = index_header(matrix);
+  const std::vector<std::string> header = index_columns(matrix);
   if (records.empty() || records.front() != header) {
     throw index_error(file, "", fmt::format("its columns are not {}", fmt::join(header, ",")));
   }

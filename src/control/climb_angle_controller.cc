@@ -1,5 +1,7 @@
 #include "f111/control/climb_angle_controller.h"
 
+#include <algorithm>
+
 #include "f111/common/units.h"
 
 namespace f111 {
@@ -16,8 +18,8 @@ double ClimbAngleController::step(const ClimbAngleControllerInput& input, double
   const double error_deg = rad_to_deg(input.climb_angle_ref_rad - input.climb_angle_rad);
   // eq. 18: this step's stick depends on the two previous demands only, so
   // it is known before the demand is formed.
-  const double stick = limit_stick_lon(filter_.output(), bounds);
   const StickLonBounds band = effective_stick_lon_bounds(bounds);
+  const double stick = std::clamp(filter_.output(), band.lower, band.upper);
   // The report's integrator limits keep the integral within the physical
   // travel only; against the narrower eq. 25 band (§4.8) they let the
   // small Kγi integrate for seconds on the bound. Conditional integration

@@ -7,6 +7,7 @@
 
 #include "f111/common/error.h"
 #include "f111/common/units.h"
+#include "f111/manoeuvre/manoeuvre_design.h"
 
 namespace f111::manoeuvre_detail {
 
@@ -125,6 +126,21 @@ BankControllerInput bank_input(double bank_ref_rad, std::optional<double> rate_r
 
 ClimbAngleControllerInput climb_angle_input(double gamma_ref_rad, const Measured& m) {
   return {gamma_ref_rad, m.gamma_rad, m.gamma_dot_radps};
+}
+
+TurnMeasurement turn_measurement(const Measured& m) {
+  return {m.track_heading_rad, m.bank_rad, m.tas_mps};
+}
+
+double direction_sign(TurnDirection direction) {
+  return direction == TurnDirection::kRight ? 1.0 : -1.0;
+}
+
+double steady_bank_rad(TurnSpecification specification, const std::optional<double>& bank_deg,
+                       const std::optional<double>& normal_accel_g) {
+  return specification == TurnSpecification::kBankAngle
+             ? deg_to_rad(bank_deg.value_or(0.0))
+             : level_turn_bank_rad(normal_accel_g.value_or(1.0));
 }
 
 void GeneratorBase::record_start(const ManoeuvreStart& start) {

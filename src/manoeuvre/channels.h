@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "f111/common/units.h"
 #include "f111/control/alpha_controller.h"
 #include "f111/control/altitude_controller.h"
 #include "f111/control/bank_controller.h"
@@ -17,6 +18,7 @@
 #include "f111/manoeuvre/manoeuvre.h"
 #include "f111/manoeuvre/reference_profiles.h"
 #include "f111/manoeuvre/specs.h"
+#include "f111/manoeuvre/turn_reference.h"
 
 namespace f111::manoeuvre_detail {
 
@@ -85,6 +87,30 @@ AltitudeControllerInput altitude_input(double altitude_ref_m, std::optional<doub
 BankControllerInput bank_input(double bank_ref_rad, std::optional<double> rate_ref_radps,
                                const Measured& m);
 ClimbAngleControllerInput climb_angle_input(double gamma_ref_rad, const Measured& m);
+TurnMeasurement turn_measurement(const Measured& m);
+
+// +1 for a right turn, -1 for a left.
+double direction_sign(TurnDirection direction);
+
+// |φ_ss| of a turn given by bank or by normal acceleration (eq. 28).
+double steady_bank_rad(TurnSpecification specification, const std::optional<double>& bank_deg,
+                       const std::optional<double>& normal_accel_g);
+
+// The level turn's reference (§4.5) for a spec with its turn fields
+// (LevelTurnSpec, AltitudeChangeTurnSpec).
+template <class TurnSpec>
+TurnReferenceSpec level_turn_reference_spec(const TurnSpec& spec, HeadingIntegrand integrand) {
+  TurnReferenceSpec turn;
+  turn.direction = direction_sign(spec.direction);
+  turn.bank_ss_rad = steady_bank_rad(spec.specification, spec.bank_deg, spec.normal_accel_g);
+  if (spec.termination == TurnTermination::kHeadingChange) {
+    turn.heading_change_rad = deg_to_rad(spec.heading_change_deg.value_or(0.0));
+  } else {
+    turn.bank_duration_s = spec.bank_duration_s;
+  }
+  turn.integrand = integrand;
+  return turn;
+}
 
 // What every generator keeps: its type and duration, the start controls,
 // gains and measurements, and the step validity checks.

@@ -24,10 +24,6 @@ using manoeuvre_detail::GeneratorBase;
 using manoeuvre_detail::Measured;
 using manoeuvre_detail::ThrottleChannel;
 
-double direction_sign(TurnDirection direction) {
-  return direction == TurnDirection::kRight ? 1.0 : -1.0;
-}
-
 // The turn of manoeuvre 9, as given.
 struct TurnPart {
   double turn_start_altitude_m = 0.0;  // h0, relative, signed as Δh
@@ -92,7 +88,7 @@ class AltitudeChange final : public GeneratorBase {
         turn_->begin(c.time_s);
       }
       const TurnReferenceOutput turn =
-          turn_->step(c.time_s, c.dt_s, {m.track_heading_rad, m.bank_rad, m.tas_mps});
+          turn_->step(c.time_s, c.dt_s, manoeuvre_detail::turn_measurement(m));
       bank_ref = turn.bank_rad;
       bank_for_limit = m.bank_rad;  // eq. 47: the aircraft's bank
       command.inputs.stick_lat =
@@ -249,16 +245,7 @@ std::unique_ptr<Manoeuvre> make_altitude_change_turn(const AltitudeChangeTurnSpe
   p.k_t = spec.k_t;
   TurnPart turn;
   turn.turn_start_altitude_m = ft_to_m(spec.turn_start_altitude_ft);
-  turn.reference.direction = direction_sign(spec.direction);
-  turn.reference.bank_ss_rad = spec.specification == TurnSpecification::kBankAngle
-                                   ? deg_to_rad(spec.bank_deg.value_or(0.0))
-                                   : level_turn_bank_rad(spec.normal_accel_g.value_or(1.0));
-  if (spec.termination == TurnTermination::kHeadingChange) {
-    turn.reference.heading_change_rad = deg_to_rad(spec.heading_change_deg.value_or(0.0));
-  } else {
-    turn.reference.bank_duration_s = spec.bank_duration_s;
-  }
-  turn.reference.integrand = options.heading_integrand;
+  turn.reference = manoeuvre_detail::level_turn_reference_spec(spec, options.heading_integrand);
   p.turn = turn;
   return std::make_unique<AltitudeChange>(p);
 }

@@ -32,23 +32,35 @@ std::shared_ptr<const Track> loaded_track(const GeneralSpec& spec) {
   return std::make_shared<const Track>(read_track(spec.track_file, spec.kind));
 }
 
-// The rate of a track column at t, as the discrete manoeuvres supply
-// their references' rates rather than letting the controllers difference
-// them: the backward and forward one-step slopes of the interpolant
-// combined by minmod (the smaller when they agree in sign, else zero). On
-// a smooth track that is the slope to O(dt); at a step, such as a
-// manoeuvre boundary in a recorded run's references (the next manoeuvre's
-// references start at the aircraft's values), it is the smooth side's
-// slope instead of the step over dt, which would kick the derivative
-// terms. At t = 0 the backward slope is zero (the track is clamped), so
-// the start is bumpless.
-template <class Column>
-double track_rate(const Track& track, double time_s, double dt_s, Column column) {
-  const double now = column(track_at(track, time_s));
-  const double backward = (now - column(track_at(track, time_s - dt_s))) / dt_s;
-  const double forward = (column(track_at(track, time_s + dt_s)) - now) / dt_s;
-  if (backward * forward <= 0.0) return 0.0;
-  return std::abs(backward) < std::abs(forward) ? backward : forward;
+// The track at a step's time and one step either side.
+struct TrackWindow {
+  TrackPoint previous;
+  TrackPoint now;
+  TrackPoint next;
+  double dt_s = 0.0;
+
+  // The rate of a track column at t, as the discrete manoeuvres supply
+  // their references' rates rather than letting the controllers difference
+  // them: the backward and forward one-step slopes of the interpolant
+  // combined by minmod (the smaller when they agree in sign, else zero). On
+  // a smooth track that is the slope to O(dt); at a step, such as a
+  // manoeuvre boundary in a recorded run's references (the next manoeuvre's
+  // references start at the aircraft's values), it is the smooth side's
+  // slope instead of the step over dt, which would kick the derivative
+  // terms. At t = 0 the backward slope is zero (the track is clamped), so
+  // the start is bumpless.
+  template <class Column>
+  double rate(Column column) const {
+    const double backward = (column(now) - column(previous)) / dt_s;
+    const double forward = (column(next) - column(now)) / dt_s;
+    if (backward * forward <= 0.0) return 0.0;
+    return std::abs(backward) < std::abs(forward) ? backward : forward;
+  }
+};
+
+TrackWindow track_window(const Track& track, double time_s, double dt_s) {
+  return {track_at(track, time_s - dt_s), track_at(track, time_s), track_at(track, time_s + dt_s),
+          dt_s};
 }
 
 double tas_of(const TrackPoint& p) { return p.tas_mps; }
@@ -69,6 +81,11 @@ struct SpeedBankReferences {
   double bank_rad = 0.0;
   std::optional<double> bank_rate_radps;
 };
+
+// A V-φ track's references with their rates (§5.1, §5.2).
+SpeedBankReferences speed_bank_references(const TrackWindow& w) {
+  return {w.now.tas_mps, w.rate(tas_of), w.now.bank_rad, w.rate(bank_of)};
+}
 
 // What all three forms share: the track, the duration and the bank and
 // throttle channels.
@@ -102,10 +119,9 @@ class GeneralBase : public GeneratorBase {
     return command;
   }
 
-  // The rate of a track column at the step's time (minmod, see track_rate).
-  template <class Column>
-  double rate_of(const ManoeuvreContext& c, Column column) const {
-    return track_rate(*track_, c.time_s, c.dt_s, column);
+  // The track about the step's time.
+  TrackWindow window(const ManoeuvreContext& c) const {
+    return track_window(*track_, c.time_s, c.dt_s);
   }
 
   const GeneralSpec& spec() const { return spec_; }
@@ -131,12 +147,14 @@ class AltitudeHoldingBase : public GeneralBase {
     altitude_.emplace(start.gains.altitude);
   }
 
+  // The altitude reference is the track's h (w.now), with its rate.
   ManoeuvreCommand fly_speed_bank_and_altitude(const ManoeuvreContext& c, const Measured& m,
-                                               const SpeedBankReferences& r, double altitude_ref_m,
+                                               const SpeedBankReferences& r, const TrackWindow& w,
                                                const StickLonBounds& bounds = {}) {
     ManoeuvreCommand command = fly_speed_and_bank(c, m, r);
+    const double altitude_ref_m = w.now.altitude_m;
     command.inputs.stick_lon = altitude_->step(
-        manoeuvre_detail::altitude_input(altitude_ref_m, rate_of(c, altitude_of), r.bank_rad, m),
+        manoeuvre_detail::altitude_input(altitude_ref_m, w.rate(altitude_of), r.bank_rad, m),
         c.dt_s, bounds);
     command.references.altitude_m = altitude_ref_m;
     return command;
@@ -157,10 +175,9 @@ class VelocityBankAltitude final : public AltitudeHoldingBase {
 
   ManoeuvreCommand step(const ManoeuvreContext& c) override {
     require_started();
-    const TrackPoint p = track_at(track(), c.time_s);
-    return fly_speed_bank_and_altitude(
-        c, manoeuvre_detail::measure(c),
-        {p.tas_mps, rate_of(c, tas_of), p.bank_rad, rate_of(c, bank_of)}, p.altitude_m);
+    const TrackWindow w = window(c);
+    return fly_speed_bank_and_altitude(c, manoeuvre_detail::measure(c), speed_bank_references(w),
+                                       w);
   }
 };
 
@@ -183,11 +200,9 @@ class VelocityBankNormalAccel final : public GeneralBase {
   ManoeuvreCommand step(const ManoeuvreContext& c) override {
     require_started();
     const Measured m = manoeuvre_detail::measure(c);
-    const TrackPoint p = track_at(track(), c.time_s);
     double an_ref = preliminary_normal_accel_g(c.time_s);
     if (spec().lead_lag_filter) an_ref = lead_lag_->step(an_ref);
-    ManoeuvreCommand command =
-        fly_speed_and_bank(c, m, {p.tas_mps, rate_of(c, tas_of), p.bank_rad, rate_of(c, bank_of)});
+    ManoeuvreCommand command = fly_speed_and_bank(c, m, speed_bank_references(window(c)));
     if (spec().normal_accel_method == NormalAccelMethod::kStickPrediction) {
       command.inputs.stick_lon =
           limit_stick_lon(steady_state_stick_lon(an_ref, m.gamma_rad, m.bank_rad, m.tas_mps));
@@ -242,8 +257,9 @@ class CartesianTrack final : public AltitudeHoldingBase {
     require_started();
     const Measured m = manoeuvre_detail::measure(c);
     const AirframeState& x = c.state.airframe;
-    const CartesianReferenceOutput ref = cartesian_->step(track_at(track(), c.time_s), x.xe_m,
-                                                          x.ye_m, m.track_heading_rad, m.tas_mps);
+    const TrackWindow w = window(c);
+    const CartesianReferenceOutput ref =
+        cartesian_->step(w.now, x.xe_m, x.ye_m, m.track_heading_rad, m.tas_mps);
     StickLonBounds bounds;
     if (spec().normal_accel_limit_g) {
       bounds = normal_accel_upper_limit_bounds(*spec().normal_accel_limit_g, m.gamma_rad,
@@ -251,8 +267,7 @@ class CartesianTrack final : public AltitudeHoldingBase {
     }
     // V and φ are the converter's, differenced by the controllers.
     ManoeuvreCommand command = fly_speed_bank_and_altitude(
-        c, m, {ref.tas_ref_mps, std::nullopt, ref.bank_ref_rad, std::nullopt}, ref.altitude_ref_m,
-        bounds);
+        c, m, {ref.tas_ref_mps, std::nullopt, ref.bank_ref_rad, std::nullopt}, w, bounds);
     command.references.xe_m = ref.xe_ref_m;
     command.references.ye_m = ref.ye_ref_m;
     return command;

@@ -17,68 +17,73 @@
 namespace f111 {
 namespace {
 
+using manoeuvre_detail::direction_sign;
 using manoeuvre_detail::GeneratorBase;
 using manoeuvre_detail::Measured;
+using manoeuvre_detail::steady_bank_rad;
 using manoeuvre_detail::ThrottleChannel;
 
-double direction_sign(TurnDirection direction) {
-  return direction == TurnDirection::kRight ? 1.0 : -1.0;
-}
+// Manoeuvres 5 and 10: altitude and speed held at the start's by the
+// altitude and velocity controllers, the bank controller on a turn
+// reference.
+class HeldAltitudeTurn : public GeneratorBase {
+ protected:
+  using GeneratorBase::GeneratorBase;
 
-// |φ_ss| of a turn given by bank or by normal acceleration (eq. 28).
-double steady_bank_rad(TurnSpecification specification, const std::optional<double>& bank_deg,
-                       const std::optional<double>& normal_accel_g) {
-  return specification == TurnSpecification::kBankAngle
-             ? deg_to_rad(bank_deg.value_or(0.0))
-             : level_turn_bank_rad(normal_accel_g.value_or(1.0));
-}
+  // Records the start and starts the three channels.
+  void start_channels(const ManoeuvreStart& start) {
+    record_start(start);
+    altitude_.emplace(start.gains.altitude);
+    bank_.emplace(start.gains.bank);
+    manoeuvre_detail::start_bumpless(*bank_, start.inputs.stick_lat, start_measured(), 0.0);
+    throttle_.emplace(ThrottleChannel::speed_hold(start.gains.velocity, start.inputs.throttle_lever,
+                                                  kThrottleLeverMax));
+  }
 
-TurnMeasurement turn_measurement(const Measured& m) {
-  return {m.track_heading_rad, m.bank_rad, m.tas_mps};
-}
+  // The start controls with the channels' commands for [t, t + dt), and
+  // their references.
+  ManoeuvreCommand fly(const ManoeuvreContext& c, const Measured& m, double bank_ref_rad,
+                       std::optional<double> bank_rate_radps) {
+    const Measured& m0 = start_measured();
+    ManoeuvreCommand command{start_inputs(), {}};
+    command.inputs.stick_lon = altitude_->step(
+        manoeuvre_detail::altitude_input(m0.altitude_m, 0.0, bank_ref_rad, m), c.dt_s);
+    command.inputs.stick_lat =
+        bank_->step(manoeuvre_detail::bank_input(bank_ref_rad, bank_rate_radps, m), c.dt_s);
+    command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m);
+    command.references.altitude_m = m0.altitude_m;
+    command.references.phi_rad = bank_ref_rad;
+    command.references.tas_mps = m0.tas_mps;
+    return command;
+  }
+
+ private:
+  std::optional<AltitudeController> altitude_;
+  std::optional<BankController> bank_;
+  std::optional<ThrottleChannel> throttle_;
+};
 
 // Manoeuvre 5: a level turn at φ_ss, ended by a heading change (with the
 // heading reference and eq. 35) or after t_ss.
-class LevelTurn final : public GeneratorBase {
+class LevelTurn final : public HeldAltitudeTurn {
  public:
   LevelTurn(const LevelTurnSpec& spec, const TurnOptions& options)
-      : GeneratorBase("level_turn", spec.duration_s), spec_(spec), options_(options) {}
+      : HeldAltitudeTurn("level_turn", spec.duration_s), spec_(spec), options_(options) {}
 
   void start(const ManoeuvreStart& start) override {
-    record_start(start);
+    start_channels(start);
     const Measured& m0 = start_measured();
-    TurnReferenceSpec turn;
-    turn.direction = direction_sign(spec_.direction);
-    turn.bank_ss_rad = steady_bank_rad(spec_.specification, spec_.bank_deg, spec_.normal_accel_g);
-    if (spec_.termination == TurnTermination::kHeadingChange) {
-      turn.heading_change_rad = deg_to_rad(spec_.heading_change_deg.value_or(0.0));
-    } else {
-      turn.bank_duration_s = spec_.bank_duration_s;
-    }
-    turn.integrand = options_.heading_integrand;
-    turn_.emplace(turn, m0.bank_rad, m0.track_heading_rad);
+    turn_.emplace(manoeuvre_detail::level_turn_reference_spec(spec_, options_.heading_integrand),
+                  m0.bank_rad, m0.track_heading_rad);
     turn_->begin(spec_.delay_s);
-    altitude_.emplace(start.gains.altitude);
-    bank_.emplace(start.gains.bank);
-    manoeuvre_detail::start_bumpless(*bank_, start.inputs.stick_lat, m0, 0.0);
-    throttle_.emplace(ThrottleChannel::speed_hold(start.gains.velocity, start.inputs.throttle_lever,
-                                                  kThrottleLeverMax));
   }
 
   ManoeuvreCommand step(const ManoeuvreContext& c) override {
     require_started();
     const Measured m = manoeuvre_detail::measure(c);
-    const Measured& m0 = start_measured();
-    const TurnReferenceOutput turn = turn_->step(c.time_s, c.dt_s, turn_measurement(m));
-    ManoeuvreCommand command{start_inputs(), {}};
-    command.inputs.stick_lon = altitude_->step(
-        manoeuvre_detail::altitude_input(m0.altitude_m, 0.0, turn.bank_rad, m), c.dt_s);
-    command.inputs.stick_lat =
-        bank_->step(manoeuvre_detail::bank_input(turn.bank_rad, turn.bank_rate_radps, m), c.dt_s);
-    command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m);
-    command.references.altitude_m = m0.altitude_m;
-    command.references.phi_rad = turn.bank_rad;
-    command.references.tas_mps = m0.tas_mps;
+    const TurnReferenceOutput turn =
+        turn_->step(c.time_s, c.dt_s, manoeuvre_detail::turn_measurement(m));
+    ManoeuvreCommand command = fly(c, m, turn.bank_rad, turn.bank_rate_radps);
     if (turn.heading_rad) command.references.heading_rad = *turn.heading_rad;
     if (spec_.specification == TurnSpecification::kNormalAccel) {
       command.references.normal_accel_g = level_turn_normal_accel_g(turn.filtered_bank_rad);
@@ -90,9 +95,6 @@ class LevelTurn final : public GeneratorBase {
   LevelTurnSpec spec_;
   TurnOptions options_;
   std::optional<TurnReference> turn_;
-  std::optional<AltitudeController> altitude_;
-  std::optional<BankController> bank_;
-  std::optional<ThrottleChannel> throttle_;
 };
 
 // Manoeuvre 6: α̃_ref a trapezoid (rise t_r, hold t_h, fall t_f) through
@@ -155,38 +157,24 @@ class AlphaTurn final : public GeneratorBase {
 
 // Manoeuvre 10: 90° one way, 270° the other, at φ_ss; altitude and speed
 // held.
-class HookTurn final : public GeneratorBase {
+class HookTurn final : public HeldAltitudeTurn {
  public:
   explicit HookTurn(const HookTurnSpec& spec)
-      : GeneratorBase("hook_turn", spec.duration_s), spec_(spec) {}
+      : HeldAltitudeTurn("hook_turn", spec.duration_s), spec_(spec) {}
 
   void start(const ManoeuvreStart& start) override {
-    record_start(start);
+    start_channels(start);
     const Measured& m0 = start_measured();
     turn_.emplace(direction_sign(spec_.direction),
                   steady_bank_rad(spec_.specification, spec_.bank_deg, spec_.normal_accel_g),
                   m0.bank_rad, m0.track_heading_rad, spec_.delay_s);
-    altitude_.emplace(start.gains.altitude);
-    bank_.emplace(start.gains.bank);
-    manoeuvre_detail::start_bumpless(*bank_, start.inputs.stick_lat, m0, 0.0);
-    throttle_.emplace(ThrottleChannel::speed_hold(start.gains.velocity, start.inputs.throttle_lever,
-                                                  kThrottleLeverMax));
   }
 
   ManoeuvreCommand step(const ManoeuvreContext& c) override {
     require_started();
     const Measured m = manoeuvre_detail::measure(c);
-    const Measured& m0 = start_measured();
     const ReferenceSample bank = turn_->step(c.time_s, c.dt_s, m.track_heading_rad);
-    ManoeuvreCommand command{start_inputs(), {}};
-    command.inputs.stick_lon = altitude_->step(
-        manoeuvre_detail::altitude_input(m0.altitude_m, 0.0, bank.value, m), c.dt_s);
-    command.inputs.stick_lat =
-        bank_->step(manoeuvre_detail::bank_input(bank.value, bank.rate, m), c.dt_s);
-    command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m);
-    command.references.altitude_m = m0.altitude_m;
-    command.references.phi_rad = bank.value;
-    command.references.tas_mps = m0.tas_mps;
+    ManoeuvreCommand command = fly(c, m, bank.value, bank.rate);
     if (spec_.specification == TurnSpecification::kNormalAccel) {
       command.references.normal_accel_g = level_turn_normal_accel_g(bank.value);
     }
@@ -196,9 +184,6 @@ class HookTurn final : public GeneratorBase {
  private:
   HookTurnSpec spec_;
   std::optional<HookTurnReference> turn_;
-  std::optional<AltitudeController> altitude_;
-  std::optional<BankController> bank_;
-  std::optional<ThrottleChannel> throttle_;
 };
 
 }  // namespace

@@ -249,18 +249,6 @@ Track checked_track(const RowTable& table, TrackKind kind, const RowRules& rules
 
 }  // namespace track_detail
 
-std::string_view track_kind_name(TrackKind kind) {
-  switch (kind) {
-    case TrackKind::kVelocityBankAltitude:
-      return "vbh";
-    case TrackKind::kVelocityBankNormalAccel:
-      return "vban";
-    case TrackKind::kCartesian:
-      return "xyh";
-  }
-  return "";
-}
-
 std::optional<TrackKind> track_kind_from_name(std::string_view name) {
   for (TrackKind kind : track_detail::kAllTrackKinds) {
     if (track_kind_name(kind) == name) {

@@ -172,52 +172,47 @@ TEST_CASE("a missing required parameter is reported at the pointer it belongs at
     CHECK(p.path == "/manoeuvres/0/bank_deg");
     CHECK_THAT(p.message, Equals("missing (required when specification is bank_angle)"));
   }
-  SECTION("neither trim speed") {
-    json d = valid_document();
-    d["trim"].erase("mach");
-    const auto p = only_problem(d);
-    CHECK(p.path == "/trim");
-    CHECK_THAT(p.message, Equals("missing \"mach\", \"tas_mps\" or \"tas_kn\""));
-    CHECK_THAT(p.allowed, Equals("exactly one of \"mach\", \"tas_mps\" or \"tas_kn\""));
-  }
-  SECTION("both trim speeds") {
-    json d = valid_document();
-    d["trim"]["tas_mps"] = 237.74;
-    const auto p = only_problem(d);
-    CHECK(p.path == "/trim/tas_mps");
-    CHECK_THAT(p.message, Equals("\"tas_mps\" given together with \"mach\""));
-  }
-  SECTION("neither mass") {
-    json d = valid_document();
-    d["aircraft"].erase("mass_kg");
-    const auto p = only_problem(d);
-    CHECK(p.path == "/aircraft");
-    CHECK_THAT(p.message, Equals("missing \"mass_kg\" or \"mass_lb\""));
-    CHECK_THAT(p.allowed, Equals("exactly one of \"mass_kg\" or \"mass_lb\""));
-  }
-  SECTION("both masses") {
-    json d = valid_document();
-    d["aircraft"]["mass_lb"] = 66138.7;
-    const auto p = only_problem(d);
-    CHECK(p.path == "/aircraft/mass_lb");
-    CHECK_THAT(p.message, Equals("\"mass_lb\" given together with \"mass_kg\""));
-  }
-  SECTION("a trim speed in knots with the Mach number") {
-    json d = valid_document();
-    d["trim"]["tas_kn"] = 462.12;
-    const auto p = only_problem(d);
-    CHECK(p.path == "/trim/tas_kn");
-    CHECK_THAT(p.message, Equals("\"tas_kn\" given together with \"mach\""));
-    CHECK_THAT(p.allowed, Equals("exactly one of \"mach\", \"tas_mps\" or \"tas_kn\""));
-  }
-  SECTION("both true airspeeds") {
-    json d = valid_document();
-    d["trim"].erase("mach");
-    d["trim"]["tas_mps"] = 237.74;
-    d["trim"]["tas_kn"] = 462.12;
-    const auto p = only_problem(d);
-    CHECK(p.path == "/trim/tas_kn");
-    CHECK_THAT(p.message, Equals("\"tas_kn\" given together with \"tas_mps\""));
+  SECTION("exactly one of the alternative keys (trim speed, mass)") {
+    struct Case {
+      const char* name;
+      void (*edit)(json&);
+      const char* path;
+      const char* message;
+      const char* allowed;  // nullptr: not checked
+    };
+    const Case cases[] = {
+        {"neither trim speed", [](json& d) { d["trim"].erase("mach"); }, "/trim",
+         "missing \"mach\", \"tas_mps\" or \"tas_kn\"",
+         "exactly one of \"mach\", \"tas_mps\" or \"tas_kn\""},
+        {"both trim speeds", [](json& d) { d["trim"]["tas_mps"] = 237.74; }, "/trim/tas_mps",
+         "\"tas_mps\" given together with \"mach\"", nullptr},
+        {"neither mass", [](json& d) { d["aircraft"].erase("mass_kg"); }, "/aircraft",
+         "missing \"mass_kg\" or \"mass_lb\"", "exactly one of \"mass_kg\" or \"mass_lb\""},
+        {"both masses", [](json& d) { d["aircraft"]["mass_lb"] = 66138.7; }, "/aircraft/mass_lb",
+         "\"mass_lb\" given together with \"mass_kg\"", nullptr},
+        {"a trim speed in knots with the Mach number",
+         [](json& d) { d["trim"]["tas_kn"] = 462.12; }, "/trim/tas_kn",
+         "\"tas_kn\" given together with \"mach\"",
+         "exactly one of \"mach\", \"tas_mps\" or \"tas_kn\""},
+        {"both true airspeeds",
+         [](json& d) {
+           d["trim"].erase("mach");
+           d["trim"]["tas_mps"] = 237.74;
+           d["trim"]["tas_kn"] = 462.12;
+         },
+         "/trim/tas_kn", "\"tas_kn\" given together with \"tas_mps\"", nullptr},
+    };
+    for (const Case& c : cases) {
+      INFO(c.name);
+      json d = valid_document();
+      c.edit(d);
+      const auto p = only_problem(d);
+      CHECK(p.path == c.path);
+      CHECK_THAT(p.message, Equals(c.message));
+      if (c.allowed != nullptr) {
+        CHECK_THAT(p.allowed, Equals(c.allowed));
+      }
+    }
   }
   SECTION("the aircraft") {
     json d = valid_document();

@@ -47,9 +47,12 @@ std::vector<CaseResult> run_batch(const Matrix& matrix, const std::vector<BatchC
 // shards writing into one shared folder do not overwrite each other.
 std::string index_file_name(Shard shard);
 
-// The index: case_id, one column per axis (labels), status (ok | failed),
-// reason, one column per figure (empty when its manoeuvre was not reached or
-// its event did not happen).
+// The index's columns: case_id, one per axis (labels), status (ok |
+// failed), reason, one per figure (empty when its manoeuvre was not reached
+// or its event did not happen).
+std::vector<std::string> index_columns(const Matrix& matrix);
+
+// The index: a header of index_columns, then one row per result.
 void write_index_csv(std::ostream& out, const Matrix& matrix,
                      const std::vector<CaseResult>& results);
 void write_index_file(const std::filesystem::path& file, const Matrix& matrix,

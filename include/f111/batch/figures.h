@@ -42,7 +42,8 @@ class EventTracker {
   std::optional<double> value_;
 };
 
-// The figures of one case in matrix order, each in its unit.
+// The figures of one case in matrix order, each in its unit. The event
+// figures' columns are looked up once, not per sample.
 class CaseFigures {
  public:
   explicit CaseFigures(const std::vector<MatrixFigure>& figures);
@@ -50,8 +51,15 @@ class CaseFigures {
   std::vector<std::optional<double>> values(const FlightSummary& summary) const;
 
  private:
+  // An event figure's tracker and the readers of its watched and figure
+  // columns.
+  struct Followed {
+    EventTracker tracker;
+    decltype(Column::value) watched;
+    decltype(Column::value) value;
+  };
   const std::vector<MatrixFigure>& figures_;
-  std::vector<std::optional<EventTracker>> trackers_;  // per figure; set for events
+  std::vector<std::optional<Followed>> followed_;  // per figure; set for events
 };
 
 }  // namespace f111

@@ -40,6 +40,9 @@ struct MatrixRule {
   std::vector<Term> terms;
 };
 
+// Whether `rule` matches a case with `labels` (one per axis).
+bool rule_matches(const MatrixRule& rule, const std::vector<std::string>& labels);
+
 // Where an event figure is taken: the first sample pair where `column`
 // crosses `level` (the figure linearly interpolated between them), or the
 // sample where `column` is largest or smallest; only samples of manoeuvre
@@ -131,8 +134,10 @@ std::vector<ScenarioProblem> validate_matrix(const nlohmann::json& document,
 Matrix parse_matrix(const nlohmann::json& document, const std::filesystem::path& source);
 
 // Reads, checks (validate_matrix, cases included) and parses a matrix file;
-// throws ScenarioError with every problem.
-Matrix load_matrix(const std::filesystem::path& file);
+// throws ScenarioError with every problem. With `check_cases` false only
+// the file's JSON and the matrix's structure are checked (parse_matrix), so
+// that an invalid generated scenario fails its case only.
+Matrix load_matrix(const std::filesystem::path& file, bool check_cases = true);
 
 // The cases in product order (the last axis varies fastest), kept when they
 // match some include-only rule (or there are none) and no exclude rule.

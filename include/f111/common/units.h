@@ -53,6 +53,5 @@ constexpr double kn_to_mps(double speed_kn) { return speed_kn * kMpsPerKnot; }
 constexpr double mps_to_kn(double speed_mps) { return speed_mps / kMpsPerKnot; }
 constexpr double N_to_lbf(double force_N) { return force_N / kNewtonsPerPoundForce; }
 constexpr double m_to_nmi(double length_m) { return length_m / kMetresPerNauticalMile; }
-constexpr double mps_to_ftpm(double speed_mps) { return m_to_ft(speed_mps) * 60.0; }
 
 }  // namespace f111

@@ -100,11 +100,11 @@ inline constexpr std::array<EnumName<DiveClimbSequence>, 4> kDiveClimbSequenceNa
 inline constexpr std::array<EnumName<NormalAccelMethod>, 2> kNormalAccelMethodNames = {
     {{NormalAccelMethod::kAlphaController, "alpha_controller"},
      {NormalAccelMethod::kStickPrediction, "stick_prediction"}}};
-// The general forms' triplets by their track names (track_kind_name).
+// The general forms' triplets by their track names.
 inline constexpr std::array<EnumName<TrackKind>, 3> kTrackKindNames = {
-    {{TrackKind::kVelocityBankAltitude, "vbh"},
-     {TrackKind::kVelocityBankNormalAccel, "vban"},
-     {TrackKind::kCartesian, "xyh"}}};
+    {{TrackKind::kVelocityBankAltitude, track_kind_name(TrackKind::kVelocityBankAltitude)},
+     {TrackKind::kVelocityBankNormalAccel, track_kind_name(TrackKind::kVelocityBankNormalAccel)},
+     {TrackKind::kCartesian, track_kind_name(TrackKind::kCartesian)}}};
 
 constexpr std::span<const EnumName<TurnDirection>> enum_names(TurnDirection) {
   return kTurnDirectionNames;

@@ -127,12 +127,8 @@ class ObjectShape {
 
   ObjectShape& number(std::string key, std::optional<double> Spec::*member, NumberRange range,
                       std::string unit, std::string description) {
-    ValueRule rule{ValueKind::kNumber, range, std::move(unit), {}, {}, {}, 0};
-    return add(
-        {std::move(key), std::move(rule), Presence::kOptional, std::move(description), {}},
-        [member](const nlohmann::json& v, const std::string&, Spec& out,
-                 std::vector<ScenarioProblem>&) { out.*member = v.get<double>(); },
-        nullptr);
+    return alternative_number(std::move(key), member, range, std::move(unit),
+                              std::move(description));
   }
 
   ObjectShape& integer(std::string key, int Spec::*member, NumberRange range, std::string unit,

@@ -15,7 +15,17 @@ namespace f111 {
 
 enum class TrackKind { kVelocityBankAltitude, kVelocityBankNormalAccel, kCartesian };
 // Scenario/CLI names: "vbh", "vban", "xyh".
-std::string_view track_kind_name(TrackKind kind);
+constexpr std::string_view track_kind_name(TrackKind kind) {
+  switch (kind) {
+    case TrackKind::kVelocityBankAltitude:
+      return "vbh";
+    case TrackKind::kVelocityBankNormalAccel:
+      return "vban";
+    case TrackKind::kCartesian:
+      return "xyh";
+  }
+  return "";
+}
 std::optional<TrackKind> track_kind_from_name(std::string_view name);
 
 // A reference trajectory (report §5): time from zero and one triplet per
