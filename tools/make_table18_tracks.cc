@@ -25,7 +25,7 @@
 #include "f111/common/error.h"
 #include "f111/io/flight_recorder.h"
 #include "f111/scenario/scenario.h"
-#include "f111/sim/scenario_flight.h"
+#include "f111/scenario/scenario_flight.h"
 #include "f111/track/track.h"
 
 namespace {

@@ -10,8 +10,9 @@
 #include "command_support.h"
 #include "f111/common/error.h"
 #include "f111/io/flight_recorder.h"
+#include "f111/io/summary_json.h"
 #include "f111/scenario/scenario.h"
-#include "f111/sim/scenario_flight.h"
+#include "f111/scenario/scenario_flight.h"
 
 namespace f111::app {
 namespace {

@@ -11,7 +11,7 @@
 #include "f111/common/data_path.h"
 #include "f111/database/aircraft_database.h"
 #include "f111/trim/trim.h"
-#include "f111/trim/trim_json.h"
+#include "f111/io/summary_json.h"
 
 namespace f111::app {
 namespace {

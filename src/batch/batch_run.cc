@@ -19,9 +19,10 @@
 #include "f111/common/error.h"
 #include "f111/database/aircraft_database.h"
 #include "f111/io/flight_recorder.h"
+#include "f111/io/summary_json.h"
 #include "f111/scenario/scenario.h"
+#include "f111/scenario/scenario_flight.h"
 #include "f111/sim/flight.h"
-#include "f111/sim/scenario_flight.h"
 
 namespace f111 {
 namespace {

@@ -9,7 +9,6 @@
 #include "f111/aircraft/state_vector.h"
 #include "f111/common/error.h"
 #include "f111/common/units.h"
-#include "f111/trim/trim_json.h"
 
 namespace f111 {
 namespace {
@@ -223,16 +222,6 @@ std::string flight_condition_report(const Sample& sample, UnitSystem units) {
   return flight_condition_block(sample.state, sample.inputs, sample.outputs, units);
 }
 
-nlohmann::json sample_to_json(const Sample& sample) {
-  nlohmann::json out = nlohmann::json::object();
-  for (const Column& column : all_columns()) {
-    const double value = column.value(sample);
-    out[std::string(column.name)] =
-        std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value);
-  }
-  return out;
-}
-
 std::string FlightSummary::BriefReport() const {
   std::string out;
   if (failure) {
@@ -262,47 +251,6 @@ std::string FlightSummary::FullReport(UnitSystem units) const {
     out += flight_condition_report(m.end, units);
   }
   return out + BriefReport();
-}
-
-nlohmann::json to_json(const FlightSummary& summary, const nlohmann::json& scenario) {
-  nlohmann::json out;
-  out["status"] = summary.ok() ? "ok" : "failed";
-  if (summary.failure) {
-    out["failure"] = {{"reason", summary.failure->reason},
-                      {"time_s", summary.failure->time_s},
-                      {"manoeuvre", summary.failure->manoeuvre},
-                      {"state", sample_to_json(summary.failure->state)}};
-  } else {
-    out["failure"] = nullptr;
-  }
-  out["scenario"] = scenario;
-  out["trim"] = to_json(summary.trim);
-  out["manoeuvres"] = nlohmann::json::array();
-  for (const ManoeuvreRecord& m : summary.manoeuvres) {
-    out["manoeuvres"].push_back({{"index", m.index},
-                                 {"type", m.type},
-                                 {"start_time_s", m.start_time_s},
-                                 {"end_time_s", m.end_time_s},
-                                 {"end_state", sample_to_json(m.end)}});
-  }
-  nlohmann::json lookups = nlohmann::json::object();
-  for (const OutOfRangeCount& c : summary.out_of_range_lookups) {
-    nlohmann::json& table = lookups[c.table];
-    if (table.is_null()) {
-      table = {{"count", 0}, {"axes", nlohmann::json::object()}};
-    }
-    table["count"] = table["count"].get<std::uint64_t>() + c.below + c.above;
-    table["axes"][std::string(axis_name(c.axis))] = {{"below", c.below},
-                                                     {"above", c.above},
-                                                     {"min_value", c.min_value},
-                                                     {"max_value", c.max_value},
-                                                     {"lower_limit", c.lower_limit},
-                                                     {"upper_limit", c.upper_limit}};
-  }
-  out["out_of_range_lookups"] = lookups;
-  out["steps"] = summary.steps;
-  out["wall_time_s"] = summary.wall_time_s;
-  return out;
 }
 
 }  // namespace f111

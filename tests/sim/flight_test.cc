@@ -9,6 +9,7 @@
 
 #include "f111/common/error.h"
 #include "f111/io/flight_recorder.h"
+#include "f111/io/summary_json.h"
 #include "support/model_fixture.h"
 
 namespace f111 {

@@ -5,7 +5,7 @@
 
 #include "f111/scenario/scenario.h"
 #include "f111/sim/flight.h"
-#include "f111/sim/scenario_flight.h"
+#include "f111/scenario/scenario_flight.h"
 #include "f111/trim/trim.h"
 #include "support/model_fixture.h"
 

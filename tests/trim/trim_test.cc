@@ -8,7 +8,7 @@
 
 #include "f111/common/error.h"
 #include "f111/common/units.h"
-#include "f111/trim/trim_json.h"
+#include "f111/io/summary_json.h"
 #include "support/model_fixture.h"
 
 namespace f111 {

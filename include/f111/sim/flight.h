@@ -8,7 +8,6 @@
 // state, and everything recorded up to then is kept.
 
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -90,13 +89,5 @@ FlightSummary fly(FlightPlan& plan, FlightObserver& observer);
 // The report's end-of-manoeuvre flight-condition block for a sample, in the
 // console units (§UNITS: British prints thrust lbf, velocity kn, Xe/Ye nmi).
 std::string flight_condition_report(const Sample& sample, UnitSystem units = UnitSystem::kSI);
-
-// summary.json: status, failure, trim, manoeuvres (type, start_time_s,
-// end_time_s, end_state keyed like all.csv), out_of_range_lookups, and the
-// scenario echo when given.
-nlohmann::json to_json(const FlightSummary& summary, const nlohmann::json& scenario = nullptr);
-
-// A sample as an object keyed like all.csv (NaN references as null).
-nlohmann::json sample_to_json(const Sample& sample);
 
 }  // namespace f111

@@ -1,4 +1,4 @@
-#include "f111/sim/scenario_flight.h"
+#include "f111/scenario/scenario_flight.h"
 
 #include "f111/common/data_path.h"
 #include "f111/common/error.h"

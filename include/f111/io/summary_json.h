@@ -1,0 +1,25 @@
+#pragma once
+
+// JSON forms of the library's results, for the edges (app, batch, bindings):
+// the core's headers carry no JSON library.
+
+#include <nlohmann/json.hpp>
+
+#include "f111/sim/flight.h"
+#include "f111/trim/trim.h"
+
+namespace f111 {
+
+// The trim result as one JSON object (`f111sim trim --json`, and the
+// "trim" member of a run's summary.json). Keys carry their units.
+nlohmann::json to_json(const TrimSummary& summary);
+
+// summary.json: status, failure, trim, manoeuvres (type, start_time_s,
+// end_time_s, end_state keyed like all.csv), out_of_range_lookups, and the
+// scenario echo when given.
+nlohmann::json to_json(const FlightSummary& summary, const nlohmann::json& scenario = nullptr);
+
+// A sample as an object keyed like all.csv (NaN references as null).
+nlohmann::json sample_to_json(const Sample& sample);
+
+}  // namespace f111

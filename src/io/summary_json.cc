@@ -1,0 +1,106 @@
+#include "f111/io/summary_json.h"
+
+#include <cmath>
+
+#include "f111/common/units.h"
+
+namespace f111 {
+
+nlohmann::json to_json(const TrimSummary& summary) {
+  const AirframeState& a = summary.state.airframe;
+  nlohmann::json out = {
+      {"converged", summary.converged()},
+      {"status", to_string(summary.status)},
+      {"message", summary.message},
+      {"iterations", summary.iterations},
+      {"database", summary.database_variant},
+      {"drag_index", summary.weapons_drag_index},
+      {"mass_kg", summary.condition.mass_kg},
+      {"sweep_deg", summary.sweep_deg},
+      {"altitude_ft", summary.condition.altitude_ft},
+      {"max_residual", summary.max_residual()},
+      {"residuals",
+       {{"alpha_dot_radps", summary.alpha_dot_residual_radps},
+        {"tas_dot_mps2", summary.tas_dot_residual_mps2},
+        {"q_dot_radps2", summary.q_dot_residual_radps2},
+        {"max_state_derivative", summary.max_equilibrium_residual},
+        {"max_state_derivative_state", summary.max_equilibrium_residual_state}}},
+  };
+  if (summary.status == TrimStatus::kOutOfRange) {
+    return out;
+  }
+  const AircraftOutputs& o = summary.outputs;
+  out.update({
+      {"alpha_deg", rad_to_deg(a.alpha_rad)},
+      {"beta_deg", rad_to_deg(a.beta_rad)},
+      {"theta_deg", rad_to_deg(a.theta_rad)},
+      {"phi_deg", rad_to_deg(a.phi_rad)},
+      {"psi_deg", rad_to_deg(a.psi_rad)},
+      {"elevator_deg", rad_to_deg(o.surfaces.elevator_rad)},
+      {"thrust_N", o.propulsion.thrust_N},
+      {"fuel_flow_lbph", o.propulsion.fuel_flow_lbph},
+      {"throttle", summary.inputs.throttle_lever},
+      {"throttle_lagged", summary.state.fcs.x51},
+      {"stick_lon", summary.inputs.stick_lon},
+      {"tas_mps", a.tas_mps},
+      {"mach", o.mach},
+      {"qbar_Pa", o.dynamic_pressure_Pa},
+      {"cl", o.aero.lift},
+      {"normal_accel_g", o.airframe.normal_accel_g},
+      {"series_trim_x23", summary.state.fcs.x23},
+  });
+  return out;
+}
+
+nlohmann::json sample_to_json(const Sample& sample) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const Column& column : all_columns()) {
+    const double value = column.value(sample);
+    out[std::string(column.name)] =
+        std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value);
+  }
+  return out;
+}
+
+nlohmann::json to_json(const FlightSummary& summary, const nlohmann::json& scenario) {
+  nlohmann::json out;
+  out["status"] = summary.ok() ? "ok" : "failed";
+  if (summary.failure) {
+    out["failure"] = {{"reason", summary.failure->reason},
+                      {"time_s", summary.failure->time_s},
+                      {"manoeuvre", summary.failure->manoeuvre},
+                      {"state", sample_to_json(summary.failure->state)}};
+  } else {
+    out["failure"] = nullptr;
+  }
+  out["scenario"] = scenario;
+  out["trim"] = to_json(summary.trim);
+  out["manoeuvres"] = nlohmann::json::array();
+  for (const ManoeuvreRecord& m : summary.manoeuvres) {
+    out["manoeuvres"].push_back({{"index", m.index},
+                                 {"type", m.type},
+                                 {"start_time_s", m.start_time_s},
+                                 {"end_time_s", m.end_time_s},
+                                 {"end_state", sample_to_json(m.end)}});
+  }
+  nlohmann::json lookups = nlohmann::json::object();
+  for (const OutOfRangeCount& c : summary.out_of_range_lookups) {
+    nlohmann::json& table = lookups[c.table];
+    if (table.is_null()) {
+      table = {{"count", 0}, {"axes", nlohmann::json::object()}};
+    }
+    table["count"] = table["count"].get<std::uint64_t>() + c.below + c.above;
+    table["axes"][std::string(axis_name(c.axis))] = {{"below", c.below},
+                                                     {"above", c.above},
+                                                     {"min_value", c.min_value},
+                                                     {"max_value", c.max_value},
+                                                     {"lower_limit", c.lower_limit},
+                                                     {"upper_limit", c.upper_limit}};
+  }
+  out["out_of_range_lookups"] = lookups;
+  out["steps"] = summary.steps;
+  out["wall_time_s"] = summary.wall_time_s;
+  return out;
+}
+
+}  // namespace f111
