@@ -64,9 +64,15 @@ nlohmann::json sample_to_json(const Sample& sample) {
 
 nlohmann::json to_json(const FlightSummary& summary, const nlohmann::json& scenario) {
   nlohmann::json out;
-  out["status"] = summary.ok() ? "ok" : "failed";
+  if (summary.ok()) {
+    out["status"] = "ok";
+  } else {
+    out["status"] =
+        summary.failure->status == FlightStatus::kInterrupted ? "interrupted" : "failed";
+  }
   if (summary.failure) {
-    out["failure"] = {{"reason", summary.failure->reason},
+    out["failure"] = {{"kind", to_string(summary.failure->status)},
+                      {"reason", summary.failure->reason},
                       {"time_s", summary.failure->time_s},
                       {"manoeuvre", summary.failure->manoeuvre},
                       {"state", sample_to_json(summary.failure->state)}};

@@ -56,6 +56,8 @@ void require_flyable(const AircraftModel& model, const AircraftState& state) {
   }
 }
 
+struct Interrupted {};
+
 struct Clock {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   double seconds() const {
@@ -77,7 +79,8 @@ class Flight {
     summary_.trim = trim(model_, plan_.trim);
     observer_.on_trim(summary_.trim);
     if (!summary_.trim.converged()) {
-      fail(fmt::format("trim failed ({}): {}", to_string(summary_.trim.status),
+      fail(FlightStatus::kTrimFailed,
+           fmt::format("trim failed ({}): {}", to_string(summary_.trim.status),
                        summary_.trim.message),
            0,
            make_sample(0.0, 0, summary_.trim.state, summary_.trim.inputs, summary_.trim.outputs,
@@ -93,7 +96,10 @@ class Flight {
       }
       emit(time_s_, static_cast<int>(plan_.manoeuvres.size()), {}, /*force=*/true);
     } catch (const ComputationError& error) {
-      fail(error.what(), current_manoeuvre_, last_sample_);
+      fail(FlightStatus::kDiverged, error.what(), current_manoeuvre_, last_sample_);
+    } catch (const Interrupted&) {
+      fail(FlightStatus::kInterrupted, "interrupted at the host's request", current_manoeuvre_,
+           last_sample_);
     }
     return finish(clock);
   }
@@ -130,6 +136,9 @@ class Flight {
       if (step_ % output_every_ == 0) {
         observer_.on_progress(time_s_, record);
       }
+      if (observer_.stop_requested()) {
+        throw Interrupted{};
+      }
       state_ = rk4_step(model_, state_, inputs_, dt_s_, scratch_);
       require_flyable(model_, state_);
       ++step_;
@@ -156,8 +165,8 @@ class Flight {
     }
   }
 
-  void fail(const std::string& reason, int manoeuvre, const Sample& state) {
-    summary_.failure = FlightFailure{reason, state.time_s, manoeuvre, state};
+  void fail(FlightStatus status, const std::string& reason, int manoeuvre, const Sample& state) {
+    summary_.failure = FlightFailure{status, reason, state.time_s, manoeuvre, state};
     observer_.on_failure(*summary_.failure);
   }
 
@@ -187,6 +196,30 @@ class Flight {
 };
 
 }  // namespace
+
+const char* to_string(FlightStatus status) {
+  switch (status) {
+    case FlightStatus::kFlying:
+      return "flying";
+    case FlightStatus::kCompleted:
+      return "completed";
+    case FlightStatus::kTrimFailed:
+      return "trim_failed";
+    case FlightStatus::kManoeuvreRejected:
+      return "manoeuvre_rejected";
+    case FlightStatus::kGroundContact:
+      return "ground_contact";
+    case FlightStatus::kDiverged:
+      return "diverged";
+    case FlightStatus::kLeftDatabase:
+      return "left_database";
+    case FlightStatus::kFuelExhausted:
+      return "fuel_exhausted";
+    case FlightStatus::kInterrupted:
+      return "interrupted";
+  }
+  return "unknown";
+}
 
 bool FlightOptions::IsValid(std::string* why) const {
   auto fail = [why](std::string text) {

@@ -46,7 +46,27 @@ struct ManoeuvreRecord {
   Sample end;             // the state the manoeuvre ended in
 };
 
+// How a flight stands. Everything but kFlying ends it; each end other
+// than a completed plan is reported as a FlightFailure, not thrown.
+enum class FlightStatus {
+  kFlying,
+  kCompleted,          // the plan's manoeuvres are all flown
+  kTrimFailed,         // no equilibrium for the initial condition
+  kManoeuvreRejected,  // a manoeuvre could not be designed at its start condition
+  kGroundContact,      // the altitude reached zero
+  kDiverged,           // the state stopped being numbers or left the model's domain
+  kLeftDatabase,       // α left the aerodynamic tables
+  kFuelExhausted,      // the mass reached the empty mass
+  kInterrupted,        // the host asked the flight to stop
+};
+
+// "flying", "completed", "trim_failed", "manoeuvre_rejected",
+// "ground_contact", "diverged", "left_database", "fuel_exhausted",
+// "interrupted".
+const char* to_string(FlightStatus status);
+
 struct FlightFailure {
+  FlightStatus status = FlightStatus::kDiverged;
   std::string reason;
   double time_s = 0.0;
   int manoeuvre = 0;
@@ -79,6 +99,9 @@ class FlightObserver {
   virtual void on_progress(double /*time_s*/, const ManoeuvreRecord& /*current*/) {}
   virtual void on_manoeuvre_end(const ManoeuvreRecord& /*record*/) {}
   virtual void on_failure(const FlightFailure& /*failure*/) {}
+  // Polled once a step: true ends the flight with FlightStatus::kInterrupted
+  // (e.g. a signal handler's flag), the outputs so far kept.
+  virtual bool stop_requested() { return false; }
 };
 
 // Flies the plan. Throws InputError only for invalid options or plan; a
