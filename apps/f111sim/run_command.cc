@@ -78,11 +78,12 @@ int run(const RunOptions& options) {
   Scenario scenario = load_scenario(options.scenario);
   if (options.rate_hz) {
     if (!output_decimation(*options.rate_hz, scenario.output_rate_hz)) {
-      throw option_error("--rate-hz", fmt::format("{:g}", *options.rate_hz),
-                         fmt::format("a whole multiple of the scenario's output rate "
-                                     "{:g} Hz, 10 to 1000 Hz",
-                                     scenario.output_rate_hz),
-                         "the output samples would not fall on simulation steps");
+      throw option_error(
+          "--rate-hz", fmt::format("{:g}", *options.rate_hz),
+          fmt::format("a whole multiple of the scenario's output rate "
+                      "{:g} Hz, {:g} to {:g} Hz",
+                      scenario.output_rate_hz, kMinSimulationRate_hz, kMaxSimulationRate_hz),
+          "the output samples would not fall on simulation steps");
     }
     scenario.simulation_rate_hz = *options.rate_hz;
   }
@@ -109,7 +110,7 @@ void add_run_commands(CLI::App& parent, int* exit_status) {
   cmd->add_option("--out", options->out_dir, "Output folder (created if missing; default out)");
   cmd->add_option("--rate-hz", options->rate_hz,
                   "Simulation rate in Hz (default: the scenario's, normally 60)")
-      ->check(CLI::Range(10.0, 1000.0));
+      ->check(CLI::Range(kMinSimulationRate_hz, kMaxSimulationRate_hz));
   add_data_dir_option(*cmd, options->data_dir);
 }
 

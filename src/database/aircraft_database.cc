@@ -279,6 +279,20 @@ const nlohmann::json& metadata_object(const TableSet& set, const char* key) {
   return *found;
 }
 
+// metadata.empty_mass_kg, else the lightest breakpoint of the mass axis.
+double read_empty_mass(const TableSet& set) {
+  const Table& inertia = set.at(kInertiaTables.front());
+  const TableAxis& mass_axis = inertia.axes()[*inertia.axis_index(K::kMassKg)];
+  const double lightest_kg = mass_axis.breakpoints.front();
+  const double empty_kg =
+      metadata_number(set, set.metadata(), "empty_mass_kg", "metadata", lightest_kg);
+  if (!(empty_kg > 0.0)) {
+    fail(set, "metadata.empty_mass_kg", fmt::format("{:g}", empty_kg), "a mass > 0 kg",
+         "bad metadata value");
+  }
+  return empty_kg;
+}
+
 MomentReference read_moment_reference(const TableSet& set) {
   const nlohmann::json& object = metadata_object(set, "moment_reference");
   return {metadata_number(set, object, "x_m", "metadata.moment_reference", 0.0),
@@ -428,6 +442,7 @@ AircraftDatabase::AircraftDatabase(TableSet aerodynamics, TableSet propulsion,
   validate_propulsion(propulsion_);
   validate_mass(mass_properties_);
   moment_reference_ = read_moment_reference(aerodynamics_);
+  empty_mass_kg_ = read_empty_mass(mass_properties_);
 }
 
 AircraftDatabase AircraftDatabase::load(const DatabaseFiles& files) {

@@ -56,6 +56,8 @@ class ThrottleChannel {
   double step(double time_s, double dt_s, double tas_ref_mps, std::optional<double> tas_ref_rate,
               const Measured& measured);
   bool holds_speed() const { return velocity_.has_value(); }
+  // False when the lever is only held at its start position.
+  bool flies_lever() const { return velocity_.has_value() || profile_.has_value(); }
 
  private:
   ThrottleChannel(double start_lever, PiecewiseLinear demand);
@@ -110,6 +112,14 @@ TurnReferenceSpec level_turn_reference_spec(const TurnSpec& spec, HeadingIntegra
   }
   turn.integrand = integrand;
   return turn;
+}
+
+// The axes of a generator from its optional channels.
+inline ManoeuvreAxes axes_of(bool has_bank_channel,
+                             const std::optional<ThrottleChannel>& throttle) {
+  return {.longitudinal = true,
+          .lateral = has_bank_channel,
+          .throttle = throttle.has_value() && throttle->flies_lever()};
 }
 
 // What every generator keeps: its type and duration, the start controls,

@@ -108,6 +108,13 @@ class AltitudeChange final : public GeneratorBase {
     return command;
   }
 
+  ManoeuvreAxes flown_axes() const override {
+    return manoeuvre_detail::axes_of(bank_.has_value(), throttle_);
+  }
+  std::unique_ptr<Manoeuvre> clone() const override {
+    return std::make_unique<AltitudeChange>(*this);
+  }
+
  private:
   AltitudeChangeParameters p_;
   AltitudeFilterDesign design_;
@@ -151,6 +158,9 @@ class DiveClimb final : public GeneratorBase {
     if (throttle_->holds_speed()) command.references.tas_mps = m0.tas_mps;
     return command;
   }
+
+  ManoeuvreAxes flown_axes() const override { return manoeuvre_detail::axes_of(false, throttle_); }
+  std::unique_ptr<Manoeuvre> clone() const override { return std::make_unique<DiveClimb>(*this); }
 
  private:
   DiveClimbPlan make_plan() const {

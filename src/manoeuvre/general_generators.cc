@@ -127,6 +127,11 @@ class GeneralBase : public GeneratorBase {
   const GeneralSpec& spec() const { return spec_; }
   const Track& track() const { return *track_; }
 
+ public:
+  ManoeuvreAxes flown_axes() const override {
+    return manoeuvre_detail::axes_of(bank_.has_value(), throttle_);
+  }
+
  private:
   GeneralSpec spec_;
   std::shared_ptr<const Track> track_;
@@ -179,6 +184,9 @@ class VelocityBankAltitude final : public AltitudeHoldingBase {
     return fly_speed_bank_and_altitude(c, manoeuvre_detail::measure(c), speed_bank_references(w),
                                        w);
   }
+  std::unique_ptr<Manoeuvre> clone() const override {
+    return std::make_unique<VelocityBankAltitude>(*this);
+  }
 };
 
 // §5.2: V and φ as in §5.1; a_n, after the optional time advance and the
@@ -213,6 +221,10 @@ class VelocityBankNormalAccel final : public GeneralBase {
     }
     command.references.normal_accel_g = an_ref;
     return command;
+  }
+
+  std::unique_ptr<Manoeuvre> clone() const override {
+    return std::make_unique<VelocityBankNormalAccel>(*this);
   }
 
  private:
@@ -271,6 +283,10 @@ class CartesianTrack final : public AltitudeHoldingBase {
     command.references.xe_m = ref.xe_ref_m;
     command.references.ye_m = ref.ye_ref_m;
     return command;
+  }
+
+  std::unique_ptr<Manoeuvre> clone() const override {
+    return std::make_unique<CartesianTrack>(*this);
   }
 
  private:

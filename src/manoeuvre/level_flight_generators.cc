@@ -45,6 +45,11 @@ class ThrottleStep final : public GeneratorBase {
     return command;
   }
 
+  ManoeuvreAxes flown_axes() const override { return manoeuvre_detail::axes_of(false, throttle_); }
+  std::unique_ptr<Manoeuvre> clone() const override {
+    return std::make_unique<ThrottleStep>(*this);
+  }
+
  private:
   ThrottleStepSpec spec_;
   std::optional<ThrottleChannel> throttle_;
@@ -93,6 +98,9 @@ class AccelDecel final : public GeneratorBase {
     command.references.tas_mps = tas_ref;
     return command;
   }
+
+  ManoeuvreAxes flown_axes() const override { return manoeuvre_detail::axes_of(false, throttle_); }
+  std::unique_ptr<Manoeuvre> clone() const override { return std::make_unique<AccelDecel>(*this); }
 
  private:
   AccelDecelSpec spec_;

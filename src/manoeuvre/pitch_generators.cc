@@ -99,6 +99,11 @@ class PitchManoeuvre final : public GeneratorBase {
     return command;
   }
 
+  ManoeuvreAxes flown_axes() const override { return manoeuvre_detail::axes_of(false, throttle_); }
+  std::unique_ptr<Manoeuvre> clone() const override {
+    return std::make_unique<PitchManoeuvre>(*this);
+  }
+
  private:
   bool by_alpha() const { return parameters_.specification == PitchSpecification::kAlphaChange; }
 

@@ -57,6 +57,11 @@ class HeldAltitudeTurn : public GeneratorBase {
     return command;
   }
 
+ public:
+  ManoeuvreAxes flown_axes() const override {
+    return manoeuvre_detail::axes_of(bank_.has_value(), throttle_);
+  }
+
  private:
   std::optional<AltitudeController> altitude_;
   std::optional<BankController> bank_;
@@ -90,6 +95,8 @@ class LevelTurn final : public HeldAltitudeTurn {
     }
     return command;
   }
+
+  std::unique_ptr<Manoeuvre> clone() const override { return std::make_unique<LevelTurn>(*this); }
 
  private:
   LevelTurnSpec spec_;
@@ -146,6 +153,11 @@ class AlphaTurn final : public GeneratorBase {
     return command;
   }
 
+  ManoeuvreAxes flown_axes() const override {
+    return manoeuvre_detail::axes_of(bank_.has_value(), throttle_);
+  }
+  std::unique_ptr<Manoeuvre> clone() const override { return std::make_unique<AlphaTurn>(*this); }
+
  private:
   AlphaTurnSpec spec_;
   PiecewiseLinear preliminary_;
@@ -180,6 +192,8 @@ class HookTurn final : public HeldAltitudeTurn {
     }
     return command;
   }
+
+  std::unique_ptr<Manoeuvre> clone() const override { return std::make_unique<HookTurn>(*this); }
 
  private:
   HookTurnSpec spec_;

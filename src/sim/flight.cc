@@ -4,195 +4,103 @@
 
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 #include "f111/aircraft/flight_report.h"
 #include "f111/aircraft/state_vector.h"
 #include "f111/common/error.h"
 #include "f111/common/units.h"
+#include "f111/fcs/pilot_inputs.h"
 
 namespace f111 {
+
+struct FlightSnapshot::Data {
+  const AircraftModel* model = nullptr;
+  double dt_s = 0.0;
+  Flight::Progress progress;
+  std::unique_ptr<Manoeuvre> manoeuvre;
+};
+
 namespace {
 
 constexpr double kWholeTolerance = 1e-9;
 
-int steps_per_output(const FlightOptions& options) {
-  return static_cast<int>(std::lround(options.simulation_rate_hz / options.output_rate_hz));
+InputError option_error(std::string field, std::string value, std::string allowed,
+                        std::string problem) {
+  return InputError({.source = "flight options",
+                     .field = std::move(field),
+                     .value = std::move(value),
+                     .allowed = std::move(allowed),
+                     .problem = std::move(problem)});
 }
 
-void require_valid(const FlightPlan& plan) {
+void require_valid(const FlightOptions& options) {
   std::string why;
-  if (!plan.options.IsValid(&why)) {
-    throw InputError({.source = "flight options",
-                      .field = "output_rate_hz / simulation_rate_hz",
-                      .value = fmt::format("{:g} / {:g}", plan.options.output_rate_hz,
-                                           plan.options.simulation_rate_hz),
-                      .allowed = "an output rate that divides the simulation rate",
-                      .problem = why});
-  }
-  if (!plan.database) {
-    throw InputError({.source = "flight plan",
-                      .field = "database",
-                      .value = "none",
-                      .allowed = "a loaded AircraftDatabase",
-                      .problem = "no database"});
+  if (!options.IsValid(&why)) {
+    throw option_error("simulation_rate_hz / output_rate_hz / transfer_time_constant_s",
+                       fmt::format("{:g} / {:g} / {:g}", options.simulation_rate_hz,
+                                   options.output_rate_hz, options.transfer_time_constant_s),
+                       fmt::format("a simulation rate of {:g} to {:g} Hz, an output rate that "
+                                   "divides it, a time constant >= 0 s",
+                                   kMinSimulationRate_hz, kMaxSimulationRate_hz),
+                       why);
   }
 }
 
-// Divergence: the state stopped being numbers, or α left the tables.
-void require_flyable(const AircraftModel& model, const AircraftState& state) {
+std::shared_ptr<const AircraftModel> require_model(std::shared_ptr<const AircraftModel> model) {
+  if (!model) {
+    throw InputError({.source = "flight",
+                      .field = "model",
+                      .value = "none",
+                      .allowed = "an AircraftModel",
+                      .problem = "no model"});
+  }
+  return model;
+}
+
+const AircraftState& converged_state(const TrimSummary& trim) {
+  if (!trim.converged()) {
+    throw InputError({.source = "flight",
+                      .field = "trim",
+                      .value = to_string(trim.status),
+                      .allowed = "a converged trim",
+                      .problem = trim.message});
+  }
+  return trim.state;
+}
+
+// The empty mass the fuel burns down to: the mass properties' metadata, else
+// the lightest mass their tables hold.
+double empty_mass_kg(const AircraftDatabase& database) { return database.empty_mass_kg(); }
+
+// The first state that is not a number, if any.
+std::optional<std::size_t> first_non_finite(const AircraftState& state) {
   const AircraftStateVector v = pack(state);
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v[i])) {
-      throw ComputationError(fmt::format("state {} is not finite: the flight diverged",
-                                         state_name(static_cast<std::size_t>(i))));
+      return static_cast<std::size_t>(i);
     }
   }
-  const TableRange alpha = model.database().alpha_range_deg();
-  const double alpha_deg = rad_to_deg(state.airframe.alpha_rad);
-  if (alpha_deg < alpha.min || alpha_deg > alpha.max) {
-    throw ComputationError(
-        fmt::format("angle of attack {:.2f} deg left the database's range ({:g} to {:g} deg)",
-                    alpha_deg, alpha.min, alpha.max));
-  }
+  return std::nullopt;
 }
 
-struct Interrupted {};
+std::string ground_contact_reason(const AircraftState& state, const AircraftDerivative& d,
+                                  double time_s) {
+  const AirframeState& a = state.airframe;
+  const double sink_mps = -d.rates.airframe.altitude_m;
+  const double to_contact_s = sink_mps > 0.0 ? a.altitude_m / sink_mps : 0.0;
+  return fmt::format(
+      "ground contact at t = {:.3f} s: Xe {:.1f} m, Ye {:.1f} m, sink rate {:.1f} m/s "
+      "({:.0f} ft/min), flight-path angle {:.1f} deg, bank {:.1f} deg, speed {:.1f} m/s",
+      time_s + to_contact_s, a.xe_m, a.ye_m, sink_mps, m_to_ft(sink_mps) * 60.0,
+      rad_to_deg(a.gammaw_rad), rad_to_deg(a.phi_rad), a.tas_mps);
+}
 
 struct Clock {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   double seconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
-};
-
-class Flight {
- public:
-  Flight(FlightPlan& plan, FlightObserver& observer)
-      : plan_(plan),
-        observer_(observer),
-        model_(plan.database, plan.aircraft),
-        dt_s_(1.0 / plan.options.simulation_rate_hz),
-        output_every_(steps_per_output(plan.options)) {}
-
-  FlightSummary run() {
-    Clock clock;
-    summary_.trim = trim(model_, plan_.trim);
-    observer_.on_trim(summary_.trim);
-    if (!summary_.trim.converged()) {
-      fail(FlightStatus::kTrimFailed,
-           fmt::format("trim failed ({}): {}", to_string(summary_.trim.status),
-                       summary_.trim.message),
-           0,
-           make_sample(0.0, 0, summary_.trim.state, summary_.trim.inputs, summary_.trim.outputs,
-                       {}));
-      return finish(clock);
-    }
-    state_ = summary_.trim.state;
-    inputs_ = summary_.trim.inputs;
-    evaluate(model_, state_, inputs_, scratch_, derivative_);
-    try {
-      for (std::size_t m = 0; m < plan_.manoeuvres.size(); ++m) {
-        fly_manoeuvre(static_cast<int>(m) + 1, *plan_.manoeuvres[m]);
-      }
-      emit(time_s_, static_cast<int>(plan_.manoeuvres.size()), {}, /*force=*/true);
-    } catch (const ComputationError& error) {
-      fail(FlightStatus::kDiverged, error.what(), current_manoeuvre_, last_sample_);
-    } catch (const Interrupted&) {
-      fail(FlightStatus::kInterrupted, "interrupted at the host's request", current_manoeuvre_,
-           last_sample_);
-    }
-    return finish(clock);
-  }
-
- private:
-  void fly_manoeuvre(int index, Manoeuvre& manoeuvre) {
-    current_manoeuvre_ = index;
-    ManoeuvreRecord record;
-    record.index = index;
-    record.type = manoeuvre.type();
-    record.start_time_s = time_s_;
-    const AircraftOutputs& o = derivative_.outputs;
-    // Gains scheduled at the start of each manoeuvre and then held (§3.3).
-    record.gains = apply_gain_overrides(
-        schedule_controller_gains(plan_.aircraft.sweep_deg, o.mach,
-                                  m_to_ft(state_.airframe.altitude_m), o.dynamic_pressure_Pa),
-        plan_.gain_overrides);
-    manoeuvre.start(ManoeuvreStart{model_, state_, derivative_, inputs_, record.gains, dt_s_});
-    observer_.on_manoeuvre_start(record);
-
-    // A manoeuvre of duration t_d is sampled t_d·rate times and its last
-    // sample is the next one's first: the report's manoeuvres end at
-    // t0 + t_d − Δt (Appendix E: 29.9833 s and 79.9667 s).
-    const long samples = std::lround(manoeuvre.duration_s() / dt_s_);
-    for (long k = 0; k + 1 < samples; ++k) {
-      const ManoeuvreContext context{model_, state_, derivative_, static_cast<double>(k) * dt_s_,
-                                     dt_s_};
-      const ManoeuvreCommand command = manoeuvre.step(context);
-      inputs_ = command.inputs;
-      // The sample's columns do not depend on this step's inputs except
-      // through the inputs themselves, so the evaluation at this state made
-      // after the last step serves.
-      emit(time_s_, index, command.references, false);
-      if (step_ % output_every_ == 0) {
-        observer_.on_progress(time_s_, record);
-      }
-      if (observer_.stop_requested()) {
-        throw Interrupted{};
-      }
-      state_ = rk4_step(model_, state_, inputs_, dt_s_, scratch_);
-      require_flyable(model_, state_);
-      ++step_;
-      time_s_ = static_cast<double>(step_) * dt_s_;
-      evaluate(model_, state_, inputs_, scratch_, derivative_);
-      last_references_ = command.references;
-    }
-    record.end_time_s = time_s_;
-    record.end =
-        make_sample(time_s_, index, state_, inputs_, derivative_.outputs, last_references_);
-    last_sample_ = record.end;
-    summary_.manoeuvres.push_back(record);
-    observer_.on_manoeuvre_end(record);
-  }
-
-  void emit(double time_s, int manoeuvre, const ManoeuvreReferences& references, bool force) {
-    last_sample_ = make_sample(time_s, manoeuvre, state_, inputs_, derivative_.outputs, references);
-    if (force || step_ % output_every_ == 0) {
-      if (force && last_emitted_step_ == step_) {
-        return;
-      }
-      observer_.on_sample(last_sample_);
-      last_emitted_step_ = step_;
-    }
-  }
-
-  void fail(FlightStatus status, const std::string& reason, int manoeuvre, const Sample& state) {
-    summary_.failure = FlightFailure{status, reason, state.time_s, manoeuvre, state};
-    observer_.on_failure(*summary_.failure);
-  }
-
-  FlightSummary finish(const Clock& clock) {
-    summary_.steps = step_;
-    summary_.out_of_range_lookups = scratch_.lookup.stats.entries();
-    summary_.wall_time_s = clock.seconds();
-    return std::move(summary_);
-  }
-
-  FlightPlan& plan_;
-  FlightObserver& observer_;
-  AircraftModel model_;
-  double dt_s_;
-  int output_every_;
-  AircraftScratch scratch_;
-  AircraftState state_;
-  PilotInputs inputs_;
-  AircraftDerivative derivative_;
-  ManoeuvreReferences last_references_;
-  Sample last_sample_;
-  FlightSummary summary_;
-  double time_s_ = 0.0;
-  long step_ = 0;
-  long last_emitted_step_ = -1;
-  int current_manoeuvre_ = 0;
 };
 
 }  // namespace
@@ -228,27 +136,481 @@ bool FlightOptions::IsValid(std::string* why) const {
     }
     return false;
   };
-  if (!(simulation_rate_hz >= 10.0 && simulation_rate_hz <= 1000.0)) {
-    return fail(fmt::format("simulation rate {:g} Hz outside 10 to 1000 Hz", simulation_rate_hz));
+  if (!(simulation_rate_hz >= kMinSimulationRate_hz &&
+        simulation_rate_hz <= kMaxSimulationRate_hz)) {
+    return fail(fmt::format(
+        "simulation rate {:g} Hz outside {:g} to {:g} Hz: below {:g} Hz RK4 does not integrate "
+        "the model stably (its fastest mode, about {:g} rad/s, needs |lambda| dt <= {:g}; see "
+        "kMinSimulationRate_hz)",
+        simulation_rate_hz, kMinSimulationRate_hz, kMaxSimulationRate_hz, kMinSimulationRate_hz,
+        kFastestModeMagnitude_radps, kRk4StabilityLimit));
   }
   if (!(output_rate_hz > 0.0 && output_rate_hz <= simulation_rate_hz)) {
     return fail(fmt::format("output rate {:g} Hz must be in (0, {:g}] Hz", output_rate_hz,
                             simulation_rate_hz));
   }
   const double ratio = simulation_rate_hz / output_rate_hz;
+  if (ratio > static_cast<double>(kMaxManoeuvreSteps)) {
+    return fail(fmt::format("output rate {:g} Hz gives one sample in more than {} steps",
+                            output_rate_hz, kMaxManoeuvreSteps));
+  }
   if (std::abs(ratio - std::round(ratio)) > kWholeTolerance * ratio) {
     return fail(
         fmt::format("the simulation rate {:g} Hz is not a whole multiple of the output "
                     "rate {:g} Hz",
                     simulation_rate_hz, output_rate_hz));
   }
+  if (!(transfer_time_constant_s >= 0.0) || !std::isfinite(transfer_time_constant_s)) {
+    return fail(fmt::format("transfer time constant {:g} s must be finite and >= 0",
+                            transfer_time_constant_s));
+  }
   return true;
 }
 
+FlightSnapshot::FlightSnapshot() : data_(std::make_unique<Data>()) {}
+FlightSnapshot::FlightSnapshot(const FlightSnapshot& other)
+    : data_(std::make_unique<Data>(
+          Data{other.data_->model, other.data_->dt_s, other.data_->progress,
+               other.data_->manoeuvre ? other.data_->manoeuvre->clone() : nullptr})) {}
+FlightSnapshot& FlightSnapshot::operator=(const FlightSnapshot& other) {
+  if (this != &other) {
+    FlightSnapshot copy(other);
+    data_ = std::move(copy.data_);
+  }
+  return *this;
+}
+FlightSnapshot::FlightSnapshot(FlightSnapshot&&) noexcept = default;
+FlightSnapshot& FlightSnapshot::operator=(FlightSnapshot&&) noexcept = default;
+FlightSnapshot::~FlightSnapshot() = default;
+double FlightSnapshot::time_s() const { return data_->progress.time_s; }
+const AircraftState& FlightSnapshot::state() const { return data_->progress.state; }
+
+Flight::Flight(std::shared_ptr<const AircraftModel> model, const AircraftState& state,
+               const PilotInputs& inputs, FlightOptions options)
+    : model_(require_model(std::move(model))), options_(std::move(options)) {
+  require_valid(options_);
+  dt_s_ = 1.0 / options_.simulation_rate_hz;
+  output_every_ = std::llround(options_.simulation_rate_hz / options_.output_rate_hz);
+  empty_mass_kg_ = empty_mass_kg(model_->full_database());
+  reset(state, inputs, 0.0);
+}
+
+Flight::Flight(std::shared_ptr<const AircraftModel> model, const TrimSummary& trim,
+               FlightOptions options)
+    : Flight(std::move(model), converged_state(trim), trim.inputs, std::move(options)) {}
+
+void Flight::reset(const AircraftState& state, const PilotInputs& inputs,
+                   std::optional<double> time_s) {
+  Progress fresh;
+  fresh.state = state;
+  fresh.inputs = inputs;
+  fresh.time_s = time_s.value_or(p_.time_s);
+  fresh.time_origin_s = fresh.time_s;
+  try {
+    evaluate(*model_, fresh.state, fresh.inputs, fresh.scratch, fresh.derivatives[0]);
+  } catch (const ComputationError& error) {
+    throw InputError({.source = "flight",
+                      .field = "initial state",
+                      .value = fmt::format("h {:.1f} m, V {:.1f} m/s", state.airframe.altitude_m,
+                                           state.airframe.tas_mps),
+                      .allowed = "a state inside the model's domain",
+                      .problem = error.what()});
+  }
+  p_ = std::move(fresh);
+  manoeuvre_.reset();
+  start_holds(ManoeuvreAxes{false, false, false});
+}
+
+ControllerGains Flight::gains_here() const {
+  const AircraftOutputs& o = p_.derivative().outputs;
+  return apply_gain_overrides(
+      schedule_controller_gains(model_->config().sweep_deg, o.mach,
+                                m_to_ft(p_.state.airframe.altitude_m), o.dynamic_pressure_Pa),
+      options_.gain_overrides);
+}
+
+ManoeuvreContext Flight::context() const {
+  return ManoeuvreContext{*model_, p_.state, p_.derivative(),
+                          static_cast<double>(p_.manoeuvre_step) * dt_s_, dt_s_};
+}
+
+void Flight::start_holds(const ManoeuvreAxes& flown) {
+  if (options_.unflown_axes != UnflownAxes::kHoldWingsAndSpeed) {
+    return;
+  }
+  p_.holds.start(ManoeuvreStart{*model_, p_.state, p_.derivative(), p_.inputs, gains_here(), dt_s_},
+                 flown);
+}
+
+FlightStatus Flight::command(const ManoeuvreSpec& spec, bool bumpless) {
+  return command(make_manoeuvre(spec), bumpless);
+}
+
+FlightStatus Flight::command(std::unique_ptr<Manoeuvre> manoeuvre, bool bumpless) {
+  if (!manoeuvre) {
+    throw InputError({.source = "flight",
+                      .field = "manoeuvre",
+                      .value = "none",
+                      .allowed = "a manoeuvre",
+                      .problem = "nothing to command"});
+  }
+  if (p_.status != FlightStatus::kFlying) {
+    return p_.status;
+  }
+  if (p_.manoeuvre_active) {
+    end_manoeuvre();
+  }
+  return start_manoeuvre(std::move(manoeuvre), bumpless);
+}
+
+FlightStatus Flight::start_manoeuvre(std::unique_ptr<Manoeuvre> manoeuvre, bool bumpless) {
+  ManoeuvreRecord record;
+  record.index = static_cast<int>(p_.records.size()) + 1;
+  record.type = manoeuvre->type();
+  record.start_time_s = p_.time_s;
+  record.gains = gains_here();  // scheduled at the start and then held (§3.3)
+  p_.records.push_back(record);
+  const std::string name = fmt::format("manoeuvre {} ({})", record.index, record.type);
+  const double steps = std::round(manoeuvre->duration_s() / dt_s_);
+  if (!(steps >= 0.0 && steps <= static_cast<double>(kMaxManoeuvreSteps))) {
+    return fail(
+        FlightStatus::kManoeuvreRejected,
+        fmt::format("{}: duration_s = {:g} is not a duration the loop can count: at most "
+                    "{} steps ({:.3g} s at {:g} Hz)",
+                    name, manoeuvre->duration_s(), kMaxManoeuvreSteps,
+                    static_cast<double>(kMaxManoeuvreSteps) * dt_s_, options_.simulation_rate_hz));
+  }
+  try {
+    manoeuvre->start(
+        ManoeuvreStart{*model_, p_.state, p_.derivative(), p_.inputs, record.gains, dt_s_});
+  } catch (const std::exception& error) {
+    // A design that cannot fly from this condition is an outcome of the
+    // flight so far, not bad input: the flight ends here.
+    return fail(FlightStatus::kManoeuvreRejected,
+                fmt::format("{} cannot start at t = {:.3f} s: {}", name, p_.time_s, error.what()));
+  }
+  manoeuvre_ = std::move(manoeuvre);
+  p_.manoeuvre_active = true;
+  p_.manoeuvre_step = 0;
+  // A manoeuvre of duration t_d is sampled t_d·rate times and its last
+  // sample is the next one's first: the report's manoeuvres end at
+  // t0 + t_d − Δt (Appendix E: 29.9833 s and 79.9667 s).
+  p_.manoeuvre_steps = std::max<std::int64_t>(0, static_cast<std::int64_t>(steps) - 1);
+  start_holds(manoeuvre_->flown_axes());
+  p_.transfer = Transfer{};
+  p_.transfer.pending = bumpless && options_.transfer_time_constant_s > 0.0;
+  if (observer_ != nullptr) {
+    observer_->on_manoeuvre_start(p_.records.back());
+  }
+  if (p_.manoeuvre_steps == 0) {
+    end_manoeuvre();
+  }
+  return p_.status;
+}
+
+void Flight::end_manoeuvre() {
+  ManoeuvreRecord& record = p_.records.back();
+  record.end_time_s = p_.time_s;
+  record.end = sample();
+  record.ended = true;
+  p_.manoeuvre_active = false;
+  // No manoeuvre flies any axis now: nothing is referenced.
+  p_.references = ManoeuvreReferences{};
+  p_.transfer = Transfer{};
+  start_holds(ManoeuvreAxes{false, false, false});
+  // The holds take over from the manoeuvre's controls as smoothly as a
+  // commanded manoeuvre would.
+  p_.transfer.pending = options_.unflown_axes == UnflownAxes::kHoldWingsAndSpeed &&
+                        options_.transfer_time_constant_s > 0.0;
+  if (observer_ != nullptr) {
+    observer_->on_manoeuvre_end(record);
+  }
+}
+
+bool Flight::done() const { return !p_.manoeuvre_active; }
+
+void Flight::apply_transfer(ManoeuvreCommand& command) {
+  Transfer& t = p_.transfer;
+  if (t.pending) {
+    // The difference the switch would make, carried and then washed out.
+    t.offset.stick_lon = p_.inputs.stick_lon - command.inputs.stick_lon;
+    t.offset.stick_lat = p_.inputs.stick_lat - command.inputs.stick_lat;
+    t.offset.pedal = p_.inputs.pedal - command.inputs.pedal;
+    t.offset.throttle_lever = p_.inputs.throttle_lever - command.inputs.throttle_lever;
+    t.decay = std::exp(-dt_s_ / options_.transfer_time_constant_s);
+    t.pending = false;
+    t.active = true;
+  } else if (t.active) {
+    t.offset.stick_lon *= t.decay;
+    t.offset.stick_lat *= t.decay;
+    t.offset.pedal *= t.decay;
+    t.offset.throttle_lever *= t.decay;
+  }
+  if (t.active) {
+    command.inputs.stick_lon += t.offset.stick_lon;
+    command.inputs.stick_lat += t.offset.stick_lat;
+    command.inputs.pedal += t.offset.pedal;
+    command.inputs.throttle_lever += t.offset.throttle_lever;
+    command.inputs = clamp_pilot_inputs(command.inputs);
+  }
+}
+
+ManoeuvreCommand Flight::decide_controls() {
+  ManoeuvreCommand command{p_.inputs, {}};
+  if (p_.manoeuvre_active) {
+    command = manoeuvre_->step(context());
+  }
+  if (options_.unflown_axes == UnflownAxes::kHoldWingsAndSpeed) {
+    p_.holds.apply(context(), command);
+  }
+  apply_transfer(command);
+  return command;
+}
+
+FlightStatus Flight::step() {
+  if (p_.status != FlightStatus::kFlying) {
+    return p_.status;
+  }
+  ManoeuvreCommand command;
+  try {
+    command = decide_controls();
+  } catch (const ComputationError& error) {
+    return fail(FlightStatus::kDiverged, error.what());
+  }
+  return integrate(command);
+}
+
+FlightStatus Flight::step(const PilotInputs& pilot) {
+  if (p_.status != FlightStatus::kFlying) {
+    return p_.status;
+  }
+  if (p_.manoeuvre_active) {
+    end_manoeuvre();  // the pilot took over
+  }
+  return integrate(ManoeuvreCommand{clamp_pilot_inputs(pilot), {}});
+}
+
+FlightStatus Flight::advance_to(double t_s) {
+  const double steps = std::ceil((t_s - p_.time_s) / dt_s_ - 0.5);
+  if (!std::isfinite(t_s) || steps > static_cast<double>(kMaxManoeuvreSteps)) {
+    throw InputError(
+        {.source = "flight",
+         .field = "advance_to t_s",
+         .value = fmt::format("{:g}", t_s),
+         .allowed = fmt::format("a finite time at most {} steps ahead", kMaxManoeuvreSteps),
+         .problem = "too far"});
+  }
+  for (double k = 0.0; k < steps && p_.status == FlightStatus::kFlying; k += 1.0) {
+    step();
+  }
+  return p_.status;
+}
+
+FlightStatus Flight::integrate(const ManoeuvreCommand& command) {
+  p_.inputs = command.inputs;
+  p_.references = command.references;
+  // The row of this instant: the state, the controls decided for the
+  // coming step and their references (the state's outputs do not depend on
+  // this step's inputs except through the inputs themselves).
+  if (should_output()) {
+    if (observer_ != nullptr) {
+      observer_->on_sample(sample());
+      if (p_.manoeuvre_active) {
+        observer_->on_progress(p_.time_s, p_.records.back());
+      }
+    }
+    p_.last_published_step = p_.step;
+  }
+  if (observer_ != nullptr && observer_->stop_requested()) {
+    return fail(FlightStatus::kInterrupted, "interrupted at the host's request");
+  }
+  AircraftState next;
+  try {
+    next = rk4_step(*model_, p_.state, p_.inputs, dt_s_, p_.scratch);
+  } catch (const ComputationError& error) {
+    return classify_step_failure(p_.state, error.what());
+  }
+  if (const FlightStatus verdict = check_next(next); verdict != FlightStatus::kFlying) {
+    return verdict;
+  }
+  AircraftDerivative& spare = p_.derivatives[1 - p_.current];
+  try {
+    evaluate(*model_, next, p_.inputs, p_.scratch, spare);
+  } catch (const ComputationError& error) {
+    return classify_step_failure(next, error.what());
+  }
+  p_.state = next;
+  p_.current = 1 - p_.current;
+  ++p_.step;
+  ++p_.manoeuvre_step;
+  p_.time_s = p_.time_origin_s + static_cast<double>(p_.step) * dt_s_;
+  if (p_.manoeuvre_active && p_.manoeuvre_step >= p_.manoeuvre_steps) {
+    end_manoeuvre();
+  }
+  return p_.status;
+}
+
+FlightStatus Flight::check_next(const AircraftState& next) {
+  if (const auto bad = first_non_finite(next)) {
+    return fail(FlightStatus::kDiverged,
+                fmt::format("state {} is not finite: the flight diverged", state_name(*bad)));
+  }
+  if (next.airframe.altitude_m <= 0.0) {
+    return fail(FlightStatus::kGroundContact,
+                ground_contact_reason(p_.state, p_.derivative(), p_.time_s));
+  }
+  const TableRange alpha = model_->database().alpha_range_deg();
+  const double alpha_deg = rad_to_deg(next.airframe.alpha_rad);
+  if (alpha_deg < alpha.min || alpha_deg > alpha.max) {
+    return fail(
+        FlightStatus::kLeftDatabase,
+        fmt::format("angle of attack {:.2f} deg left the database's range ({:g} to {:g} deg)",
+                    alpha_deg, alpha.min, alpha.max));
+  }
+  if (next.airframe.mass_kg <= empty_mass_kg_) {
+    return fail(FlightStatus::kFuelExhausted,
+                fmt::format("fuel exhausted at t = {:.3f} s: the mass reached the empty mass "
+                            "{:g} kg (the mass properties' empty_mass_kg)",
+                            p_.time_s + dt_s_, empty_mass_kg_));
+  }
+  return FlightStatus::kFlying;
+}
+
+FlightStatus Flight::classify_step_failure(const AircraftState& from, const std::string& what) {
+  // The RK4 stages look ahead up to a step: one that dips below the
+  // atmosphere's floor while descending is the aircraft meeting the ground.
+  const double climb_rate_mps = p_.derivative().rates.airframe.altitude_m;
+  if (from.airframe.altitude_m + 1.5 * climb_rate_mps * dt_s_ <= 0.0 && climb_rate_mps < 0.0) {
+    return fail(FlightStatus::kGroundContact,
+                ground_contact_reason(p_.state, p_.derivative(), p_.time_s));
+  }
+  return fail(FlightStatus::kDiverged, what);
+}
+
+FlightStatus Flight::fail(FlightStatus status, std::string reason) {
+  p_.status = status;
+  p_.failure = FlightFailure{status, std::move(reason), p_.time_s,
+                             static_cast<int>(p_.records.size()), sample()};
+  if (observer_ != nullptr) {
+    observer_->on_failure(*p_.failure);
+  }
+  return status;
+}
+
+void Flight::interrupt(const std::string& reason) {
+  if (p_.status == FlightStatus::kFlying) {
+    fail(FlightStatus::kInterrupted, reason);
+  }
+}
+
+Sample Flight::sample() const {
+  return make_sample(p_.time_s, static_cast<int>(p_.records.size()), p_.state, p_.inputs,
+                     p_.derivative().outputs, p_.references);
+}
+
+void Flight::publish_sample() {
+  if (p_.last_published_step == p_.step) {
+    return;
+  }
+  if (observer_ != nullptr) {
+    observer_->on_sample(sample());
+  }
+  p_.last_published_step = p_.step;
+}
+
+std::vector<OutOfRangeCount> Flight::out_of_range_lookups() const {
+  return p_.scratch.lookup.stats.entries();
+}
+
+FlightSnapshot Flight::get_state() const {
+  FlightSnapshot snapshot;
+  snapshot.data_->model = model_.get();
+  snapshot.data_->dt_s = dt_s_;
+  snapshot.data_->progress = p_;
+  snapshot.data_->manoeuvre = manoeuvre_ ? manoeuvre_->clone() : nullptr;
+  return snapshot;
+}
+
+void Flight::set_state(const FlightSnapshot& snapshot) {
+  const FlightSnapshot::Data& d = *snapshot.data_;
+  if (d.model != model_.get() || d.dt_s != dt_s_) {
+    throw InputError({.source = "flight",
+                      .field = "snapshot",
+                      .value = fmt::format("model {}, dt {:g} s",
+                                           d.model == model_.get() ? "same" : "other", d.dt_s),
+                      .allowed = "a snapshot of a flight of the same model at the same rate",
+                      .problem = "taken from another flight"});
+  }
+  p_ = d.progress;
+  manoeuvre_ = d.manoeuvre ? d.manoeuvre->clone() : nullptr;
+}
+
+namespace {
+
+FlightSummary trim_failure(TrimSummary trim, FlightObserver& observer, const Clock& clock) {
+  FlightSummary summary;
+  summary.trim = std::move(trim);
+  summary.failure = FlightFailure{
+      FlightStatus::kTrimFailed,
+      fmt::format("trim failed ({}): {}", to_string(summary.trim.status), summary.trim.message),
+      0.0, 0,
+      make_sample(0.0, 0, summary.trim.state, summary.trim.inputs, summary.trim.outputs, {})};
+  observer.on_failure(*summary.failure);
+  summary.wall_time_s = clock.seconds();
+  return summary;
+}
+
+void require_database(const FlightPlan& plan) {
+  if (!plan.database) {
+    throw InputError({.source = "flight plan",
+                      .field = "database",
+                      .value = "none",
+                      .allowed = "a loaded AircraftDatabase",
+                      .problem = "no database"});
+  }
+}
+
+}  // namespace
+
 FlightSummary fly(FlightPlan& plan, FlightObserver& observer) {
-  require_valid(plan);
-  Flight flight(plan, observer);
-  return flight.run();
+  FlightOptions options = plan.options;
+  options.gain_overrides = plan.gain_overrides;
+  require_valid(options);
+  require_database(plan);
+  const Clock clock;
+  const auto model = std::make_shared<const AircraftModel>(plan.database, plan.aircraft);
+  TrimSummary trimmed = trim(*model, plan.trim);
+  observer.on_trim(trimmed);
+  if (!trimmed.converged()) {
+    return trim_failure(std::move(trimmed), observer, clock);
+  }
+  Flight flight(model, trimmed, options);
+  flight.set_observer(&observer);
+  // The report's sequencing: each manoeuvre starts as its generator
+  // defines, from the state the previous one ended in.
+  for (const std::unique_ptr<Manoeuvre>& manoeuvre : plan.manoeuvres) {
+    flight.command(manoeuvre->clone(), /*bumpless=*/false);
+    while (!flight.done() && flight.step() == FlightStatus::kFlying) {
+    }
+    if (flight.status() != FlightStatus::kFlying) {
+      break;
+    }
+  }
+  if (flight.status() == FlightStatus::kFlying) {
+    flight.publish_sample();
+  }
+  FlightSummary summary;
+  summary.trim = std::move(trimmed);
+  summary.failure = flight.failure();
+  for (const ManoeuvreRecord& record : flight.manoeuvres()) {
+    if (record.ended) {
+      summary.manoeuvres.push_back(record);
+    }
+  }
+  summary.out_of_range_lookups = flight.out_of_range_lookups();
+  summary.steps = static_cast<long>(flight.steps());
+  summary.wall_time_s = clock.seconds();
+  return summary;
 }
 
 std::string flight_condition_report(const Sample& sample, UnitSystem units) {

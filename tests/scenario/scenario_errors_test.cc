@@ -323,12 +323,12 @@ TEST_CASE("a value out of range names the range", "[scenario]") {
   }
   SECTION("the output rate above the simulation rate") {
     json d = valid_document();
-    d["simulation_rate_hz"] = 50;
+    d["simulation_rate_hz"] = 80;
     d["output_rate_hz"] = 100;
     const auto p = only_problem(d);
     CHECK(p.path == "/output_rate_hz");
-    CHECK_THAT(p.message, Equals("100 Hz is above simulation_rate_hz (50 Hz)"));
-    CHECK_THAT(p.allowed, Contains("50, 25, 16.6667, 12.5, 10, 8.33333, ... Hz"));
+    CHECK_THAT(p.message, Equals("100 Hz is above simulation_rate_hz (80 Hz)"));
+    CHECK_THAT(p.allowed, Contains("80, 40, 26.6667, 20, 16, 13.3333, ... Hz"));
   }
   SECTION("an output rate that is not every k-th step") {
     json d = valid_document();

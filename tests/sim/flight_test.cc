@@ -36,6 +36,10 @@ class HoldControls : public Manoeuvre {
     command.references.altitude_m = start_altitude_m_;
     return command;
   }
+  ManoeuvreAxes flown_axes() const override { return {.lateral = false, .throttle = false}; }
+  std::unique_ptr<Manoeuvre> clone() const override {
+    return std::make_unique<HoldControls>(*this);
+  }
   int starts_ = 0;
 
  private:

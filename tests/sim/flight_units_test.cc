@@ -4,8 +4,8 @@
 #include <string>
 
 #include "f111/scenario/scenario.h"
-#include "f111/sim/flight.h"
 #include "f111/scenario/scenario_flight.h"
+#include "f111/sim/flight.h"
 #include "f111/trim/trim.h"
 #include "support/model_fixture.h"
 

@@ -14,8 +14,8 @@
 
 #include "f111/common/units.h"
 #include "f111/scenario/scenario.h"
-#include "f111/sim/flight.h"
 #include "f111/scenario/scenario_flight.h"
+#include "f111/sim/flight.h"
 
 namespace f111 {
 namespace {

@@ -250,6 +250,9 @@ class AircraftDatabase {
   const TableSet& propulsion() const { return propulsion_; }
   const TableSet& mass_properties() const { return mass_properties_; }
   const MomentReference& moment_reference() const { return moment_reference_; }
+  // The aircraft without fuel: the mass properties' metadata.empty_mass_kg,
+  // else the lightest mass their tables hold. Fuel burns down to it (A36).
+  double empty_mass_kg() const { return empty_mass_kg_; }
   // The aerodynamics file's "variant" ("windtunnel", "flighttest" or a user's name).
   const std::string& variant() const { return aerodynamics_.variant(); }
 
@@ -262,6 +265,7 @@ class AircraftDatabase {
   TableSet propulsion_;
   TableSet mass_properties_;
   MomentReference moment_reference_;
+  double empty_mass_kg_ = 0.0;
 };
 
 }  // namespace f111

@@ -60,6 +60,15 @@ struct ManoeuvreCommand {
   ManoeuvreReferences references;
 };
 
+// Which controls a manoeuvre flies (Table 7). A control it does not fly is
+// held at its start value; a host of the flight loop may hold the aircraft
+// instead (sim's UnflownAxes).
+struct ManoeuvreAxes {
+  bool longitudinal = true;  // stick_lon: every generator flies it
+  bool lateral = true;       // stick_lat (and pedal) through the bank controller
+  bool throttle = true;      // the lever: the velocity controller or a scripted profile
+};
+
 class Manoeuvre {
  public:
   virtual ~Manoeuvre() = default;
@@ -71,6 +80,11 @@ class Manoeuvre {
   virtual void start(const ManoeuvreStart& start) = 0;
   // The controls for [t, t + dt) and the references at t.
   virtual ManoeuvreCommand step(const ManoeuvreContext& context) = 0;
+  // The controls the manoeuvre flies; meaningful after start().
+  virtual ManoeuvreAxes flown_axes() const = 0;
+  // A deep copy with every controller, filter and reference state, for a
+  // flight's snapshots.
+  virtual std::unique_ptr<Manoeuvre> clone() const = 0;
 };
 
 }  // namespace f111

@@ -20,6 +20,7 @@
 #include "f111/control/controller_gains.h"
 #include "f111/manoeuvre/specs.h"
 #include "f111/scenario/scenario_problem.h"
+#include "f111/sim/flight.h"
 
 namespace f111 {
 
@@ -66,9 +67,10 @@ struct ScenarioLimits {
   // The wing sweep range (§2.2; Appendix E's trim prompt).
   static constexpr double kMinSweep_deg = 16.0;
   static constexpr double kMaxSweep_deg = 72.5;
-  // The simulation rates `f111sim run --rate-hz` accepts.
-  static constexpr double kMinSimulationRate_hz = 10.0;
-  static constexpr double kMaxSimulationRate_hz = 1000.0;
+  // The simulation rates a flight accepts (FlightOptions: RK4's stability
+  // bound for the model's fastest mode, with a margin).
+  static constexpr double kMinSimulationRate_hz = f111::kMinSimulationRate_hz;
+  static constexpr double kMaxSimulationRate_hz = f111::kMaxSimulationRate_hz;
 };
 
 // Every problem in the document at once (empty when valid). The overload

@@ -1,12 +1,24 @@
 #pragma once
 
-// The simulation loop (report §6.1): trim, then fly a sequence of
-// manoeuvres at the simulation rate with RK4, each starting from the state
-// the previous one ended in and with the controller gains rescheduled at
-// its start (§3.3). Samples go to an observer at the output rate; a flight
-// that leaves the model's domain stops with the reason, the time and the
-// state, and everything recorded up to then is kept.
+// The simulation loop (report §6.1) in two layers.
+//
+// `Flight` is the one flight loop: a steppable simulation of one aircraft
+// that a host clocks (Drake's Simulator over a Context, JSBSim's
+// FGFDMExec::Run()). It starts from a trim or any state, flies the active
+// manoeuvre at the simulation rate with RK4, takes manoeuvres on command at
+// any time (gains rescheduled at the start, §3.3), or one step at a time
+// under an external pilot, and reports how the flight stands as a status,
+// not an exception: ground contact, divergence, α out of the tables, fuel
+// exhausted. A failure latches: the last good state is kept and every
+// further step returns the same status until reset().
+//
+// `fly()` is the report's program on top of it: trim, then a sequence of
+// manoeuvres, each starting from the state the previous one ended in.
+// Samples go to an observer at the output rate; everything recorded up to a
+// failure is kept.
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,40 +29,58 @@
 #include "f111/control/controller_gains.h"
 #include "f111/database/table.h"
 #include "f111/io/sample.h"
+#include "f111/manoeuvre/axis_hold.h"
 #include "f111/manoeuvre/manoeuvre.h"
+#include "f111/manoeuvre/specs.h"
 #include "f111/trim/trim.h"
 
 namespace f111 {
 
+// The slowest simulation rate RK4 integrates the model at. The model with
+// its FCS has fast real closed-loop modes at −126 to −149 rad/s over the
+// envelope (linearised at Λ 16–72.5°, M 0.4–1.2, 400–40 000 ft; the test
+// "the rate floor covers the fastest mode of the model over the envelope"
+// recomputes them). RK4 is stable for λ·Δt on the negative real axis down
+// to −2.785, so the fastest needs Δt ≤ 2.785 / 149 s, i.e. at least 53.5 Hz:
+// at 50 Hz Appendix E flies with its ailerons 30° off the 100 Hz run, at
+// 40 Hz the pitch rate diverges. The floor is the report's own 60 Hz, a
+// 12 % margin over that bound.
+inline constexpr double kRk4StabilityLimit = 2.785;
+inline constexpr double kFastestModeMagnitude_radps = 149.0;
+inline constexpr double kMinSimulationRate_hz = 60.0;
+inline constexpr double kMaxSimulationRate_hz = 1000.0;
+
+// The longest manoeuvre (and advance_to span) the loop counts, in steps:
+// about 193 days at 60 Hz. Longer is refused rather than flown as nothing.
+inline constexpr std::int64_t kMaxManoeuvreSteps = 1'000'000'000;
+
+// What holds the controls a manoeuvre does not fly (Table 7: "held at
+// their start values").
+enum class UnflownAxes {
+  kHeldControls,      // the report: the stick or lever stays where it was
+  kHoldWingsAndSpeed  // a host's choice: φ controller to wings level, V controller to the start
+                      // speed
+};
+
 struct FlightOptions {
   double simulation_rate_hz = 60.0;
   double output_rate_hz = 10.0;  // simulation_rate_hz / output_rate_hz must be whole
-  bool IsValid(std::string* why) const;
-};
-
-struct FlightPlan {
-  std::shared_ptr<const AircraftDatabase> database;
-  AircraftConfig aircraft;
-  TrimCondition trim;
+  UnflownAxes unflown_axes = UnflownAxes::kHeldControls;
+  // A manoeuvre commanded by a host (Flight::command) starts from the
+  // controls in force: the difference between them and the new manoeuvre's
+  // first command decays with this time constant, so stick, pedal and lever
+  // stay continuous even where the report's controller has no integrator to
+  // preload (the altitude controller is PD). 0 switches it off.
+  double transfer_time_constant_s = 1.0;
   ControllerGainOverrides gain_overrides;
-  std::vector<std::unique_ptr<Manoeuvre>> manoeuvres;
-  FlightOptions options;
-};
-
-struct ManoeuvreRecord {
-  int index = 0;  // 1-based
-  std::string type;
-  double start_time_s = 0.0;
-  double end_time_s = 0.0;
-  ControllerGains gains;  // as scheduled at the start, with overrides
-  Sample end;             // the state the manoeuvre ended in
+  bool IsValid(std::string* why) const;
 };
 
 // How a flight stands. Everything but kFlying ends it; each end other
 // than a completed plan is reported as a FlightFailure, not thrown.
 enum class FlightStatus {
   kFlying,
-  kCompleted,          // the plan's manoeuvres are all flown
+  kCompleted,          // the plan's manoeuvres are all flown (fly())
   kTrimFailed,         // no equilibrium for the initial condition
   kManoeuvreRejected,  // a manoeuvre could not be designed at its start condition
   kGroundContact,      // the altitude reached zero
@@ -65,12 +95,200 @@ enum class FlightStatus {
 // "interrupted".
 const char* to_string(FlightStatus status);
 
+struct ManoeuvreRecord {
+  int index = 0;  // 1-based, in command order
+  std::string type;
+  double start_time_s = 0.0;
+  double end_time_s = 0.0;
+  ControllerGains gains;  // as scheduled at the start, with overrides
+  Sample end;             // the state the manoeuvre ended in
+  bool ended = false;     // false while it flies, or when it could not start
+};
+
 struct FlightFailure {
   FlightStatus status = FlightStatus::kDiverged;
   std::string reason;
   double time_s = 0.0;
   int manoeuvre = 0;
-  Sample state;
+  Sample state;  // the last good state
+};
+
+// Receives the flight as it is flown; every method has a default that does
+// nothing.
+class FlightObserver {
+ public:
+  virtual ~FlightObserver() = default;
+  virtual void on_trim(const TrimSummary& /*trim*/) {}
+  virtual void on_manoeuvre_start(const ManoeuvreRecord& /*record*/) {}
+  // At the output rate: the state at the start of a step with the controls
+  // decided for it and the references they track.
+  virtual void on_sample(const Sample& /*sample*/) {}
+  virtual void on_progress(double /*time_s*/, const ManoeuvreRecord& /*current*/) {}
+  virtual void on_manoeuvre_end(const ManoeuvreRecord& /*record*/) {}
+  virtual void on_failure(const FlightFailure& /*failure*/) {}
+  // Polled once a step: true ends the flight with FlightStatus::kInterrupted
+  // (e.g. a signal handler's flag), the outputs so far kept.
+  virtual bool stop_requested() { return false; }
+};
+
+// Everything that changes while flying, for checkpoints and branches:
+// time, aircraft, controls, the active manoeuvre with every controller,
+// filter and reference inside it, the holds and the transfer, the status.
+// Copyable; restoring one and stepping gives bit-identical results.
+class FlightSnapshot {
+ public:
+  FlightSnapshot();
+  FlightSnapshot(const FlightSnapshot& other);
+  FlightSnapshot& operator=(const FlightSnapshot& other);
+  FlightSnapshot(FlightSnapshot&&) noexcept;
+  FlightSnapshot& operator=(FlightSnapshot&&) noexcept;
+  ~FlightSnapshot();
+
+  double time_s() const;
+  const AircraftState& state() const;
+
+ private:
+  friend class Flight;
+  struct Data;
+  std::unique_ptr<Data> data_;
+};
+
+class Flight {
+ public:
+  // From any state (position and heading are in AircraftState) with the
+  // controls in force. Throws InputError for invalid options, a null model
+  // or a state the model cannot evaluate.
+  Flight(std::shared_ptr<const AircraftModel> model, const AircraftState& state,
+         const PilotInputs& inputs, FlightOptions options = {});
+  // From a converged trim; throws InputError, with the trim's reason,
+  // otherwise.
+  Flight(std::shared_ptr<const AircraftModel> model, const TrimSummary& trim,
+         FlightOptions options = {});
+
+  // Not owned; receives samples at the output rate, manoeuvre starts and
+  // ends, failures, and is asked whether to stop. nullptr for none.
+  void set_observer(FlightObserver* observer) { observer_ = observer; }
+
+  // Starts a manoeuvre now from the current state with the gains scheduled
+  // at this condition (§3.3). Ends the active one. With `bumpless` the
+  // controls stay continuous (FlightOptions::transfer_time_constant_s);
+  // without it the manoeuvre's own start applies (the report's sequencing).
+  // A design that cannot fly from here (e.g. an altitude band already
+  // passed) ends the flight with kManoeuvreRejected; an invalid spec throws
+  // InputError. Returns the status.
+  FlightStatus command(const ManoeuvreSpec& spec, bool bumpless = true);
+  FlightStatus command(std::unique_ptr<Manoeuvre> manoeuvre, bool bumpless = true);
+
+  // One step with the active manoeuvre (or, with none, the controls in
+  // force and the unflown-axes policy).
+  FlightStatus step();
+  // One step under an external pilot; ends the active manoeuvre (the pilot
+  // took over). The inputs are clamped to their travel.
+  FlightStatus step(const PilotInputs& pilot);
+  // Steps until time_s() reaches t_s (to within half a step) or the flight
+  // ends.
+  FlightStatus advance_to(double t_s);
+
+  // True with no active manoeuvre, or when it has flown its duration.
+  bool done() const;
+  double time_s() const { return p_.time_s; }
+  std::int64_t steps() const { return p_.step; }
+  double dt_s() const { return dt_s_; }
+  const AircraftState& state() const { return p_.state; }
+  const PilotInputs& inputs() const { return p_.inputs; }
+  // Evaluated at state() with inputs().
+  const AircraftOutputs& outputs() const { return p_.derivative().outputs; }
+  const AircraftDerivative& derivative() const { return p_.derivative(); }
+  const ManoeuvreReferences& references() const { return p_.references; }
+  // The current instant as an output row.
+  Sample sample() const;
+  FlightStatus status() const { return p_.status; }
+  // Why the flight ended, when it did not complete (status() not kFlying).
+  const std::optional<FlightFailure>& failure() const { return p_.failure; }
+  // Every manoeuvre commanded so far; the active one's end is not yet set.
+  const std::vector<ManoeuvreRecord>& manoeuvres() const { return p_.records; }
+  const AircraftModel& model() const { return *model_; }
+  const FlightOptions& options() const { return options_; }
+  // Table look-ups clamped at the database's edges so far.
+  std::vector<OutOfRangeCount> out_of_range_lookups() const;
+
+  // Publishes the current instant to the observer unless this step's
+  // sample went out already (the last row of a run).
+  void publish_sample();
+  // Ends the flight at the host's request (kInterrupted).
+  void interrupt(const std::string& reason);
+
+  FlightSnapshot get_state() const;
+  void set_state(const FlightSnapshot& snapshot);
+  // A new start at a state: no manoeuvre, status flying, time kept unless
+  // given.
+  void reset(const AircraftState& state, const PilotInputs& inputs,
+             std::optional<double> time_s = std::nullopt);
+
+ private:
+  friend class FlightSnapshot;
+  struct Transfer {
+    PilotInputs offset;    // controls in force − the new manoeuvre's first command
+    double decay = 0.0;    // per step, exp(−Δt/τ)
+    bool pending = false;  // set at a bumpless command, taken at its first step
+    bool active = false;
+  };
+  // Everything that changes while flying except the manoeuvre itself.
+  struct Progress {
+    AircraftScratch scratch;
+    AircraftState state;
+    PilotInputs inputs;
+    // The evaluation at the state and the next step's, which becomes current
+    // once it is good (no copy on the step path).
+    std::array<AircraftDerivative, 2> derivatives;
+    int current = 0;
+    const AircraftDerivative& derivative() const { return derivatives[current]; }
+    ManoeuvreReferences references;
+    double time_s = 0.0;
+    double time_origin_s = 0.0;  // time_s = time_origin_s + step·Δt
+    std::int64_t step = 0;
+    std::int64_t last_published_step = -1;
+    std::int64_t manoeuvre_step = 0;
+    std::int64_t manoeuvre_steps = 0;  // t_d·rate − 1 (the report's sequencing)
+    bool manoeuvre_active = false;
+    std::vector<ManoeuvreRecord> records;
+    AxisHold holds;
+    Transfer transfer;
+    FlightStatus status = FlightStatus::kFlying;
+    std::optional<FlightFailure> failure;
+  };
+
+  FlightStatus start_manoeuvre(std::unique_ptr<Manoeuvre> manoeuvre, bool bumpless);
+  ManoeuvreCommand decide_controls();
+  void apply_transfer(ManoeuvreCommand& command);
+  FlightStatus integrate(const ManoeuvreCommand& command);
+  void end_manoeuvre();
+  FlightStatus fail(FlightStatus status, std::string reason);
+  FlightStatus check_next(const AircraftState& next);
+  FlightStatus classify_step_failure(const AircraftState& from, const std::string& what);
+  ControllerGains gains_here() const;
+  void start_holds(const ManoeuvreAxes& flown);
+  ManoeuvreContext context() const;
+  bool should_output() const { return p_.step % output_every_ == 0; }
+
+  std::shared_ptr<const AircraftModel> model_;
+  FlightOptions options_;
+  double dt_s_ = 1.0 / 60.0;
+  std::int64_t output_every_ = 1;
+  double empty_mass_kg_ = 0.0;
+  FlightObserver* observer_ = nullptr;
+  Progress p_;
+  std::unique_ptr<Manoeuvre> manoeuvre_;
+};
+
+// fly(): the report's program.
+struct FlightPlan {
+  std::shared_ptr<const AircraftDatabase> database;
+  AircraftConfig aircraft;
+  TrimCondition trim;
+  ControllerGainOverrides gain_overrides;
+  std::vector<std::unique_ptr<Manoeuvre>> manoeuvres;
+  FlightOptions options;
 };
 
 struct FlightSummary {
@@ -88,25 +306,11 @@ struct FlightSummary {
   std::string FullReport(UnitSystem units = UnitSystem::kSI) const;
 };
 
-// Receives the flight as it is flown; every method has a default that does
-// nothing.
-class FlightObserver {
- public:
-  virtual ~FlightObserver() = default;
-  virtual void on_trim(const TrimSummary& /*trim*/) {}
-  virtual void on_manoeuvre_start(const ManoeuvreRecord& /*record*/) {}
-  virtual void on_sample(const Sample& /*sample*/) {}
-  virtual void on_progress(double /*time_s*/, const ManoeuvreRecord& /*current*/) {}
-  virtual void on_manoeuvre_end(const ManoeuvreRecord& /*record*/) {}
-  virtual void on_failure(const FlightFailure& /*failure*/) {}
-  // Polled once a step: true ends the flight with FlightStatus::kInterrupted
-  // (e.g. a signal handler's flag), the outputs so far kept.
-  virtual bool stop_requested() { return false; }
-};
-
-// Flies the plan. Throws InputError only for invalid options or plan; a
-// trim that cannot be found or a flight that diverges is reported in the
-// summary (failure) rather than thrown.
+// Flies the plan on a Flight: trims, then each manoeuvre in turn with the
+// report's sequencing (a manoeuvre of duration t_d ends at t0 + t_d − Δt
+// and its last sample is the next one's first). Throws InputError only for
+// invalid options or plan; a trim that cannot be found or a flight that
+// ends early is reported in the summary (failure) rather than thrown.
 FlightSummary fly(FlightPlan& plan, FlightObserver& observer);
 
 // The report's end-of-manoeuvre flight-condition block for a sample, in the
