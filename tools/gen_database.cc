@@ -1,6 +1,7 @@
 // Generates the open F-111C database (docs/database.md) from the models in
 // tools/gen_database/:
-//   gen_database                     write the files into <source>/data/database
+//   gen_database                     write the files (JSON and the binary form
+//                                    beside each, table_binary.h) into <source>/data/database
 //   gen_database --output-dir DIR    write them into DIR
 //   gen_database --check DIR         exit 1 unless DIR holds exactly what would be written
 //   gen_database --summary           print the calibration only
@@ -10,12 +11,14 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "f111/build_config.h"
 #include "f111/common/error.h"
+#include "f111/database/table_binary.h"
 #include "f111/database/table_io.h"
 #include "gen_database/calibration.h"
 #include "gen_database/tables.h"
@@ -68,13 +71,31 @@ int check(const std::vector<GeneratedFile>& files, const std::filesystem::path& 
   int stale = 0;
   for (const GeneratedFile& file : files) {
     const std::filesystem::path path = directory / file.name;
-    if (read_file(path) != f111::format_table_set(file.tables)) {
-      std::cerr << path.string() << ": differs from what tools/gen_database.cc generates; "
-                << "regenerate with gen_database\n";
-      ++stale;
+    const std::string text = f111::format_table_set(file.tables);
+    const std::filesystem::path binary = f111::binary_table_path(path);
+    for (const auto& [written, expected] :
+         {std::pair{path, text},
+          std::pair{binary, f111::encode_binary_table_set(file.tables, text)}}) {
+      if (read_file(written) != expected) {
+        std::cerr << written.string() << ": differs from what tools/gen_database.cc generates; "
+                  << "regenerate with gen_database\n";
+        ++stale;
+      }
     }
   }
   return stale == 0 ? 0 : 1;
+}
+
+// The binary form beside the JSON (table_binary.h), tied to its exact text.
+void write_binary(const TableSet& tables, const std::filesystem::path& json_path) {
+  const std::filesystem::path path = f111::binary_table_path(json_path);
+  std::ofstream stream(path, std::ios::binary | std::ios::trunc);
+  stream << f111::encode_binary_table_set(tables, f111::format_table_set(tables));
+  stream.close();
+  if (!stream) {
+    throw std::runtime_error("cannot write " + path.string());
+  }
+  std::cout << "wrote " << path.string() << "\n";
 }
 
 int write(const std::vector<GeneratedFile>& files, const std::filesystem::path& directory) {
@@ -83,6 +104,7 @@ int write(const std::vector<GeneratedFile>& files, const std::filesystem::path& 
     const std::filesystem::path path = directory / file.name;
     f111::save_table_set(file.tables, path);
     std::cout << "wrote " << path.string() << "\n";
+    write_binary(file.tables, path);
   }
   return 0;
 }

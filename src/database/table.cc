@@ -152,28 +152,24 @@ void validate_data(const std::string& table, const std::vector<TableAxis>& axes,
   }
 }
 
-// FNV-1a over the bytes of the values, so that equal tables get equal ids
+// FNV-1a style over the values, a 64-bit word per step (a byte per step
+// cost milliseconds per database load), so that equal tables get equal ids
 // without any process-wide counter.
 class Fingerprint {
  public:
-  void add_bytes(const void* bytes, std::size_t count) {
-    const auto* p = static_cast<const unsigned char*>(bytes);
-    for (std::size_t i = 0; i < count; ++i) {
-      hash_ = (hash_ ^ p[i]) * kPrime;
-    }
-  }
+  void add_word(std::uint64_t word) { hash_ = std::rotl((hash_ ^ word) * kPrime, 27); }
   void add(double value) {
     // +0 and -0 compare equal, so they must hash equal.
     const double canonical = value == 0.0 ? 0.0 : value;
-    const auto bits = std::bit_cast<std::uint64_t>(canonical);
-    add_bytes(&bits, sizeof bits);
+    add_word(std::bit_cast<std::uint64_t>(canonical));
   }
   void add(std::string_view text) {
-    const std::uint64_t size = text.size();
-    add_bytes(&size, sizeof size);
-    add_bytes(text.data(), text.size());
+    add_word(text.size());
+    for (const char c : text) {
+      add_word(static_cast<unsigned char>(c));
+    }
   }
-  std::uint64_t value() const { return hash_; }
+  std::uint64_t value() const { return hash_ ^ (hash_ >> 31); }
 
  private:
   static constexpr std::uint64_t kPrime = 1099511628211ULL;

@@ -1,11 +1,16 @@
 #include "f111/database/table_io.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <set>
 #include <span>
@@ -13,6 +18,7 @@
 #include <vector>
 
 #include "f111/common/error.h"
+#include "f111/database/table_binary.h"
 
 namespace f111 {
 namespace {
@@ -332,21 +338,108 @@ TableSet parse_table_set(const nlohmann::json& j, const std::string& source_name
   return set;
 }
 
+namespace {
+
+// A file mapped read-only (page-cache pages, no copy): the database files
+// are megabytes and are read once.
+class MappedFile {
+ public:
+  explicit MappedFile(const std::filesystem::path& file) {
+    const int descriptor = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+    if (descriptor < 0) {
+      return;
+    }
+    struct stat info {};
+    if (::fstat(descriptor, &info) == 0 && !S_ISREG(info.st_mode)) {
+      read_stream(descriptor);  // a pipe or device: no mapping
+    } else if (::fstat(descriptor, &info) == 0) {
+      size_ = static_cast<std::size_t>(info.st_size);
+      opened_ = true;
+      if (size_ > 0) {
+        void* address =
+            ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, descriptor, 0);
+        opened_ = address != MAP_FAILED;
+        data_ = opened_ ? static_cast<const char*>(address) : nullptr;
+      }
+    }
+    ::close(descriptor);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  ~MappedFile() {
+    if (data_ != nullptr) {
+      ::munmap(const_cast<char*>(data_), size_);
+    }
+  }
+  bool opened() const { return opened_; }
+  std::string_view text() const {
+    return data_ == nullptr ? std::string_view(copy_) : std::string_view(data_, size_);
+  }
+
+ private:
+  void read_stream(int descriptor) {
+    char buffer[65536];
+    ssize_t n = 0;
+    while ((n = ::read(descriptor, buffer, sizeof buffer)) > 0) {
+      copy_.append(buffer, static_cast<std::size_t>(n));
+    }
+    opened_ = n == 0;
+  }
+
+  std::string copy_;
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+  bool opened_ = false;
+};
+
+// The binary form beside the file, if there is one and it was made from
+// exactly this text; otherwise a note saying why it is ignored.
+std::optional<TableSet> load_binary_beside(const std::filesystem::path& file,
+                                           std::string_view json_text) {
+  const std::filesystem::path binary = binary_table_path(file);
+  std::error_code error;
+  if (!std::filesystem::exists(binary, error)) {
+    return std::nullopt;
+  }
+  std::string reason;
+  if (const MappedFile bytes(binary); bytes.opened()) {
+    try {
+      return decode_binary_table_set(bytes.text(), json_text, file.string());
+    } catch (const std::exception& refused) {
+      reason = refused.what();
+    }
+  } else {
+    reason = "cannot be read";
+  }
+  std::cerr << "f111sim: note: " << binary.string() << " ignored (" << reason << "); reading "
+            << file.string() << "\n";
+  return std::nullopt;
+}
+
+}  // namespace
+
 TableSet load_table_set(const std::filesystem::path& file) {
   const std::string source = file.string();
-  std::ifstream stream(file);
-  if (!stream) {
+  const MappedFile text(file);
+  if (!text.opened()) {
     throw InputError(InputErrorDetail{
         source, "(file)", source, "a readable f111sim-tables/1 JSON file", "cannot open the file"});
   }
+  if (std::optional<TableSet> binary = load_binary_beside(file, text.text())) {
+    return std::move(*binary);
+  }
+  return parse_table_set_text(text.text(), source);
+}
+
+TableSet parse_table_set_text(std::string_view text, const std::string& source_name) {
   json document;
   try {
-    document = json::parse(stream, DuplicateKeyCheck(source));
+    document = json::parse(text, DuplicateKeyCheck(source_name));
   } catch (const json::exception& error) {
-    throw InputError(InputErrorDetail{source, "(JSON)", "", "valid JSON",
+    throw InputError(InputErrorDetail{source_name, "(JSON)", "", "valid JSON",
                                       fmt::format("cannot parse: {}", error.what())});
   }
-  return parse_table_set(document, source);
+  return parse_table_set(document, source_name);
 }
 
 nlohmann::json to_json(const TableSet& set) {

@@ -18,8 +18,14 @@ namespace f111 {
 
 inline constexpr std::string_view kTableFormat = "f111sim-tables/1";
 
-// Reads and validates a file; rejects duplicate keys in any object.
+// Reads and validates a file; rejects duplicate keys in any object. If a
+// binary form made from exactly this file lies beside it (table_binary.h),
+// the tables are read from that instead (bit-identical, much faster); a
+// stale or foreign one is ignored with a note on stderr.
 TableSet load_table_set(const std::filesystem::path& file);
+
+// The JSON path alone: parses and validates the text of a table file.
+TableSet parse_table_set_text(std::string_view text, const std::string& source_name);
 
 // Validates an already-parsed document; source_name names it in errors.
 TableSet parse_table_set(const nlohmann::json& j, const std::string& source_name);

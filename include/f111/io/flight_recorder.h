@@ -1,11 +1,17 @@
 #pragma once
 
 // Streams a flight's samples into an output folder: all.csv and the
-// report's subset files (§6.2). Every row is flushed as it is written, so
-// that a run that fails part-way leaves valid files up to the failure.
+// report's subset files (§6.2). Each sample is formatted once; the subset
+// rows reuse the formatted fields of their columns. Rows are buffered and
+// written every flush_every_rows rows or flush_interval, whichever comes
+// first, and on flush() and destruction, so that a run that fails part-way
+// (an exception unwinding the observer, a failure the loop reports) leaves
+// every file with all rows up to the failure and no partial row.
 
+#include <chrono>
+#include <cstddef>
 #include <filesystem>
-#include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,27 +19,68 @@
 
 namespace f111 {
 
+// An output file could not be written (full disk, I/O error, ...): a
+// failure during a run (exit 1), not bad input. what() names the file.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RecorderOptions {
+  std::size_t flush_every_rows = 256;
+  std::chrono::milliseconds flush_interval{500};
+
+  bool IsValid() const { return flush_every_rows > 0 && flush_interval.count() >= 0; }
+};
+
 class FlightRecorder {
  public:
   // Creates the folder if needed; throws InputError naming it when it
   // cannot be created or a file cannot be opened.
-  explicit FlightRecorder(const std::filesystem::path& out_dir);
+  explicit FlightRecorder(const std::filesystem::path& out_dir, RecorderOptions options = {});
+  FlightRecorder(const FlightRecorder&) = delete;
+  FlightRecorder& operator=(const FlightRecorder&) = delete;
+  FlightRecorder(FlightRecorder&& other) noexcept;
+  FlightRecorder& operator=(FlightRecorder&& other) noexcept;
+  // Flushes what is buffered; an error there cannot be thrown, so call
+  // flush() first where it must be reported.
+  ~FlightRecorder();
 
+  // Throws OutputError if a due flush fails.
   void write(const Sample& sample);
+  // Writes every buffered row; throws OutputError naming the file if the
+  // write fails (the file is cut back to its last whole row).
+  void flush();
   int rows_written() const { return rows_; }
   const std::filesystem::path& out_dir() const { return out_dir_; }
 
  private:
   struct File {
-    std::ofstream stream;
-    std::vector<const Column*> columns;
+    std::filesystem::path path;
+    int descriptor = -1;
+    std::vector<std::size_t> columns;  // indices into all_columns()
+    std::string pending;               // whole rows not yet written
+    long long written_bytes = 0;       // bytes in the file, all whole rows
   };
+  void format_fields(const Sample& sample);
+  void append_row(File& file);
+  void flush_file(File& file);
+  void close_all() noexcept;
+
   std::filesystem::path out_dir_;
+  RecorderOptions options_;
   std::vector<File> files_;
+  std::string fields_;                   // this sample's formatted fields
+  std::vector<std::size_t> field_ends_;  // end offset of each column's field
+  std::chrono::steady_clock::time_point last_flush_;
+  std::size_t rows_pending_ = 0;
   int rows_ = 0;
 };
 
 // "nan" for NaN, otherwise the shortest text that reads back to ~1e-10.
 std::string format_value(double value);
+
+// The same, appended to out (no allocation beyond out's growth).
+void append_value(std::string& out, double value);
 
 }  // namespace f111
