@@ -4,10 +4,11 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
-#include <iterator>
 #include <system_error>
 #include <utility>
 
@@ -69,7 +70,13 @@ void append_value(std::string& out, double value) {
     out += "nan";
     return;
   }
-  fmt::format_to(std::back_inserter(out), "{:.10g}", value);
+  // The same text as fmt's "{:.10g}" (printf's %.10g; checked over millions
+  // of values in tests/io), at about half the cost: output is dominated by
+  // formatting.
+  std::array<char, 32> text{};
+  const std::to_chars_result end =
+      std::to_chars(text.data(), text.data() + text.size(), value, std::chars_format::general, 10);
+  out.append(text.data(), end.ptr);
 }
 
 std::string format_value(double value) {

@@ -170,6 +170,7 @@ TEST_CASE("the recorder streams all.csv and the report's subset files") {
   } record(dir);
   const FlightSummary summary = fly(plan, record);
   REQUIRE(summary.ok());
+  record.recorder.flush();  // rows are buffered (flush_every_rows)
   const std::string all = read_file(dir / "all.csv");
   const std::string header = all.substr(0, all.find('\n'));
   for (const char* column : {"t_s",

@@ -1,0 +1,196 @@
+#include "f111/io/flight_recorder.h"
+
+#include <fmt/format.h>
+
+#include <bit>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "f111/common/error.h"
+
+namespace f111 {
+namespace {
+
+using Catch::Matchers::Contains;
+
+std::filesystem::path scratch_dir(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::path(F111_TEST_BINARY_DIR) / "tests" / "io_recorder" / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+std::string read_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// A sample whose fields exercise the formatting: NaN references, negative
+// zero, tiny and huge magnitudes, integers.
+Sample awkward_sample(int k) {
+  Sample s;
+  s.time_s = k / 60.0;
+  s.manoeuvre = k;
+  s.state.airframe.tas_mps = 237.123456789012345 + k;
+  s.state.airframe.alpha_rad = -0.0;
+  s.state.airframe.beta_rad = 1e-300;
+  s.state.airframe.xe_m = 1.23456789e12;
+  s.state.airframe.psiw_rad = -3.0;
+  s.state.airframe.mass_kg = 30000.0;
+  s.inputs.throttle_lever = std::numeric_limits<double>::infinity();
+  s.references.tas_mps = std::nan("");
+  return s;
+}
+
+// The row as the recorder wrote it before it buffered: format_value of
+// each column, joined by commas.
+std::string expected_row(const Sample& s, std::span<const std::string_view> names) {
+  std::string row;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) {
+      row += ',';
+    }
+    row += format_value(column_value(s, names[i]));
+  }
+  return row + '\n';
+}
+
+std::vector<std::string_view> all_names() {
+  std::vector<std::string_view> names;
+  for (const Column& column : all_columns()) {
+    names.push_back(column.name);
+  }
+  return names;
+}
+
+TEST_CASE("every file's rows are format_value of their columns, each field formatted once") {
+  const std::filesystem::path dir = scratch_dir("rows");
+  std::string all = "";
+  std::vector<std::string> subsets(subset_files().size());
+  {
+    FlightRecorder recorder(dir);
+    for (int k = 0; k < 5; ++k) {
+      const Sample s = awkward_sample(k);
+      recorder.write(s);
+      all += expected_row(s, all_names());
+      for (std::size_t f = 0; f < subsets.size(); ++f) {
+        subsets[f] += expected_row(s, subset_files()[f].columns);
+      }
+    }
+  }
+  const std::string written = read_file(dir / "all.csv");
+  CHECK(written.substr(written.find('\n') + 1) == all);
+  CHECK_THAT(written, Contains(",nan,"));
+  for (std::size_t f = 0; f < subsets.size(); ++f) {
+    const std::string text = read_file(dir / std::string(subset_files()[f].file_name));
+    CHECK(text.substr(text.find('\n') + 1) == subsets[f]);
+  }
+}
+
+TEST_CASE("format_value keeps its semantics") {
+  CHECK(format_value(std::nan("")) == "nan");
+  CHECK(format_value(-0.0) == "-0");
+  CHECK(format_value(0.1) == "0.1");
+  CHECK(format_value(1.0 / 3.0) == "0.3333333333");
+  CHECK(format_value(1.23456789e12) == "1.23456789e+12");
+  CHECK(format_value(std::numeric_limits<double>::infinity()) == "inf");
+}
+
+TEST_CASE("format_value is fmt's {:.10g} for every kind of double") {
+  std::mt19937_64 random(16);
+  std::uniform_real_distribution<double> wide(-1e6, 1e6);
+  int differing = 0;
+  const auto check = [&differing](double value) {
+    if (!std::isnan(value) && format_value(value) != fmt::format("{:.10g}", value)) {
+      ++differing;
+    }
+  };
+  for (int i = 0; i < 200000; ++i) {
+    check(std::bit_cast<double>(random()));  // any bit pattern: all exponents
+    check(wide(random));
+    check(std::round(wide(random) * 1000.0) / 1000.0);  // few digits
+    check(wide(random) * 1e-7);
+  }
+  for (const double value : {0.0, -0.0, 1e10, 1e-5, 1e-4, 9999999999.5, 1e21, 5e-324,
+                             1.7976931348623157e308, -std::numeric_limits<double>::infinity()}) {
+    check(value);
+  }
+  CHECK(differing == 0);
+}
+
+TEST_CASE("rows are written every flush_every_rows rows, on flush() and on destruction") {
+  const std::filesystem::path dir = scratch_dir("flush");
+  {
+    FlightRecorder recorder(dir, RecorderOptions{3, std::chrono::hours(1)});
+    CHECK(lines(read_file(dir / "all.csv")) == 1);  // the header at once
+    recorder.write(awkward_sample(0));
+    recorder.write(awkward_sample(1));
+    CHECK(lines(read_file(dir / "all.csv")) == 1);
+    recorder.write(awkward_sample(2));
+    CHECK(lines(read_file(dir / "all.csv")) == 4);
+    recorder.write(awkward_sample(3));
+    recorder.flush();
+    CHECK(lines(read_file(dir / "long.csv")) == 5);
+    recorder.write(awkward_sample(4));
+  }
+  for (const char* file : {"all.csv", "long.csv", "lat.csv", "xyz.csv", "mass.csv", "drag.csv"}) {
+    INFO(file);
+    CHECK(lines(read_file(dir / file)) == 6);
+  }
+}
+
+TEST_CASE("a failure unwinding past the recorder leaves every row up to it") {
+  const std::filesystem::path dir = scratch_dir("unwind");
+  try {
+    FlightRecorder recorder(dir);
+    for (int k = 0; k < 7; ++k) {
+      recorder.write(awkward_sample(k));
+    }
+    throw ComputationError("diverged");
+  } catch (const ComputationError&) {
+  }
+  CHECK(lines(read_file(dir / "all.csv")) == 8);
+  CHECK(lines(read_file(dir / "drag.csv")) == 8);
+}
+
+TEST_CASE("a write error is reported naming the file") {
+  if (!std::filesystem::exists("/dev/full")) {
+    WARN("no /dev/full on this system: the write-error check is not run");
+    return;
+  }
+  const std::filesystem::path dir = scratch_dir("full");
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_symlink("/dev/full", dir / "lat.csv");
+  // The header is written at once, so the full disk shows in the constructor.
+  CHECK_THROWS_MATCHES(FlightRecorder(dir), OutputError,
+                       Catch::Matchers::Message("cannot write " + (dir / "lat.csv").string() +
+                                                ": No space left on device"));
+}
+
+TEST_CASE("a recorder can be moved and the moved-to one keeps writing") {
+  const std::filesystem::path dir = scratch_dir("move");
+  {
+    FlightRecorder first(dir);
+    first.write(awkward_sample(0));
+    FlightRecorder second(std::move(first));
+    second.write(awkward_sample(1));
+    CHECK(second.rows_written() == 2);
+  }
+  CHECK(lines(read_file(dir / "all.csv")) == 3);
+}
+
+}  // namespace
+}  // namespace f111
