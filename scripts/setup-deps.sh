@@ -15,6 +15,7 @@ packages=(
   python3                   # the CLI contract tests parse JSON output with it
   python3-jsonschema        # tests/scenario: shipped scenarios against docs/scenario.schema.json
   python3-matplotlib        # f111sim-plot: report-style figures of runs and studies (headless Agg)
+  parallel                  # tests/batch: a matrix flown as shards under GNU parallel, then merged
 )
 
 missing=()

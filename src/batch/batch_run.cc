@@ -82,6 +82,8 @@ class RecordingObserver : public FlightObserver {
     figures_.add(sample);
   }
   const CaseFigures& figures() const { return figures_; }
+  // Writes the buffered rows; a write error (full disk) fails the case.
+  void flush() { recorder_.flush(); }
 
  private:
   FlightRecorder recorder_;
@@ -107,6 +109,7 @@ void fly_case(const Matrix& matrix, const Scenario& scenario,
   FlightPlan plan = make_flight_plan(scenario, std::move(database));
   RecordingObserver observer(case_dir, matrix);
   const FlightSummary summary = fly(plan, observer);
+  observer.flush();
   write_json(case_dir / "summary.json", to_json(summary, scenario.raw));
   result.figures = observer.figures().values(summary);
   result.ok = summary.ok();

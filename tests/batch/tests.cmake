@@ -55,3 +55,12 @@ set_tests_properties("batch: --no-plots writes the tables and no figures, exit 0
 add_test(NAME "batch: a matrix with a bad pointer exits 2 naming the axis"
   COMMAND bash -c "$<TARGET_FILE:f111sim_app> batch \"$0\" --out \"$1\" 2>&1 | grep -q \"axis 'case': pointer '/aircraft/mas_kg' does not resolve\"; s=(\${PIPESTATUS[@]}); test \${s[0]} = 2 -a \${s[1]} = 0"
     ${CMAKE_CURRENT_LIST_DIR}/bad_pointer_matrix.json ${PROJECT_BINARY_DIR}/studies/bad_pointer)
+
+# Scale-out (issue 16): the study's matrix as 4 shards under GNU parallel, merged, equals the
+# unsharded run case for case. Skipped, saying why, where `parallel` is not installed.
+add_test(NAME "batch: 4 shards under GNU parallel merge to the unsharded index"
+  COMMAND ${CMAKE_CURRENT_LIST_DIR}/shard_parallel_test.sh $<TARGET_FILE:f111sim_app>
+    ${PROJECT_SOURCE_DIR}/data/studies/velocity_bleed_off.json
+    ${PROJECT_BINARY_DIR}/studies/shard_parallel)
+set_tests_properties("batch: 4 shards under GNU parallel merge to the unsharded index"
+  PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
