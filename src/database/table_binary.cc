@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstring>
@@ -230,8 +231,12 @@ std::string encode_binary_table_set(const TableSet& set, std::string_view json_t
 
 TableSet decode_binary_table_set(std::string_view bytes, std::string_view json_text,
                                  const std::string& source) {
-  if (bytes.size() < 8 || load_u64(bytes.data() + bytes.size() - 8) !=
-                              table_text_checksum(bytes.substr(0, bytes.size() - 8))) {
+  if (bytes.size() < kMagic.size() || !std::equal(kMagic.begin(), kMagic.end(), bytes.begin())) {
+    throw BinaryTableRefused("not an f111sim binary table file");
+  }
+  if (bytes.size() < kMagic.size() + 8 ||
+      load_u64(bytes.data() + bytes.size() - 8) !=
+          table_text_checksum(bytes.substr(0, bytes.size() - 8))) {
     throw BinaryTableRefused("damaged (its own checksum does not match)");
   }
   Reader in(bytes.substr(0, bytes.size() - 8));

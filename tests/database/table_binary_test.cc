@@ -105,12 +105,14 @@ TEST_CASE("a binary table file made from another JSON text is refused as stale")
 TEST_CASE("a foreign, damaged, truncated or other-version binary is refused") {
   const Fixture f;
   CHECK(f.refusal(f.binary, f.json_text) == "(accepted)");
-  CHECK_THAT(f.refusal("not a table file at all", f.json_text), Contains("damaged"));
+  CHECK_THAT(f.refusal("{\"format\": \"f111sim-tables/1\"}", f.json_text),
+             Contains("not an f111sim binary table file"));
   std::string damaged = f.binary;
   damaged[damaged.size() / 2] ^= 0x10;
   CHECK_THAT(f.refusal(damaged, f.json_text), Contains("damaged"));
   CHECK_THAT(f.refusal(f.binary.substr(0, 100), f.json_text), Contains("damaged"));
-  CHECK_THAT(f.refusal("", f.json_text), Contains("damaged"));
+  CHECK_THAT(f.refusal("", f.json_text), Contains("not an f111sim binary table file"));
+  CHECK_THAT(f.refusal(f.binary.substr(0, 12), f.json_text), Contains("damaged"));
   // A well-formed file of another version: re-encode with the version bumped
   // and the trailing checksum recomputed, so only the version is wrong.
   std::string other = f.binary.substr(0, f.binary.size() - 8);
