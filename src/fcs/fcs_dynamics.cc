@@ -234,4 +234,87 @@ FcsState fcs_trim_state(double elevator_rad, double lagged_throttle) {
   return state;
 }
 
+namespace {
+
+// DC value of a notch stage's position state: x_pos = input / w^2 (x_rate = 0),
+// and its output equals its input.
+double notch_position_at_rest(const NotchStage& stage, double input) {
+  return input / stage.omega_squared;
+}
+
+// G7 at rest (C35-C37): the chain of lags driven by the roll rate in deg/s.
+struct RollModelAtRest {
+  double x37, x38, x39;
+};
+RollModelAtRest roll_model_at_rest(double roll_rate_degps) {
+  RollModelAtRest m{};
+  m.x37 = roll_rate_degps / kRollModelPole1_radps;
+  m.x38 = (roll_rate_degps - kRollModelCoupling1_radps * m.x37) / kRollModelPole2_radps;
+  m.x39 =
+      (roll_rate_degps - kRollModelCoupling2_radps * m.x38 - kRollModelCoupling1_radps * m.x37) /
+      kRollModelPole3_radps;
+  return m;
+}
+
+void pitch_channel_at_rest(const PilotDemands& d, const FcsSensors& s, const FcsConfig& config,
+                           double elevator_deg, FcsSteadyState& out) {
+  FcsState& x = out.state;
+  const double qfb_degps = composite_pitch_rate_feedback_degps(s, config);  // C20, at rest
+  x.x15 = d.pitch_rate_demand_degps / kStickLagPole_radps;                  // C10
+  x.x26 = qfb_degps / kPitchModelStage1Product_radps2;                      // C21-C22
+  x.x28 = (kPitchModelDirectFeed * qfb_degps - kPitchModelStateFeed_radps2 * x.x26) /
+          kPitchModelStage2Product_radps2;  // C23-C24
+  out.pitch_error_degps = -(kStickLagPole_radps * x.x15 + kPitchModelStage2Product_radps2 * x.x28);
+  const double error = out.pitch_error_degps;
+  x.x17 = notch_position_at_rest(kPitchNotch50, error);                // C11-C12
+  x.x19 = notch_position_at_rest(kPitchNotch85, error);                // C13-C14
+  x.x21 = config.pitch_gain * error / kDamperOmegaSquared_radps2;      // C15-C16
+  x.x22 = kDamperOmegaSquared_radps2 * x.x21 / kSeriesTrimPole_radps;  // C17
+  x.x24 = elevator_deg / kActuatorOutputScale_deg;
+  // C19 at rest: the series trim carries what the stick and damper do not.
+  x.x23 = (elevator_deg - d.elevator_demand_deg - kDamperOmegaSquared_radps2 * x.x21) /
+          kSeriesTrimOutputScale_deg;
+}
+
+void roll_channel_at_rest(const PilotDemands& d, const FcsSensors& s, const FcsConfig& config,
+                          FcsState& x) {
+  x.x29 = d.roll_rate_demand_degps / kStickLagPole_radps;  // C25
+  const RollModelAtRest model = roll_model_at_rest(kDegPerRad * s.p_radps);
+  x.x37 = model.x37;
+  x.x38 = model.x38;
+  x.x39 = model.x39;
+  const double error = -(kStickLagPole_radps * x.x29 + kRollModelOutputScale * x.x39);
+  x.x31 = notch_position_at_rest(kRollNotch45, error);                                   // C26-C27
+  x.x33 = notch_position_at_rest(kRollNotch78, error);                                   // C28-C29
+  x.x35 = config.roll_gain * error / kDamperOmegaSquared_radps2;                         // C31-C32
+  const double aileron_deg = d.aileron_demand_deg + kDamperOmegaSquared_radps2 * x.x35;  // C33
+  x.x36 = aileron_deg / kActuatorOutputScale_deg;
+  x.x50 = d.spoiler_demand_deg / kActuatorOutputScale_deg;  // C34
+}
+
+void yaw_channel_at_rest(const PilotDemands& d, const FcsSensors& s, const FcsConfig& config,
+                         FcsState& x) {
+  x.x40 = kDegPerRad * s.r_radps;  // C38: the washout passes no steady yaw rate
+  const double lateral_g = lateral_acceleration_g(s, config);       // C39, at rest
+  x.x44 = notch_position_at_rest(kLateralAccelNotch60, lateral_g);  // C40-C41
+  x.x45 = lateral_g / kLateralAccelLagPole_radps;                   // C42
+  x.x48 = lateral_g / kDamperOmegaSquared_radps2;                   // C43-C44
+  const double rudder_deg = d.rudder_demand_deg + kDamperOmegaSquared_radps2 * x.x48;  // C45
+  x.x49 = rudder_deg / kActuatorOutputScale_deg;
+}
+
+}  // namespace
+
+FcsSteadyState fcs_steady_state(const PilotDemands& demands, const FcsSensors& steady,
+                                const FcsConfig& config, double elevator_rad,
+                                double lagged_throttle) {
+  FcsSteadyState out;
+  pitch_channel_at_rest(demands, steady, config, rad_to_deg(elevator_rad), out);
+  roll_channel_at_rest(demands, steady, config, out.state);
+  yaw_channel_at_rest(demands, steady, config, out.state);
+  out.state.x51 = lagged_throttle;  // C46
+  out.surfaces = surfaces(out.state);
+  return out;
+}
+
 }  // namespace f111

@@ -24,7 +24,12 @@ nlohmann::json to_json(const TrimSummary& summary) {
         {"tas_dot_mps2", summary.tas_dot_residual_mps2},
         {"q_dot_radps2", summary.q_dot_residual_radps2},
         {"max_state_derivative", summary.max_equilibrium_residual},
-        {"max_state_derivative_state", summary.max_equilibrium_residual_state}}},
+        {"max_state_derivative_state", summary.max_equilibrium_residual_state},
+        {"beta_dot_radps", summary.beta_dot_residual_radps},
+        {"p_dot_radps2", summary.p_dot_residual_radps2},
+        {"r_dot_radps2", summary.r_dot_residual_radps2},
+        {"pitch_loop_degps", summary.pitch_loop_residual_degps},
+        {"side_force_g", summary.lateral_accel_residual_g}}},
   };
   if (summary.status == TrimStatus::kOutOfRange) {
     return out;
@@ -48,6 +53,16 @@ nlohmann::json to_json(const TrimSummary& summary) {
       {"cl", o.aero.lift},
       {"normal_accel_g", o.airframe.normal_accel_g},
       {"series_trim_x23", summary.state.fcs.x23},
+      {"an_g", summary.load_factor_g},
+      {"p_radps", a.p_radps},
+      {"q_radps", a.q_radps},
+      {"r_radps", a.r_radps},
+      {"gamma_deg", rad_to_deg(summary.gamma_rad)},
+      {"turn_rate_degps", rad_to_deg(summary.turn_rate_radps)},
+      {"aileron_deg", rad_to_deg(o.surfaces.aileron_rad)},
+      {"rudder_deg", rad_to_deg(o.surfaces.rudder_rad)},
+      {"stick_lat", summary.inputs.stick_lat},
+      {"pedal", summary.inputs.pedal},
   });
   return out;
 }

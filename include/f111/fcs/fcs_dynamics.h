@@ -89,6 +89,22 @@ SurfaceDeflections surfaces(const FcsState& state);
 // lever position (x51), and every other state is zero.
 FcsState fcs_trim_state(double elevator_rad, double lagged_throttle);
 
+// The FCS at rest in any steady flight (stage two of a general trim): every
+// filter at its DC value for the held pilot demands and the sensed steady
+// motion (`steady` with its derivative fields zero), the elevator actuator at
+// `elevator_rad` carried by the series trim (C19), the engine lag at
+// `lagged_throttle`. The pitch loop rests only when the stick's rate demand
+// cancels the composite feedback (C20); pitch_error_degps is what is left
+// (the trim drives it to zero).
+struct FcsSteadyState {
+  FcsState state;
+  double pitch_error_degps = 0.0;  // -(u5 + qfb), zero at equilibrium
+  SurfaceDeflections surfaces;     // D1-D4 of `state`
+};
+FcsSteadyState fcs_steady_state(const PilotDemands& demands, const FcsSensors& steady,
+                                const FcsConfig& config, double elevator_rad,
+                                double lagged_throttle);
+
 // The FCS states in the report's order, for packing into vectors, printing
 // and numerical linearisation.
 struct FcsStateField {

@@ -36,7 +36,23 @@ struct TrimCondition {
   // Exactly one of the two.
   std::optional<double> mach;
   std::optional<double> tas_mps;
-  double heading_rad = 0.0;  // ψ = ψw of the trimmed flight
+  double heading_rad = 0.0;  // ψ of the trimmed flight (= ψw unless sideslipping)
+
+  // Steady motions beyond straight and level (docs/trim.md). With none set
+  // (the defaults) the trim is today's wings-level one, bit for bit.
+  // A steady coordinated turn, by at most one of: the load factor normal to
+  // the flight path N (φ ≈ arccos(1/N) level), the turn rate ψ̇, or the bank.
+  std::optional<double> turn_load_factor;
+  std::optional<double> turn_rate_radps;
+  std::optional<double> bank_rad;
+  // A wings-level pull-up at the instant of level flight: q = g (N − 1) / V.
+  std::optional<double> pullup_load_factor;
+  // A steady climb (> 0) or descent: the air-path climb angle γ.
+  double gamma_rad = 0.0;
+  // A steady-heading sideslip: β held, bank, aileron and rudder found.
+  std::optional<double> sideslip_rad;
+
+  bool wings_level() const;  // none of the above: the original §2.4 trim
 };
 
 struct TrimOptions {
@@ -59,6 +75,8 @@ enum class TrimStatus {
   kLiftLimit,           // required lift beyond CLmax, or α beyond the table
   kElevatorLimit,       // pitching moment cannot be balanced by the stabilator
   kNoConvergence,
+  kStickLimit,  // a stick (longitudinal or lateral) at its stop
+  kPedalLimit,  // the rudder pedal at its stop
 };
 
 const char* to_string(TrimStatus status);
@@ -86,6 +104,20 @@ struct TrimSummary {
   double q_dot_residual_radps2 = 0.0;
   double max_equilibrium_residual = 0.0;
   std::string max_equilibrium_residual_state;
+  // The further equations of a general trim (zero for wings-level): β̇, ṗ,
+  // ṙ, the pitch command loop at rest (deg/s), and the coordination (lateral
+  // specific force, g).
+  double beta_dot_residual_radps = 0.0;
+  double p_dot_residual_radps2 = 0.0;
+  double r_dot_residual_radps2 = 0.0;
+  double pitch_loop_residual_degps = 0.0;
+  double lateral_accel_residual_g = 0.0;
+
+  // The steady motion found: ψ̇ (turns), γ, and the load factor normal to the
+  // flight path (A33 / g; the report's body-axis x13 is outputs.airframe).
+  double turn_rate_radps = 0.0;
+  double gamma_rad = 0.0;
+  double load_factor_g = 0.0;
 
   TrimCondition condition;
   double sweep_deg = 0.0;
@@ -109,6 +141,10 @@ struct TrimSummary {
 // Ye nmi (altitude ft and angles deg in both).
 std::string flight_condition_block(const AircraftState& state, const PilotInputs& inputs,
                                    const AircraftOutputs& outputs, UnitSystem units);
+
+// The load factor normal to the flight path, g: the air-path z acceleration
+// of A33 with thrust, positive up (1 in level flight, 1/cos φ in a level turn).
+double path_load_factor_g(const AircraftOutputs& outputs);
 
 // Trims `model` at `condition`. Never throws for a condition that cannot be
 // trimmed: the summary says why. Throws InputError only for options that
