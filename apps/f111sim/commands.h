@@ -15,6 +15,7 @@ inline constexpr int kExitBadInput = 2;
 // in `*exit_status` when the subcommand runs.
 void add_atmosphere_command(CLI::App& parent, int* exit_status);
 void add_trim_command(CLI::App& parent, int* exit_status);
+void add_linearize_command(CLI::App& parent, int* exit_status);
 void add_run_commands(CLI::App& parent, int* exit_status);
 void add_validate_command(CLI::App& parent, int* exit_status);
 void add_track_command(CLI::App& parent, int* exit_status);

@@ -32,15 +32,16 @@ int main(int argc, char** argv) {
   int exit_status = kExitOk;
   add_atmosphere_command(app, &exit_status);
   add_trim_command(app, &exit_status);
+  add_linearize_command(app, &exit_status);
   add_run_commands(app, &exit_status);
   add_validate_command(app, &exit_status);
   add_track_command(app, &exit_status);
   add_batch_command(app, &exit_status);
 
   if (argc > 1 && argv[1][0] != '-' && !is_subcommand(app, argv[1])) {
-    std::cerr
-        << "f111sim: unknown command '" << argv[1]
-        << "'; commands: atmosphere, trim, run, validate, track, batch (see f111sim --help)\n";
+    std::cerr << "f111sim: unknown command '" << argv[1]
+              << "'; commands: atmosphere, trim, linearize, run, validate, track, batch (see "
+                 "f111sim --help)\n";
     return kExitBadInput;
   }
   try {

@@ -10,6 +10,8 @@
 
 #include "f111/aircraft/state_vector.h"
 #include "f111/common/error.h"
+#include "f111/common/units.h"
+#include "f111/fcs/fcs_dynamics.h"
 
 namespace f111 {
 namespace {
@@ -127,8 +129,59 @@ bool LinearizeOptions::IsValid(std::string* why) const {
   return true;
 }
 
+namespace {
+
+constexpr std::string_view kOutputNames[] = {"an_g",    "alpha_rad", "beta_rad", "q_radps",
+                                             "p_radps", "r_radps",   "tas_mps",  "altitude_m"};
+constexpr Eigen::Index kOutputCount = 8;
+
+// The outputs of LinearModel: an_g is A33 / g, the specific force normal to
+// the flight path (1 in level flight); the rest are states.
+Eigen::VectorXd output_vector(const AircraftState& x, const AircraftOutputs& o) {
+  const AirframeState& a = x.airframe;
+  Eigen::VectorXd y(kOutputCount);
+  y << o.airframe.air_path_accelerations.azw_mps2 / kGravity_mps2, a.alpha_rad, a.beta_rad,
+      a.q_radps, a.p_radps, a.r_radps, a.tas_mps, a.altitude_m;
+  return y;
+}
+
+struct RateAndOutput {
+  AircraftStateVector rate;
+  Eigen::VectorXd output;
+};
+
+struct Perturbed {
+  RateAndOutput plus;
+  RateAndOutput minus;
+  double h = 0.0;
+};
+
+void store_column(const Perturbed& p, const std::vector<std::size_t>& kept, Eigen::Index column,
+                  Eigen::MatrixXd& state_matrix, Eigen::MatrixXd& output_matrix) {
+  const AircraftStateVector diff = (p.plus.rate - p.minus.rate) / (2.0 * p.h);
+  for (Eigen::Index row = 0; row < state_matrix.rows(); ++row) {
+    state_matrix(row, column) =
+        diff[static_cast<Eigen::Index>(kept[static_cast<std::size_t>(row)])];
+  }
+  output_matrix.col(column) = (p.plus.output - p.minus.output) / (2.0 * p.h);
+}
+
+}  // namespace
+
+AircraftState no_rates() {
+  AircraftState rates;
+  rates.fcs.x51 = 0.0;
+  return rates;
+}
+
 LinearModel linearize(const AircraftModel& model, const AircraftState& state,
                       const PilotInputs& inputs, const LinearizeOptions& options) {
+  return linearize(model, state, inputs, options, no_rates());
+}
+
+LinearModel linearize(const AircraftModel& model, const AircraftState& state,
+                      const PilotInputs& inputs, const LinearizeOptions& options,
+                      const AircraftState& steady_rates) {
   std::string why;
   if (!options.IsValid(&why)) {
     throw InputError({.source = "linearize options",
@@ -140,19 +193,26 @@ LinearModel linearize(const AircraftModel& model, const AircraftState& state,
   AircraftScratch scratch;
   const std::vector<std::size_t> kept = retained_states();
   const AircraftStateVector x0 = pack(state);
-  auto rate = [&](const AircraftStateVector& x, const PilotInputs& u) {
-    return pack(derivatives(model, unpack(x), u, scratch));
+  auto evaluate_at = [&](const AircraftStateVector& x, const PilotInputs& u) {
+    AircraftDerivative derivative;
+    const AircraftState s = unpack(x);
+    evaluate(model, s, u, scratch, derivative);
+    return RateAndOutput{pack(derivative.rates), output_vector(s, derivative.outputs)};
   };
-  require_equilibrium(rate(x0, inputs), kept, options.equilibrium_tolerance);
+  require_equilibrium(evaluate_at(x0, inputs).rate - pack(steady_rates), kept,
+                      options.equilibrium_tolerance);
 
   const auto n = static_cast<Eigen::Index>(kept.size());
   LinearModel linear;
   linear.a.resize(n, n);
   linear.b.resize(n, kInputCount);
+  linear.c.resize(kOutputCount, n);
+  linear.d.resize(kOutputCount, kInputCount);
   for (std::size_t i : kept) {
     linear.state_names.emplace_back(state_name(i));
   }
   linear.input_names = {"stick_lon", "stick_lat", "pedal", "throttle_lever"};
+  linear.output_names.assign(std::begin(kOutputNames), std::end(kOutputNames));
 
   for (Eigen::Index column = 0; column < n; ++column) {
     const auto index = static_cast<Eigen::Index>(kept[static_cast<std::size_t>(column)]);
@@ -161,10 +221,8 @@ LinearModel linearize(const AircraftModel& model, const AircraftState& state,
     AircraftStateVector minus = x0;
     plus[index] += h;
     minus[index] -= h;
-    const AircraftStateVector diff = (rate(plus, inputs) - rate(minus, inputs)) / (2.0 * h);
-    for (Eigen::Index row = 0; row < n; ++row) {
-      linear.a(row, column) = diff[static_cast<Eigen::Index>(kept[static_cast<std::size_t>(row)])];
-    }
+    store_column({evaluate_at(plus, inputs), evaluate_at(minus, inputs), h}, kept, column, linear.a,
+                 linear.c);
   }
   for (int column = 0; column < kInputCount; ++column) {
     const double h = options.perturbation;
@@ -172,10 +230,8 @@ LinearModel linearize(const AircraftModel& model, const AircraftState& state,
     PilotInputs minus = inputs;
     input_ref(plus, column) += h;
     input_ref(minus, column) -= h;
-    const AircraftStateVector diff = (rate(x0, plus) - rate(x0, minus)) / (2.0 * h);
-    for (Eigen::Index row = 0; row < n; ++row) {
-      linear.b(row, column) = diff[static_cast<Eigen::Index>(kept[static_cast<std::size_t>(row)])];
-    }
+    store_column({evaluate_at(x0, plus), evaluate_at(x0, minus), h}, kept, column, linear.b,
+                 linear.d);
   }
   return linear;
 }
@@ -199,30 +255,259 @@ AircraftModes identify_modes(const LinearModel& linear) {
   return modes;
 }
 
-LinearModel bare_airframe(const LinearModel& full) {
-  constexpr std::string_view kRigidBody[] = {"alpha_rad", "beta_rad",  "tas_mps",
-                                             "p_radps",   "q_radps",   "r_radps",
-                                             "phi_rad",   "theta_rad", "altitude_m"};
+namespace {
+
+std::vector<std::string_view> states_of(StateSet set) {
+  switch (set) {
+    case StateSet::kLongitudinal:
+      return {"alpha_rad", "tas_mps", "q_radps", "theta_rad", "altitude_m"};
+    case StateSet::kLateral:
+      return {"beta_rad", "p_radps", "r_radps", "phi_rad"};
+    default:
+      return {"alpha_rad", "beta_rad", "tas_mps",   "p_radps",   "q_radps",
+              "r_radps",   "phi_rad",  "theta_rad", "altitude_m"};
+  }
+}
+
+// The bare airframe's inputs: the actuator states (D1–D4: surface = 20 x
+// in degrees) and the lagged throttle (D5), per radian and per lever unit.
+struct ActuatorInput {
+  std::string_view state;
+  std::string_view input;
+  double state_per_input;
+};
+constexpr double kActuatorStatePerRad = kDegPerRad / kActuatorOutputScale_deg;
+constexpr ActuatorInput kActuatorInputs[] = {{"x24", "elevator_rad", kActuatorStatePerRad},
+                                             {"x36", "aileron_rad", kActuatorStatePerRad},
+                                             {"x49", "rudder_rad", kActuatorStatePerRad},
+                                             {"x50", "spoiler_rad", kActuatorStatePerRad},
+                                             {"x51", "throttle_lagged", 1.0}};
+
+Eigen::Index index_of(const std::vector<std::string>& names, std::string_view name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    throw ComputationError(fmt::format("linear model has no state {}", name));
+  }
+  return static_cast<Eigen::Index>(it - names.begin());
+}
+
+}  // namespace
+
+const char* to_string(StateSet set) {
+  switch (set) {
+    case StateSet::kFull:
+      return "full";
+    case StateSet::kRigidBody:
+      return "rigid-body";
+    case StateSet::kLongitudinal:
+      return "longitudinal";
+    case StateSet::kLateral:
+      return "lateral";
+  }
+  return "unknown";
+}
+
+LinearModel select_states(const LinearModel& full, StateSet set) {
+  if (set == StateSet::kFull) {
+    return full;
+  }
   std::vector<Eigen::Index> rows;
   LinearModel bare;
-  for (std::size_t i = 0; i < full.state_names.size(); ++i) {
-    if (std::find(std::begin(kRigidBody), std::end(kRigidBody), full.state_names[i]) !=
-        std::end(kRigidBody)) {
-      rows.push_back(static_cast<Eigen::Index>(i));
-      bare.state_names.push_back(full.state_names[i]);
-    }
+  for (std::string_view name : states_of(set)) {
+    rows.push_back(index_of(full.state_names, name));
+    bare.state_names.emplace_back(name);
   }
   const auto n = static_cast<Eigen::Index>(rows.size());
+  constexpr auto kInputs = static_cast<Eigen::Index>(std::size(kActuatorInputs));
   bare.a.resize(n, n);
-  bare.b.resize(n, full.b.cols());
-  for (Eigen::Index r = 0; r < n; ++r) {
-    for (Eigen::Index c = 0; c < n; ++c) {
-      bare.a(r, c) = full.a(rows[static_cast<std::size_t>(r)], rows[static_cast<std::size_t>(c)]);
+  bare.b.resize(n, kInputs);
+  bare.c.resize(full.c.rows(), n);
+  bare.d.resize(full.c.rows(), kInputs);
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const Eigen::Index from = rows[static_cast<std::size_t>(c)];
+    for (Eigen::Index r = 0; r < n; ++r) {
+      bare.a(r, c) = full.a(rows[static_cast<std::size_t>(r)], from);
     }
-    bare.b.row(r) = full.b.row(rows[static_cast<std::size_t>(r)]);
+    bare.c.col(c) = full.c.col(from);
   }
-  bare.input_names = full.input_names;
+  for (Eigen::Index k = 0; k < kInputs; ++k) {
+    const ActuatorInput& input = kActuatorInputs[k];
+    const Eigen::Index from = index_of(full.state_names, input.state);
+    for (Eigen::Index r = 0; r < n; ++r) {
+      bare.b(r, k) = full.a(rows[static_cast<std::size_t>(r)], from) * input.state_per_input;
+    }
+    bare.d.col(k) = full.c.col(from) * input.state_per_input;
+    bare.input_names.emplace_back(input.input);
+  }
+  bare.output_names = full.output_names;
   return bare;
+}
+
+LinearModel bare_airframe(const LinearModel& full) {
+  return select_states(full, StateSet::kRigidBody);
+}
+
+namespace {
+
+ModeSummary summarize(std::string name, const Mode& mode) {
+  ModeSummary m;
+  m.name = std::move(name);
+  m.found = mode.found;
+  if (!mode.found) {
+    return m;
+  }
+  m.eigenvalue = mode.eigenvalue;
+  m.natural_frequency_radps = mode.natural_frequency_radps;
+  m.damping_ratio = mode.damping_ratio;
+  const double two_pi = 2.0 * 3.14159265358979323846;
+  m.period_s = mode.eigenvalue.imag() != 0.0 ? two_pi / std::abs(mode.eigenvalue.imag()) : 0.0;
+  m.time_to_half_or_double_s = mode.eigenvalue.real() != 0.0
+                                   ? std::log(2.0) / std::abs(mode.eigenvalue.real())
+                                   : std::numeric_limits<double>::infinity();
+  return m;
+}
+
+// Level of a value against Level 1..3 bounds [lo, hi] (lower first);
+// 4 when outside Level 3.
+struct Band {
+  double lo;
+  double hi;
+};
+int level_in(double value, const Band (&levels)[3]) {
+  for (int i = 0; i < 3; ++i) {
+    if (value >= levels[i].lo && value <= levels[i].hi) {
+      return i + 1;
+    }
+  }
+  return 4;
+}
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string band_text(const Band& b, const char* unit) {
+  if (b.hi == kInf) {
+    return fmt::format(">= {:g} {}", b.lo, unit);
+  }
+  if (b.lo == -kInf) {
+    return fmt::format("<= {:g} {}", b.hi, unit);
+  }
+  return fmt::format("{:g} to {:g} {}", b.lo, b.hi, unit);
+}
+
+FlyingQualityCheck check(std::string criterion, double value, std::string unit,
+                         const Band (&levels)[3], std::string source, bool found = true) {
+  FlyingQualityCheck c;
+  c.criterion = std::move(criterion);
+  c.value = value;
+  c.level = found ? level_in(value, levels) : 0;
+  c.level1_limits = band_text(levels[0], unit.c_str());
+  c.unit = std::move(unit);
+  c.source = std::move(source);
+  return c;
+}
+
+int category_index(FlightPhaseCategory c) { return static_cast<int>(c); }
+
+// MIL-F-8785C §3.2.2.1.1, Figures 1 (A), 2 (B), 3 (C): CAP bounds, g⁻¹ s⁻².
+constexpr Band kCap[3][3] = {{{0.28, 3.6}, {0.16, 10.0}, {0.16, kInf}},
+                             {{0.085, 3.6}, {0.038, 10.0}, {0.038, kInf}},
+                             {{0.16, 3.6}, {0.096, 10.0}, {0.096, kInf}}};
+// The same figures' minimum ωsp, rad/s (Class IV).
+constexpr Band kShortPeriodFrequency[3][3] = {{{1.0, kInf}, {0.6, kInf}, {0.0, kInf}},
+                                              {{0.0, kInf}, {0.0, kInf}, {0.0, kInf}},
+                                              {{0.87, kInf}, {0.6, kInf}, {0.0, kInf}}};
+// Table IV (§3.2.2.1.2): short-period damping ratio.
+constexpr Band kShortPeriodDamping[3][3] = {{{0.35, 1.30}, {0.25, 2.00}, {0.15, kInf}},
+                                            {{0.30, 2.00}, {0.20, 2.00}, {0.15, kInf}},
+                                            {{0.35, 1.30}, {0.25, 2.00}, {0.15, kInf}}};
+// §3.2.1.2: phugoid damping (Level 3 is a time to double >= 55 s, checked
+// apart).
+constexpr Band kPhugoidDamping[3] = {{0.04, kInf}, {0.0, kInf}, {-kInf, kInf}};
+// Table VI (§3.3.1.1), Class IV: minimum ζd, ζd ωnd (rad/s), ωnd (rad/s).
+struct DutchRollMinima {
+  double zeta, zeta_omega, omega;
+};
+constexpr DutchRollMinima kDutchRoll[3][3] = {
+    {{0.19, 0.35, 1.0}, {0.02, 0.05, 0.4}, {0.02, -kInf, 0.4}},
+    {{0.08, 0.15, 0.4}, {0.02, 0.05, 0.4}, {0.02, -kInf, 0.4}},
+    {{0.08, 0.15, 1.0}, {0.02, 0.05, 0.4}, {0.02, -kInf, 0.4}}};
+// Table IX (§3.3.1.2), Class IV: maximum roll-mode time constant, s.
+constexpr Band kRollTimeConstant[3][3] = {{{0.0, 1.0}, {0.0, 1.4}, {0.0, 10.0}},
+                                          {{0.0, 1.4}, {0.0, 3.0}, {0.0, 10.0}},
+                                          {{0.0, 1.0}, {0.0, 1.4}, {0.0, 10.0}}};
+// Table VIII (§3.3.1.3), Class IV: minimum time to double of an unstable
+// spiral, s (a stable spiral meets every level).
+constexpr Band kSpiralDoubling[3][3] = {{{12.0, kInf}, {8.0, kInf}, {4.0, kInf}},
+                                        {{20.0, kInf}, {8.0, kInf}, {4.0, kInf}},
+                                        {{20.0, kInf}, {8.0, kInf}, {4.0, kInf}}};
+
+int dutch_roll_level(const Mode& m, const DutchRollMinima (&levels)[3]) {
+  const double zeta = m.damping_ratio;
+  const double wn = m.natural_frequency_radps;
+  for (int i = 0; i < 3; ++i) {
+    if (zeta >= levels[i].zeta && zeta * wn >= levels[i].zeta_omega && wn >= levels[i].omega) {
+      return i + 1;
+    }
+  }
+  return 4;
+}
+
+}  // namespace
+
+std::vector<ModeSummary> summarize_modes(const AircraftModes& modes) {
+  return {summarize("short_period", modes.short_period), summarize("phugoid", modes.phugoid),
+          summarize("dutch_roll", modes.dutch_roll), summarize("roll", modes.roll),
+          summarize("spiral", modes.spiral)};
+}
+
+FlyingQualities assess_flying_qualities(const AircraftModes& modes, double n_alpha_g_per_rad,
+                                        FlightPhaseCategory category) {
+  const int k = category_index(category);
+  FlyingQualities q;
+  q.category = category;
+  q.n_alpha_g_per_rad = n_alpha_g_per_rad;
+  const Mode& sp = modes.short_period;
+  q.cap_per_g_s2 = sp.found && n_alpha_g_per_rad > 0.0
+                       ? sp.natural_frequency_radps * sp.natural_frequency_radps / n_alpha_g_per_rad
+                       : 0.0;
+  const char* figure = k == 0 ? "Figure 1" : (k == 1 ? "Figure 2" : "Figure 3");
+  q.checks.push_back(check("control_anticipation_parameter", q.cap_per_g_s2, "1/(g s^2)", kCap[k],
+                           fmt::format("MIL-F-8785C 3.2.2.1.1, {}", figure),
+                           sp.found && n_alpha_g_per_rad > 0.0));
+  q.checks.push_back(check("short_period_frequency", sp.natural_frequency_radps, "rad/s",
+                           kShortPeriodFrequency[k],
+                           fmt::format("MIL-F-8785C 3.2.2.1.1, {}", figure), sp.found));
+  q.checks.push_back(check("short_period_damping", sp.damping_ratio, "", kShortPeriodDamping[k],
+                           "MIL-F-8785C 3.2.2.1.2, Table IV", sp.found));
+  const Mode& ph = modes.phugoid;
+  FlyingQualityCheck phugoid = check("phugoid_damping", ph.damping_ratio, "", kPhugoidDamping,
+                                     "MIL-F-8785C 3.2.1.2", ph.found);
+  constexpr double kPhugoidLevel3Doubling_s = 55.0;
+  if (ph.found && ph.damping_ratio < 0.0 &&
+      std::log(2.0) / ph.eigenvalue.real() < kPhugoidLevel3Doubling_s) {
+    phugoid.level = 4;
+  }
+  q.checks.push_back(phugoid);
+  const Mode& dr = modes.dutch_roll;
+  FlyingQualityCheck dutch = check("dutch_roll_damping", dr.damping_ratio, "", kPhugoidDamping,
+                                   "MIL-F-8785C 3.3.1.1, Table VI (Class IV)", dr.found);
+  dutch.level = dr.found ? dutch_roll_level(dr, kDutchRoll[k]) : 0;
+  dutch.level1_limits =
+      fmt::format("zeta >= {:g}, zeta wn >= {:g} rad/s, wn >= {:g} rad/s", kDutchRoll[k][0].zeta,
+                  kDutchRoll[k][0].zeta_omega, kDutchRoll[k][0].omega);
+  q.checks.push_back(dutch);
+  const Mode& roll = modes.roll;
+  const double tau_r =
+      roll.found && roll.eigenvalue.real() < 0.0 ? -1.0 / roll.eigenvalue.real() : kInf;
+  q.checks.push_back(check("roll_time_constant", tau_r, "s", kRollTimeConstant[k],
+                           "MIL-F-8785C 3.3.1.2, Table IX (Class IV)", roll.found));
+  const Mode& spiral = modes.spiral;
+  const double doubling = spiral.found && spiral.eigenvalue.real() > 0.0
+                              ? std::log(2.0) / spiral.eigenvalue.real()
+                              : kInf;
+  q.checks.push_back(check("spiral_time_to_double", doubling, "s", kSpiralDoubling[k],
+                           "MIL-F-8785C 3.3.1.3, Table VIII (Class IV)", spiral.found));
+  return q;
 }
 
 std::complex<double> least_stable_eigenvalue(const LinearModel& linear, double neutral_tolerance) {

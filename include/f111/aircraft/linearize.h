@@ -25,17 +25,47 @@ struct LinearizeOptions {
 // states less those that do not feed back in still air over a flat Earth
 // (the four horizontal positions, Ze, both headings) and the mass; the
 // inputs are stick_lon, stick_lat, pedal and throttle_lever.
+//
+// y = C x + D u are the outputs engineers read (output_names): an_g, the
+// load factor normal to the flight path (A33 / g); alpha_rad, beta_rad,
+// q_radps, p_radps, r_radps, tas_mps, altitude_m.
 struct LinearModel {
   Eigen::MatrixXd a;
   Eigen::MatrixXd b;
+  Eigen::MatrixXd c;
+  Eigen::MatrixXd d;
   std::vector<std::string> state_names;
   std::vector<std::string> input_names;
+  std::vector<std::string> output_names;
 };
 
 // Throws ComputationError, naming the state and its rate, when `state` is
 // not an equilibrium of the model with `inputs` held.
 LinearModel linearize(const AircraftModel& model, const AircraftState& state,
                       const PilotInputs& inputs, const LinearizeOptions& options = {});
+
+// The same about a steady motion that is not an equilibrium of every state:
+// `steady_rates` (field by field, see no_rates()) are the rates the reference
+// keeps by design, e.g. a climb's altitude rate or a pull-up's θ̇, which the
+// equilibrium check subtracts.
+LinearModel linearize(const AircraftModel& model, const AircraftState& state,
+                      const PilotInputs& inputs, const LinearizeOptions& options,
+                      const AircraftState& steady_rates);
+
+// Every rate zero (AircraftState{} is not: its lagged throttle is 1).
+AircraftState no_rates();
+
+// The state sets a linear model is printed in: the full model (FCS and
+// engine states, pilot inputs), or the bare airframe with the surfaces and
+// lagged throttle as inputs: all rigid-body states, or its longitudinal
+// (α, V, q, θ, h) or lateral (β, p, r, φ) block.
+enum class StateSet { kFull, kRigidBody, kLongitudinal, kLateral };
+const char* to_string(StateSet set);
+
+// The model restricted to `set`. The bare sets hold the FCS and engine
+// states frozen; their inputs are the surfaces (rad) and the lagged
+// throttle, the columns of the full A at the actuator states.
+LinearModel select_states(const LinearModel& full, StateSet set);
 
 struct Mode {
   std::complex<double> eigenvalue;
@@ -57,6 +87,48 @@ struct AircraftModes {
 };
 
 AircraftModes identify_modes(const LinearModel& linear);
+
+// A mode as engineers tabulate it; period_s is 0 for a real root, and
+// time_to_half_or_double_s is ln 2 / |Re λ| (to half if stable).
+struct ModeSummary {
+  std::string name;  // short_period, phugoid, dutch_roll, roll, spiral
+  bool found = false;
+  std::complex<double> eigenvalue;
+  double natural_frequency_radps = 0.0;
+  double damping_ratio = 0.0;
+  double period_s = 0.0;
+  double time_to_half_or_double_s = 0.0;
+};
+std::vector<ModeSummary> summarize_modes(const AircraftModes& modes);
+
+// MIL-F-8785C (1980) flight phase categories: A (non-terminal, rapid
+// manoeuvring, precision tracking), B (gradual: climb, cruise), C
+// (terminal: take-off, approach, landing). The aircraft is Class IV.
+enum class FlightPhaseCategory { kA, kB, kC };
+
+// One flying-quality criterion: the value, its level (1..3, or 4 when worse
+// than Level 3, 0 when the mode is absent) and the table it comes from.
+struct FlyingQualityCheck {
+  std::string criterion;  // e.g. "short_period_damping"
+  double value = 0.0;
+  std::string unit;
+  int level = 0;
+  std::string level1_limits;
+  std::string source;
+};
+
+struct FlyingQualities {
+  FlightPhaseCategory category = FlightPhaseCategory::kA;
+  double n_alpha_g_per_rad = 0.0;  // steady load factor per α (∂an/∂α)
+  double cap_per_g_s2 = 0.0;       // control anticipation parameter ωsp² / (n/α)
+  std::vector<FlyingQualityCheck> checks;
+};
+
+// The Class IV levels of the short period (CAP and ωsp, §3.2.2.1.1 with
+// Figures 1–3; damping, Table IV), phugoid (§3.2.1.2), Dutch roll (Table VI),
+// roll time constant (Table IX) and spiral (Table VIII).
+FlyingQualities assess_flying_qualities(const AircraftModes& modes, double n_alpha_g_per_rad,
+                                        FlightPhaseCategory category);
 
 // The bare airframe: the rigid-body block of the model with every FCS and
 // engine state frozen (surfaces held), and without the air-path attitude
