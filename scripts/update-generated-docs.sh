@@ -29,3 +29,4 @@ PY
 replace_section docs/atmosphere.md atmosphere_report
 replace_section docs/fcs.md mode_table
 replace_section docs/trim.md trim_envelope
+replace_section docs/trim.md steady_trim_envelope
