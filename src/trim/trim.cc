@@ -784,20 +784,20 @@ std::optional<std::pair<TrimStatus, std::string>> control_at_stop(const SteadyPr
   const Eigen::VectorXd& r = newton.residual;
   if (pinned_at(sp, z, kStickLon)) {
     return std::pair{
-        TrimStatus::kStickLimit,
+        TrimStatus::kStickAtStop,
         fmt::format("the longitudinal stick is at its stop {:.3f} (range {:g} to {:g}): "
                     "the pitch loop is still {:.3g} deg/s from rest",
                     z[kStickLon], kStickLonFullAft, kStickLonFullForward, r[3] * kDegPerRad)};
   }
   if (pinned_at(sp, z, kStickLat)) {
-    return std::pair{TrimStatus::kStickLimit,
+    return std::pair{TrimStatus::kStickAtStop,
                      fmt::format("the lateral stick is at its stop {:.3f} (range ±{:g}): ṗ still "
                                  "{:.3g} rad/s², aileron {:.2f}°",
                                  z[kStickLat], kStickLatLimit, r[5],
                                  rad_to_deg(surfaces(steady_point(sp, z).state.fcs).aileron_rad))};
   }
   if (pinned_at(sp, z, kPedal)) {
-    return std::pair{TrimStatus::kPedalLimit,
+    return std::pair{TrimStatus::kPedalAtStop,
                      fmt::format("the rudder pedal is at its stop {:.3f} (range ±{:g}): ṙ still "
                                  "{:.3g} rad/s², rudder {:.2f}°",
                                  z[kPedal], kPedalLimit, r[6],
@@ -942,9 +942,9 @@ const char* to_string(TrimStatus status) {
       return "elevator limit";
     case TrimStatus::kNoConvergence:
       return "no convergence";
-    case TrimStatus::kStickLimit:
+    case TrimStatus::kStickAtStop:
       return "stick limit";
-    case TrimStatus::kPedalLimit:
+    case TrimStatus::kPedalAtStop:
       return "pedal limit";
   }
   return "unknown";

@@ -156,7 +156,7 @@ TEST_CASE("general trim failures name the limit with its numbers") {
   TrimCondition slip = condition_at(0.4, 10000.0);
   slip.sideslip_rad = deg_to_rad(15.0);
   const TrimSummary pedal = trim(model, slip);
-  CHECK(pedal.status == TrimStatus::kPedalLimit);
+  CHECK(pedal.status == TrimStatus::kPedalAtStop);
   CHECK_THAT(pedal.message, Catch::Contains("pedal is at its stop"));
   TrimCondition hard = condition_at(0.9, 10000.0);
   hard.turn_load_factor = 4.0;

@@ -75,8 +75,8 @@ enum class TrimStatus {
   kLiftLimit,           // required lift beyond CLmax, or α beyond the table
   kElevatorLimit,       // pitching moment cannot be balanced by the stabilator
   kNoConvergence,
-  kStickLimit,  // a stick (longitudinal or lateral) at its stop
-  kPedalLimit,  // the rudder pedal at its stop
+  kStickAtStop,  // a stick (longitudinal or lateral) at its stop
+  kPedalAtStop,  // the rudder pedal at its stop
 };
 
 const char* to_string(TrimStatus status);
