@@ -288,6 +288,9 @@ def table17(run):
     figure("first turn (left 90 deg)", -90.0, min(change), unit="deg")
     figure("net heading change (reversed, not exactly)", 180.0, change[-1], 10.0, "deg")
     check(min(change) <= -90.0, "turns left through 90 deg first")
+    # Issue 14: a_n within 10 % of its 2 g reference; c5875b5 peaks at 2.50 g (docs/fidelity.md).
+    predictive("peak a_n against the 2 g reference", 2.0, 0.2, 2.498, 0.05,
+               max(run.column("an_g")), "g")
 
 
 # Appendix E, as printed (SI run, wind-tunnel database).
@@ -303,30 +306,92 @@ APPENDIX_E_END_1 = {
     "q_radps": 0.00013, "r_radps": 0.00223, "phi_deg": 0.538, "theta_deg": 2.422,
     "psi_deg": 105.039, "xe_m": 2288.1, "ye_m": 4824.8, "h_ft": 395.8,
 }
-# The fourth digit of the altitude is lost in the OCR ("240:;.8"): 2400.8 to 2409.8 ft.
+# The fourth digit of the altitude is lost in the OCR ("240:;.8"): 2400.8 to 2409.8 ft, checked
+# as that interval (APPENDIX_E_END_2_ALTITUDE_FT below).
 APPENDIX_E_END_2 = {
     "stick_lon": 0.00003, "throttle": 3.05732, "elevator_deg": 0.51638, "thrust_N": 38030.055,
     "alpha_deg": 2.45942, "beta_deg": 0.00325, "tas_mps": 237.748, "p_radps": 0.00022,
     "q_radps": -0.00001, "r_radps": 0.00009, "phi_deg": 0.123, "theta_deg": 2.465,
-    "psi_deg": 54.395, "xe_m": 5316.1, "ye_m": 15339.7, "h_ft": 2405.3,
+    "psi_deg": 54.395, "xe_m": 5316.1, "ye_m": 15339.7,
 }
-# What we should match: the trim closely (same database and equations; the atmosphere and the
-# trim's convergence differ in the last digits); at the ends of the manoeuvres the quantities
-# the controllers hold (altitude, wings level, the trim-like α and θ, β, the rates), with the
-# loops' documented errors; speed within the velocity loop's documented error (docs/
-# controllers.md, 4.5 m/s worst in M1). Heading, position, lever and thrust are reported only:
-# they integrate the turn, whose difference is explained in docs/manoeuvres.md.
+# Calibration-consistency checks (the generator fits the Appendix E trim: docs/database.md,
+# "Calibration"), so these say the committed data are what was fitted, not that the model
+# predicts anything. Tolerances: about three times the error measured at c5875b5 (α +0.0030°,
+# δe −0.018°, T −8.8 N, lever −0.0037, θ +0.0032°, V −0.008 m/s from the atmosphere's speed of
+# sound in the last digits); the zeros of a wings-level trim to rounding.
 APPENDIX_E_TRIM_TOLERANCE = {
-    "stick_lon": 1e-6, "throttle": 0.01, "elevator_deg": 0.05, "thrust_N": 200.0,
-    "alpha_deg": 0.01, "beta_deg": 1e-6, "tas_mps": 0.05, "p_radps": 1e-6, "q_radps": 1e-6,
+    "stick_lon": 1e-6, "throttle": 0.01, "elevator_deg": 0.05, "thrust_N": 30.0,
+    "alpha_deg": 0.01, "beta_deg": 1e-6, "tas_mps": 0.025, "p_radps": 1e-6, "q_radps": 1e-6,
     "r_radps": 1e-6, "phi_deg": 1e-6, "theta_deg": 0.01, "psi_deg": 1e-6, "xe_m": 1e-6,
     "ye_m": 1e-6, "h_ft": 1e-6,
 }
+# At the manoeuvre ends, the quantities the controllers hold wings level in level flight: the
+# near-trim α, θ, δe and stick (the end of manoeuvre 2 is a near-trim, docs/fidelity.md), β and
+# the rates. Bounds from physics: 0.15° of α or θ is 0.06 g of lift at 237 m/s, δe 0.1° and
+# stick 0.005 the pitch loop's trim resolution, the rates the size of a settling wings-level
+# aircraft (the report's own p is 0.005 rad/s at the end of manoeuvre 1).
 APPENDIX_E_END_TOLERANCE = {
     "stick_lon": 0.005, "elevator_deg": 0.1, "alpha_deg": 0.15, "beta_deg": 0.05,
-    "tas_mps": 4.0, "p_radps": 0.02, "q_radps": 0.005, "r_radps": 0.01, "phi_deg": 3.0,
-    "theta_deg": 0.15,
+    "p_radps": 0.02, "q_radps": 0.005, "r_radps": 0.01, "theta_deg": 0.15,
 }
+# The predictive figures of Appendix E (issue 14, part 3): what the controllers *and* the
+# unpublished plant produce, never fitted. Each is asserted against the issue's done-when
+# tolerance; where that target is not met today (docs/fidelity.md says why, and that no reading
+# the report supports and no defensible data meet it), it is asserted against the error measured
+# at c5875b5 plus a stated regression margin, so a change that moves the flight further from the
+# report fails, and one that reaches the target passes. Fields: report value, target tolerance,
+# today's value, regression margin.
+#   ψ ±5°, position 300 m / 600 m, V ±0.5 m/s: the issue's done-when.
+#   T ±1000 N and lever ±0.1: the report's ends sit within 0.03 of the trim lever; 0.1 of lever
+#     is 0.2 m/s of speed error through KVp = 0.5 and about 800 N on our deck.
+#   φ ±1°: wings level after the roll-out; the report's own +0.54° shows that much unsettled bank.
+#   h (manoeuvre 1) ±2 ft: the report's altitude loop holds about ±2 ft in level flight (Table 9).
+#   h (manoeuvre 2): the printed interval 2400.8–2409.8 ft ("240:;.8", one digit lost).
+# Margins: 1° of ψ, 100 m, 0.3 m/s, 1500 N, 0.2 of lever, 0.5° of φ, 1 ft: smaller than the
+# differences between the readings tested in docs/fidelity.md, so a changed reading shows.
+PREDICTIVE_END_1 = {
+    "psi_deg": (105.039, 5.0, 122.3627, 1.0), "tas_mps": (237.746, 0.5, 235.5216, 0.3),
+    "thrust_N": (40656.422, 1000.0, 45942.0, 1500.0), "throttle": (3.06828, 0.1, 4.3887, 0.2),
+    "phi_deg": (0.538, 1.0, -1.8327, 0.5), "h_ft": (395.8, 2.0, 396.95, 1.0),
+}
+PREDICTIVE_END_2 = {
+    "psi_deg": (54.395, 5.0, 65.2920, 1.0), "tas_mps": (237.748, 0.5, 234.2789, 0.3),
+    "thrust_N": (38030.055, 1000.0, 52068.0, 1500.0), "throttle": (3.05732, 0.1, 4.5304, 0.2),
+    "phi_deg": (0.123, 1.0, -0.2126, 0.5),
+}
+PREDICTIVE_POSITION = {1: (2288.1, 4824.8, 300.0, 975.0, 100.0),
+                       2: (5316.1, 15339.7, 600.0, 3583.0, 100.0)}
+APPENDIX_E_END_2_ALTITUDE_FT = (2400.8, 2409.8, 2396.82, 1.0)
+
+
+def predictive(name, report, target, today, margin, here, unit=""):
+    error = abs(here - report)
+    if error <= target:
+        check(True, f"{name}: report {report} | here {here:.6g} {unit} (issue-14 target ±{target})")
+        return
+    held = abs(today - report) + margin
+    check(error <= held,
+          f"{name}: report {report} | here {here:.6g} {unit}: issue-14 target ±{target} UNMET "
+          f"(docs/fidelity.md); no further from the report than c5875b5's {today:.6g} + {margin} "
+          f"(error {error:.4g} <= {held:.4g})")
+
+
+def check_predictive(number, end):
+    table = PREDICTIVE_END_1 if number == 1 else PREDICTIVE_END_2
+    for name, (report, target, today, margin) in table.items():
+        predictive(name, report, target, today, margin, end[name])
+    xe, ye, target, today, margin = PREDICTIVE_POSITION[number]
+    predictive("distance from the printed (Xe, Ye)", 0.0, target, today, margin,
+               math.hypot(end["xe_m"] - xe, end["ye_m"] - ye), "m")
+    if number == 2:
+        low, high, today, margin = APPENDIX_E_END_2_ALTITUDE_FT
+        h = end["h_ft"]
+        short = max(low - h, h - high, 0.0)
+        check(short <= (low - today) + margin,
+              f"h_ft: printed 240?.8 = [{low}, {high}] | here {h:.6g} ft: "
+              + ("inside" if short == 0.0 else
+                 f"{short:.2f} ft outside, UNMET (docs/fidelity.md, reading 4); no further than "
+                 f"c5875b5's {low - today:.2f} + {margin} ft"))
 
 
 def compare_block(title, report, here, tolerances):
@@ -342,14 +407,23 @@ def appendix_e(run):
     end_1 = dict(run.end_state(1))
     end_2 = dict(run.end_state(2))
     compare_block("Appendix E end of manoeuvre 1 (29.9833 s)", APPENDIX_E_END_1, end_1,
-                  dict(APPENDIX_E_END_TOLERANCE, h_ft=5.0))
+                  APPENDIX_E_END_TOLERANCE)
+    check_predictive(1, end_1)
     compare_block("Appendix E end of manoeuvre 2 (79.9667 s)", APPENDIX_E_END_2, end_2,
-                  dict(APPENDIX_E_END_TOLERANCE, h_ft=10.0))
+                  APPENDIX_E_END_TOLERANCE)
+    check_predictive(2, end_2)
     for i, end in ((1, end_1), (2, end_2)):
         check(abs(end["t_s"] - (29.9833 if i == 1 else 79.9667)) < 1e-4,
               f"manoeuvre {i} completed by flight time {end['t_s']:.4f} s as printed")
     lever = max(run.column("throttle", 2))
     check(lever <= 13.0 + 1e-9, f"manoeuvre 2 keeps the lever under its limit 13 ({lever:.2f})")
+    # Issue 14's closed-loop targets for the 3 g turn: the bank overshoot on the 70.53° roll-in
+    # (Fig. 23's "responses are good"; target at most 2°) and the peak normal acceleration (3 g
+    # specified; target at most 3.25 g), with c5875b5's values as the regression baseline.
+    bank_ref = max(x for x in run.column("phi_ref_deg", 1) if not math.isnan(x))
+    predictive("bank overshoot over the 3 g turn's reference", 0.0, 2.0, 3.76, 0.5,
+               max(run.column("phi_deg", 1)) - bank_ref, "deg")
+    predictive("peak a_n in the 3 g turn", 3.0, 0.25, 3.90, 0.1, max(run.column("an_g", 1)), "g")
     check_sequencing(run)
 
 

@@ -228,11 +228,15 @@ double trimmed_zero_lift_alpha(const std::string& variant, const FlightPoint& po
 
 }  // namespace
 
-TEST_CASE("Appendix E trim: wind tunnel, 30 000 kg, 26 deg, M 0.7, 400 ft",
+TEST_CASE("calibration consistency: Appendix E trim, wind tunnel, 30 000 kg, 26 deg, M 0.7, 400 ft",
           "[database][calibration]") {
   // Appendix E prints α = 2.35325°, δe = 0.60120°, T = 40 120.492 N at a
   // lagged throttle of 3.08215; derived: q̄ = 34 225.8 Pa, CL = 0.16728,
-  // CD = 0.022921 (EQUATIONS §10.1).
+  // CD = 0.022921 (EQUATIONS §10.1). The generator is fitted to this trim
+  // (tools/gen_database/calibration.h), so this checks that the committed
+  // data are what was fitted, not that the model predicts it. Tolerances are
+  // about three times the errors measured at c5875b5: α +0.0030°, δe
+  // −0.018°, T −8.8 N, lever −0.0037, CL and CD to 1e-5 (issue 14).
   MiniTrim trim("windtunnel", FlightPoint{});
   const Trim t = trim.solve();
   REQUIRE(t.converged);
@@ -245,19 +249,26 @@ TEST_CASE("Appendix E trim: wind tunnel, 30 000 kg, 26 deg, M 0.7, 400 ft",
   print_row("CD", 0.022921, t.drag, "");
   print_row("dynamic pressure (Pa)", 34225.8, t.dynamic_pressure_Pa, "");
   CHECK(t.dynamic_pressure_Pa == Approx(34225.8).epsilon(1e-5));
-  CHECK(std::abs(t.alpha_deg - 2.35325) < 0.1);
-  CHECK(std::abs(t.elevator_deg - 0.60120) < 0.2);
-  CHECK(std::abs(t.thrust_N - 40120.492) < 0.03 * 40120.492);
-  CHECK(std::abs(t.throttle - 3.08215) < 0.1);
-  CHECK(t.lift == Approx(0.16728).epsilon(0.01));
-  CHECK(t.drag == Approx(0.022921).epsilon(0.03));
+  CHECK(std::abs(t.alpha_deg - 2.35325) < 0.01);
+  CHECK(std::abs(t.elevator_deg - 0.60120) < 0.05);
+  CHECK(std::abs(t.thrust_N - 40120.492) < 30.0);
+  CHECK(std::abs(t.throttle - 3.08215) < 0.012);
+  CHECK(t.lift == Approx(0.16728).epsilon(1e-3));
+  CHECK(t.drag == Approx(0.022921).epsilon(2e-3));
 }
 
-TEST_CASE("Appendix E end states: the two manoeuvre ends as near-trims",
-          "[database][calibration]") {
+TEST_CASE("predictive: Appendix E end states as near-trims", "[database][calibration]") {
+  // Not fitted: the generator sees only the Appendix E trim at 400 ft, so
+  // this predicts the report's two end states from the database alone.
   // Manoeuvre 1 ends wings-level (φ 0.5°) at 395.8 ft, V 237.746 m/s;
-  // manoeuvre 2 at ≈ 2395.8 ft (one digit illegible), V 237.748 m/s. Both
-  // are close to level trims. Mass: 30 000 kg less the fuel burnt; the
+  // manoeuvre 2 at 240?.8 ft (one digit illegible; 2395.8 ft is used, 5 to
+  // 14 ft lower than printed moves α by under 0.001°), V 237.748 m/s. Both
+  // are close to level trims (docs/fidelity.md). Measured at c5875b5: α
+  // +0.026° / +0.024°, δe −0.041° / +0.032°, T −538 N / −85 N (the report's
+  // first end still carries 538 N of the turn's thrust: not a trim), lever
+  // +0.010 / +0.069. Bounds from physics: 0.1° of α is 4 % of the trim lift,
+  // 0.2° of δe the pitch trim's resolution, 3 % of thrust the first end's
+  // distance from a trim, 0.1 of lever 800 N on our deck. Mass: 30 000 kg less the fuel burnt; the
   // burn is estimated from our own fuel flow (a 100 kg error moves α by
   // only 0.01°).
   struct End {
@@ -291,10 +302,15 @@ TEST_CASE("Appendix E end states: the two manoeuvre ends as near-trims",
   }
 }
 
-TEST_CASE("Table 13 trim: flight test, 25 000 kg, 26 deg, M 0.6, 10 000 ft",
-          "[database][calibration]") {
+TEST_CASE(
+    "calibration consistency: Table 13 trim, flight test, 25 000 kg, 26 deg, M 0.6, 10 000 ft",
+    "[database][calibration]") {
   // Table 13: α_trim = 3.3°; eq. 21 uses α_zl = −0.6°, and α_ref = 9.9°
   // gives a steady 2.7 g, i.e. the trimmed lift line through (−0.6°, 0).
+  // The generator is fitted to α_trim and α_zl: tolerances about three
+  // times the errors measured at c5875b5 (+0.0018°, +0.0039°). The 2.7 g
+  // turn is predictive: eq. 21 is a straight lift line, which the report
+  // calls an approximation, so it is bounded by 0.6° (0.25 g of lift).
   FlightPoint p;
   p.mass_kg = 25000.0;
   p.mach = 0.6;
@@ -308,8 +324,8 @@ TEST_CASE("Table 13 trim: flight test, 25 000 kg, 26 deg, M 0.6, 10 000 ft",
   print_row("trimmed zero-lift alpha (deg)", -0.6, zero_lift, "");
   fmt::print("  elevator {:.3f} deg, throttle {:.3f}, thrust {:.0f} N\n", t.elevator_deg,
              t.throttle, t.thrust_N);
-  CHECK(std::abs(t.alpha_deg - 3.3) < 0.1);
-  CHECK(std::abs(zero_lift - -0.6) < 0.1);
+  CHECK(std::abs(t.alpha_deg - 3.3) < 0.006);
+  CHECK(std::abs(zero_lift - -0.6) < 0.012);
 
   // Eq. 21 at 9.9°: the load factor of a steady turn at the trim speed.
   FlightPoint turn = p;
@@ -454,7 +470,10 @@ TEST_CASE("Envelope: constant-speed climbs of Tables 14-16 have excess thrust",
   }
 }
 
-TEST_CASE("Propulsion: static sea-level ratings of report section 2.1", "[database][calibration]") {
+// Calibration consistency: the jet model is fitted to these two ratings
+// (propulsion_model.h); 1e-4 is the fit's solver tolerance.
+TEST_CASE("calibration consistency: static sea-level ratings of report section 2.1",
+          "[database][calibration]") {
   const SweptDatabase swept = database("windtunnel").prepare(26.0);
   LookupScratch scratch;
   const double military = swept.propulsion(0.0, 0.0, 5.0, scratch).thrust_N;
