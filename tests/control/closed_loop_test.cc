@@ -32,6 +32,7 @@
 #include "f111/control/second_order_filter.h"
 #include "f111/control/velocity_controller.h"
 #include "f111/database/aircraft_database.h"
+#include "f111/fcs/fcs_config.h"
 #include "f111/fcs/throttle_profile.h"
 #include "f111/trim/trim.h"
 
@@ -797,6 +798,65 @@ int gap_crossings(const std::vector<Sample>& samples, double from, double to) {
   return crossings;
 }
 
+// The speed loop as a linear system (docs/fidelity.md, reading 3). With the
+// altitude held, ΔV̇ = k x − a ΔV, τe ẋ = δT − x (C46) and Fig. 11's
+// δT = KVp e + KVi ∫e + KVd ė, e = V_ref − V. k is the model's ∂V̇/∂x51 at
+// trim (the thrust slope over the mass), a its −∂V̇/∂V at fixed α (the drag
+// slope at fixed CL, an upper bound on the drag's damping at fixed lift).
+// The characteristic polynomial τe s³ + (1 + aτe + kKVd) s² + (a + kKVp) s
+// + kKVi has its damping set by KVp/KVi against τe, not by k: Table 6's
+// 2.5 s against the 2 s lag gives ζ ≈ 0.07 for any thrust slope.
+struct LinearSpeedLoop {
+  double k_mps2_per_lever = 0.0;
+  double a_per_s = 0.0;
+};
+
+LinearSpeedLoop linear_speed_loop(const Flight& flight) {
+  AircraftScratch scratch;
+  AircraftDerivative d;
+  const auto tas_dot = [&](const AircraftState& x) {
+    evaluate(flight.model, x, flight.trimmed.inputs, scratch, d);
+    return d.outputs.airframe.tas_dot_mps2;
+  };
+  constexpr double kLever = 0.05;
+  constexpr double kSpeed_mps = 0.5;
+  AircraftState lever_up = flight.trimmed.state;
+  AircraftState lever_down = flight.trimmed.state;
+  lever_up.fcs.x51 += kLever;
+  lever_down.fcs.x51 -= kLever;
+  AircraftState faster = flight.trimmed.state;
+  AircraftState slower = flight.trimmed.state;
+  faster.airframe.tas_mps += kSpeed_mps;
+  slower.airframe.tas_mps -= kSpeed_mps;
+  return {(tas_dot(lever_up) - tas_dot(lever_down)) / (2.0 * kLever),
+          -(tas_dot(faster) - tas_dot(slower)) / (2.0 * kSpeed_mps)};
+}
+
+// The same +2 m/s step through the linear loop (no throttle profile, no
+// altitude coupling), at the flight loop's step.
+std::vector<Sample> linear_speed_step(const LinearSpeedLoop& plant, const VelocityGains& g,
+                                      double v0, double lever0, double step_mps, double seconds) {
+  double dv = 0.0, x = 0.0, integral = 0.0, dv_dot = 0.0;
+  std::vector<Sample> samples;
+  const int steps = static_cast<int>(std::lround(seconds / kDt_s));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * kDt_s;
+    const double error = (t < 1.0 ? 0.0 : step_mps) - dv;
+    integral += error * kDt_s;
+    const double lever = g.proportional_per_mps * error + g.integral_per_m * integral -
+                         g.derivative_per_mps2 * dv_dot;
+    Sample s;
+    s.t_s = t;
+    s.tas_mps = v0 + dv;
+    s.lever = lever0 + lever;
+    samples.push_back(s);
+    dv_dot = plant.k_mps2_per_lever * x - plant.a_per_s * dv;
+    x += (lever - x) / kEngineTimeConstant_s * kDt_s;
+    dv += dv_dot * kDt_s;
+  }
+  return samples;
+}
+
 }  // namespace
 
 TEST_CASE("closed loop: airspeed step and ramp", "[control][closed_loop][velocity]") {
@@ -829,8 +889,26 @@ TEST_CASE("closed loop: airspeed step and ramp", "[control][closed_loop][velocit
     std::cout << "[closed loop]   p-p 40-80 s " << early << " m/s, 200-240 s " << late
               << " m/s; lever " << peak_to_peak(step, lever_of, 200.0, 240.0)
               << " p-p late, afterburner gap crossings " << gap_crossings(step, 1.0, 240.0) << "\n";
+    const LinearSpeedLoop plant = linear_speed_loop(flight);
+    const auto linear = linear_speed_step(plant, flight.gains.velocity, v0,
+                                          flight.trimmed.inputs.throttle_lever, 2.0, 240.0);
+    const StepMetrics lm = step_metrics(linear, tas_of, 1.0, v0, v0 + 2.0);
+    std::cout << "[closed loop]   linear loop (k " << plant.k_mps2_per_lever
+              << " m/s2 per lever, a " << plant.a_per_s << " /s): overshoot " << lm.overshoot_pct
+              << " %, 2% settling " << lm.settling_s << " s, p-p 200-240 s "
+              << peak_to_peak(linear, tas_of, 200.0, 240.0) << " m/s\n";
     CHECK(late < 0.5 * early);  // decaying, not sustained
-    CHECK(std::abs(m.final_error) < std::max(0.02 * 2.0, late));
+    // The flown loop is the linear one plus the throttle profile (gaps, rate
+    // limit) and the altitude loop's coupling, so the linear loop predicts
+    // it: overshoot within 10 points (measured at c5875b5: 0.4 to 3.1), 2 %
+    // settling no later than 1.5 times the linear loop's (measured 0.82 to
+    // 1.15 times), and at the end within 2 % of the step plus twice the
+    // linear loop's remaining oscillation. This is the check that the
+    // lightly damped speed loop (83-89 % overshoot, 100-240 s settling) is
+    // Table 6's PI through the 2 s engine lag and not the plant.
+    CHECK(std::abs(m.overshoot_pct - lm.overshoot_pct) < 10.0);
+    CHECK(m.settling_s < 1.5 * lm.settling_s);
+    CHECK(std::abs(m.final_error) < 0.02 * 2.0 + 2.0 * peak_to_peak(linear, tas_of, 200.0, 240.0));
 
     // 0.5 m/s² for 10 s, then held.
     const auto ramp_ref = [v0](double t) { return v0 + 0.5 * std::clamp(t - 1.0, 0.0, 10.0); };
@@ -996,11 +1074,15 @@ TEST_CASE("closed loop: the Appendix E 3 g turn, throttle chatter",
   CHECK(max_lever > 6.0);  // the turn did reach the afterburner zones
   CHECK(worst_speed_error < 0.05 * v0);
   CHECK(crossings < 30);  // chatter bounded: fewer than one zone change a second
-  // The PD droop of a 3 g turn, eq. 20 / (3 Khp) = 62 ft, bounds the altitude
-  // error (the report's "of order 60 ft", Fig. 23).
-  CHECK(worst_altitude_error <
-        1.25 * m_to_ft(steady_state_stick_lon(3.0, 0.0, std::acos(1.0 / 3.0), v0) /
-                       (3.0 * flight.gains.altitude.proportional_per_m)));
+  // The PD droop of a 3 g turn, eq. 20 / (3 Khp) = 62 ft, is the steady
+  // part of the altitude error; the report puts the worst of this turn's
+  // altitude error (Fig. 23, the same flight) at "of the order of 60 ft",
+  // which issue 14 reads as at most 80 ft.
+  const double droop_ft = m_to_ft(steady_state_stick_lon(3.0, 0.0, std::acos(1.0 / 3.0), v0) /
+                                  (3.0 * flight.gains.altitude.proportional_per_m));
+  std::cout << "[closed loop]   PD droop of the 3 g turn " << droop_ft << " ft\n";
+  CHECK(worst_altitude_error > 0.8 * droop_ft);  // the droop is there: no hidden integrator
+  CHECK(worst_altitude_error < 80.0);
 }
 
 TEST_CASE("closed loop: bank integrator held outside the band, Appendix E roll-in",
