@@ -468,6 +468,24 @@ TEST_CASE("flight: Table 17 hook turn reverses the heading", "[manoeuvre][flight
   CHECK(std::abs(f.samples.back().heading_change_deg) == Approx(180.0).margin(15.0));
 }
 
+// One predictive figure: the report's value, issue 14's target tolerance,
+// ours at c5875b5 and the regression margin beyond c5875b5's error.
+struct ReportFigure {
+  double report = 0.0;
+  double target = 0.0;
+  double today = 0.0;
+  double margin = 0.0;
+};
+
+void check_against_report(const char* name, double here, const ReportFigure& f) {
+  const double error = std::abs(here - f.report);
+  const double held = std::abs(f.today - f.report) + f.margin;
+  INFO(name << ": report " << f.report << ", here " << here << "; target ±" << f.target
+            << (error <= f.target ? " met" : " UNMET (docs/fidelity.md)") << ", regression bound "
+            << held);
+  CHECK((error <= f.target || error <= held));
+}
+
 TEST_CASE("flight: Appendix E's two manoeuvres in sequence (wind-tunnel database)",
           "[manoeuvre][flight]") {
   LevelTurnSpec turn;
@@ -510,11 +528,31 @@ TEST_CASE("flight: Appendix E's two manoeuvres in sequence (wind-tunnel database
        << end2.altitude_ft << " ft (240?.8), V " << end2.tas_mps << " (237.748), lever max "
        << flights[1].max_of(lever) << " (limit 13); stick at the switch " << last.stick_lon
        << " -> " << flights[1].samples.front().inputs.stick_lon);
-  CHECK(end1.heading_deg > 90.0);
-  CHECK(std::abs(end1.bank_deg) < 5.0);
-  CHECK(end2.altitude_ft == Approx(2400.0).margin(100.0));
   CHECK(end2.heading_deg < end1.heading_deg - 30.0);
   CHECK(flights[1].max_of(lever) <= 13.0);
+  // The predictive figures of Appendix E (issue 14; docs/fidelity.md): each
+  // meets the issue's target, or else lies no further from the report than
+  // at c5875b5 plus a margin smaller than the differences between the
+  // readings docs/fidelity.md tests, so a regression shows. ψ is the body
+  // heading the report prints.
+  const auto body_heading = [](const Sample& s) {
+    return s.heading_deg + s.body_minus_track_heading_deg;
+  };
+  check_against_report("psi end 1 (deg)", body_heading(end1), {105.039, 5.0, 122.363, 1.0});
+  check_against_report("psi end 2 (deg)", body_heading(end2), {54.395, 5.0, 65.292, 1.0});
+  check_against_report("V end 1 (m/s)", end1.tas_mps, {237.746, 0.5, 235.522, 0.3});
+  check_against_report("V end 2 (m/s)", end2.tas_mps, {237.748, 0.5, 234.279, 0.3});
+  check_against_report("phi end 1 (deg)", end1.bank_deg, {0.538, 1.0, -1.833, 0.5});
+  check_against_report("phi end 2 (deg)", end2.bank_deg, {0.123, 1.0, -0.213, 0.5});
+  check_against_report("lever end 1", last.throttle_lever, {3.06828, 0.1, 4.389, 0.2});
+  check_against_report("lever end 2", flights[1].samples.back().inputs.throttle_lever,
+                       {3.05732, 0.1, 4.530, 0.2});
+  // h: the report's altitude loop holds about ±2 ft in level flight (Table
+  // 9); the second end is printed "240?.8", the interval 2400.8-2409.8 ft,
+  // which ours misses by 3.98 ft at c5875b5 (docs/fidelity.md, reading 4).
+  check_against_report("h end 1 (ft)", end1.altitude_ft, {395.8, 2.0, 396.95, 1.0});
+  check_against_report("h end 2 (ft), from the printed interval's middle", end2.altitude_ft,
+                       {2405.3, 4.5, 2396.82, 1.0});
 }
 
 TEST_CASE("eqs. 38–41 at the Table 14 and Table 16 starts", "[manoeuvre][flight]") {
