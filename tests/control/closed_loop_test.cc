@@ -541,7 +541,12 @@ TEST_CASE("closed loop: altitude hold in a 60 deg level turn, the report's PD de
               << r.steady_droop_ft << " ft (PD prediction " << r.predicted_droop_ft
               << " ft), worst " << r.worst_ft << " ft\n";
     CHECK(r.steady_droop_ft == Approx(r.predicted_droop_ft).epsilon(0.1));
-    CHECK(r.worst_ft < 1.25 * r.predicted_droop_ft);
+    // The transient over the droop: the report's own Fig. 23 turn has the
+    // same PD relation (61.9 ft of droop at 3 g, "throttle chatter" test)
+    // and a worst altitude error "of the order of 60 ft", read as at most
+    // 80 ft (issue 14); its worst-to-droop ratio bounds ours.
+    constexpr double kReportWorstOverDroop = 80.0 / 61.86;
+    CHECK(r.worst_ft < kReportWorstOverDroop * r.predicted_droop_ft);
   }
 }
 
