@@ -32,42 +32,85 @@ find_package(nlohmann_json 3.2 REQUIRED)
 # Batch runs fly their cases in parallel (src/batch, docs/batch.md).
 find_package(OpenMP REQUIRED)
 
-# One component a folder: src/<component>/*.cc all go into the one library.
+# One component a folder. The lean core (physics, trim, control, manoeuvres,
+# tracks, the flight loop) goes into f111sim::core, whose public headers
+# include neither nlohmann/json nor fmt and whose link interface has no
+# OpenMP; the JSON-facing edges (scenario, io, batch) go into
+# f111sim::f111sim, which links the core publicly (docs/embedding.md).
+# io/sample.h is part of the flight loop's interface (sim/flight.h), so its
+# source is in the core.
+set(F111_CORE_COMPONENTS atmosphere common database fcs airframe aircraft trim control manoeuvre
+  track sim)
+set(F111_CORE_EXTRA_SOURCES ${PROJECT_SOURCE_DIR}/src/io/sample.cc)
 # F111_COMPONENTS (a list of folder names, empty = all) narrows the build to
 # some components, for working on one while another is half-written.
 set(F111_COMPONENTS "" CACHE STRING "Components to build (empty = all)")
-if(F111_COMPONENTS)
-  set(F111_SOURCES "")
-  foreach(component ${F111_COMPONENTS})
-    file(GLOB component_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${component}/*.cc)
-    list(APPEND F111_SOURCES ${component_sources})
-  endforeach()
-else()
-  file(GLOB F111_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.cc)
-endif()
-add_library(f111sim ${F111_SOURCES})
-add_library(f111sim::f111sim ALIAS f111sim)
-target_include_directories(f111sim PUBLIC
+file(GLOB F111_ALL_COMPONENT_DIRS LIST_DIRECTORIES true RELATIVE ${PROJECT_SOURCE_DIR}/src
+  CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*)
+set(F111_CORE_SOURCES "")
+set(F111_FULL_SOURCES "")
+foreach(component ${F111_ALL_COMPONENT_DIRS})
+  if(NOT IS_DIRECTORY ${PROJECT_SOURCE_DIR}/src/${component})
+    continue()
+  endif()
+  if(F111_COMPONENTS AND NOT component IN_LIST F111_COMPONENTS)
+    continue()
+  endif()
+  file(GLOB component_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${component}/*.cc)
+  if(component IN_LIST F111_CORE_COMPONENTS)
+    list(APPEND F111_CORE_SOURCES ${component_sources})
+  else()
+    list(APPEND F111_FULL_SOURCES ${component_sources})
+  endif()
+endforeach()
+foreach(extra ${F111_CORE_EXTRA_SOURCES})
+  if(extra IN_LIST F111_FULL_SOURCES)
+    list(REMOVE_ITEM F111_FULL_SOURCES ${extra})
+    list(APPEND F111_CORE_SOURCES ${extra})
+  endif()
+endforeach()
+
+# The shipped data folder. The library looks for it relative to itself and
+# to the running executable (F111_DATA_RELATIVE_TO_*), so a moved prefix
+# keeps working; the source tree's copy only for binaries in the build tree
+# (src/common/data_path.cc).
+set(F111_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/f111sim)
+file(RELATIVE_PATH F111_DATA_RELATIVE_TO_BINDIR /prefix/${CMAKE_INSTALL_BINDIR}
+  /prefix/${F111_INSTALL_DATADIR})
+file(RELATIVE_PATH F111_DATA_RELATIVE_TO_LIBDIR /prefix/${CMAKE_INSTALL_LIBDIR}
+  /prefix/${F111_INSTALL_DATADIR})
+# Build-tree facts (not installed) and the installed version header.
+configure_file(cmake/build_config.h.in ${PROJECT_BINARY_DIR}/include/f111/build_config.h @ONLY)
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/include/f111/version.h @ONLY)
+
+add_library(f111sim_core ${F111_CORE_SOURCES})
+add_library(f111sim::core ALIAS f111sim_core)
+set_target_properties(f111sim_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+target_include_directories(f111sim_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(f111sim PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
-target_link_libraries(f111sim PRIVATE OpenMP::OpenMP_CXX)
-target_compile_features(f111sim PUBLIC cxx_std_20)
-f111_set_warnings(f111sim)
-set_target_properties(f111sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(f111sim_core PUBLIC Eigen3::Eigen)
+# PRIVATE: a static core carries them as $<LINK_ONLY:...> only, so no include
+# path or define (FMT_SHARED) reaches a consumer.
+target_link_libraries(f111sim_core PRIVATE fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_compile_features(f111sim_core PUBLIC cxx_std_20)
+f111_set_warnings(f111sim_core)
 
-# The shipped data folder, so the app and tests find the database without
-# being told; an installed library uses the installed copy.
-set(F111_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/f111sim)
-configure_file(cmake/build_config.h.in ${PROJECT_BINARY_DIR}/include/f111/build_config.h @ONLY)
+add_library(f111sim ${F111_FULL_SOURCES})
+add_library(f111sim::f111sim ALIAS f111sim)
+set_target_properties(f111sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(f111sim PUBLIC f111sim_core nlohmann_json::nlohmann_json)
+# Batch runs fly their cases in parallel (src/batch, docs/batch.md).
+target_link_libraries(f111sim PRIVATE fmt::fmt OpenMP::OpenMP_CXX)
+f111_set_warnings(f111sim)
 
 if(F111_BUILD_APP)
   find_package(CLI11 REQUIRED)
   file(GLOB F111_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/f111sim/*.cc)
   add_executable(f111sim_app ${F111_APP_SOURCES})
   set_target_properties(f111sim_app PROPERTIES OUTPUT_NAME f111sim)
-  target_link_libraries(f111sim_app PRIVATE f111sim CLI11::CLI11)
+  target_link_libraries(f111sim_app PRIVATE f111sim fmt::fmt CLI11::CLI11)
   f111_set_warnings(f111sim_app)
 endif()
 
@@ -76,7 +119,7 @@ file(GLOB F111_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/*.cc)
 foreach(tool_source ${F111_TOOL_SOURCES})
   get_filename_component(tool_name ${tool_source} NAME_WE)
   add_executable(${tool_name} ${tool_source})
-  target_link_libraries(${tool_name} PRIVATE f111sim)
+  target_link_libraries(${tool_name} PRIVATE f111sim fmt::fmt)
   f111_set_warnings(${tool_name})
 endforeach()
 
@@ -95,12 +138,12 @@ if(F111_BUILD_BENCHMARKS)
 endif()
 
 # Installation and the find_package(f111sim) config.
-install(TARGETS f111sim EXPORT f111simTargets
+install(TARGETS f111sim_core f111sim EXPORT f111simTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/f111 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${PROJECT_BINARY_DIR}/include/f111/build_config.h
+install(FILES ${PROJECT_BINARY_DIR}/include/f111/version.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/f111)
 install(DIRECTORY data/ DESTINATION ${F111_INSTALL_DATADIR})
 include(cmake/plot.cmake)
@@ -111,10 +154,20 @@ install(EXPORT f111simTargets NAMESPACE f111sim::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/f111sim)
 
 include(CMakePackageConfigHelpers)
+# f111sim_DATA_DIR is computed from the config file's own location
+# (PACKAGE_PREFIX_DIR), so it follows a moved prefix.
 configure_package_config_file(cmake/f111simConfig.cmake.in
   ${PROJECT_BINARY_DIR}/f111simConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/f111sim)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/f111sim
+  PATH_VARS F111_INSTALL_DATADIR)
+# A 0.x minor release may change the API (semantic versioning's 0.y rule).
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(F111_VERSION_COMPATIBILITY SameMinorVersion)
+else()
+  set(F111_VERSION_COMPATIBILITY SameMajorVersion)
+endif()
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/f111simConfigVersion.cmake
-  COMPATIBILITY SameMajorVersion)
+  COMPATIBILITY ${F111_VERSION_COMPATIBILITY})
 install(FILES ${PROJECT_BINARY_DIR}/f111simConfig.cmake ${PROJECT_BINARY_DIR}/f111simConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/f111sim)
+include(cmake/pkgconfig.cmake)

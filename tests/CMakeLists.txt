@@ -22,7 +22,7 @@ foreach(test_dir ${F111_TEST_DIRS})
       set(test_target test_${component})
       add_executable(${test_target} ${component_tests} $<TARGET_OBJECTS:f111_catch_main>
         $<TARGET_OBJECTS:f111_test_support>)
-      target_link_libraries(${test_target} PRIVATE f111sim Catch2::Catch2)
+      target_link_libraries(${test_target} PRIVATE f111sim fmt::fmt Catch2::Catch2)
       target_include_directories(${test_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       target_compile_definitions(${test_target} PRIVATE
         F111_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -12,7 +13,7 @@
 
 #include "f111/airframe/aero_build_up.h"
 #include "f111/airframe/airframe_geometry.h"
-#include "f111/build_config.h"
+#include "f111/common/data_path.h"
 #include "f111/common/error.h"
 #include "f111/common/units.h"
 #include "f111/database/table_io.h"
@@ -267,11 +268,12 @@ double metadata_number(const TableSet& set, const nlohmann::json& object, const 
   return found->get<double>();
 }
 
-const nlohmann::json& metadata_object(const TableSet& set, const char* key) {
-  static const nlohmann::json empty = nlohmann::json::object();
-  const auto found = set.metadata().find(key);
-  if (found == set.metadata().end()) {
-    return empty;
+// TableSet keeps its metadata as JSON text (table.h stays JSON-free).
+nlohmann::json metadata_object(const TableSet& set, const char* key) {
+  const nlohmann::json metadata = nlohmann::json::parse(set.metadata_json());
+  const auto found = metadata.find(key);
+  if (found == metadata.end()) {
+    return nlohmann::json::object();
   }
   if (!found->is_object()) {
     fail(set, std::string("metadata.") + key, found->dump(), "an object", "bad metadata value");
@@ -411,13 +413,7 @@ DatabaseFiles database_files(const std::filesystem::path& directory, std::string
           directory / "mass_properties.json"};
 }
 
-std::filesystem::path default_database_directory() {
-  std::filesystem::path source = std::filesystem::path(build_config::kSourceDataDir) / "database";
-  if (std::filesystem::exists(source)) {
-    return source;
-  }
-  return std::filesystem::path(build_config::kInstalledDataDir) / "database";
-}
+std::filesystem::path default_database_directory() { return default_data_dir() / "database"; }
 
 AircraftDatabase::AircraftDatabase(TableSet aerodynamics, TableSet propulsion,
                                    TableSet mass_properties)

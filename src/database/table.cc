@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <utility>
 
@@ -683,12 +684,13 @@ std::string LookupStats::report() const {
   return text;
 }
 
-void TableSet::set_metadata(nlohmann::json metadata) {
+void TableSet::set_metadata_json(std::string_view metadata_json) {
+  const nlohmann::json metadata = nlohmann::json::parse(metadata_json, nullptr, false);
   if (!metadata.is_object()) {
-    throw InputError(InputErrorDetail{source_, "metadata", metadata.dump(), "a JSON object",
-                                      "metadata must be an object"});
+    throw InputError(InputErrorDetail{source_, "metadata", std::string(metadata_json),
+                                      "a JSON object", "metadata must be an object"});
   }
-  metadata_ = std::move(metadata);
+  metadata_json_ = metadata.dump();
 }
 
 void TableSet::add(Table table) {
@@ -728,7 +730,8 @@ std::vector<std::string> TableSet::names() const {
 
 bool operator==(const TableSet& a, const TableSet& b) {
   return a.variant_ == b.variant_ && a.description_ == b.description_ &&
-         a.provenance_ == b.provenance_ && a.metadata_ == b.metadata_ && a.tables_ == b.tables_;
+         a.provenance_ == b.provenance_ && a.metadata_json_ == b.metadata_json_ &&
+         a.tables_ == b.tables_;
 }
 
 }  // namespace f111

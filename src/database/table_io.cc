@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "f111/common/error.h"
+#include "f111/io/table_json.h"
 
 namespace f111 {
 namespace {
@@ -323,7 +324,7 @@ TableSet parse_table_set(const nlohmann::json& j, const std::string& source_name
   set.set_provenance(reader.optional_string(j, "provenance", "provenance"));
   const auto metadata = j.find("metadata");
   if (metadata != j.end()) {
-    set.set_metadata(reader.object(*metadata, "metadata"));
+    set.set_metadata_json(reader.object(*metadata, "metadata").dump());
   }
   const json& tables = reader.object(reader.required(j, "tables", ""), "tables");
   for (const auto& [name, value] : tables.items()) {
@@ -368,8 +369,8 @@ nlohmann::json to_json(const TableSet& set) {
                    {"description", set.description()},
                    {"provenance", set.provenance()},
                    {"tables", std::move(tables)}};
-  if (!set.metadata().empty()) {
-    document["metadata"] = set.metadata();
+  if (set.metadata_json() != "{}") {
+    document["metadata"] = json::parse(set.metadata_json());
   }
   return document;
 }
@@ -380,9 +381,9 @@ std::string format_table_set(const TableSet& set) {
   out += "  \"variant\": " + string_text(set.variant()) + ",\n";
   out += "  \"description\": " + string_text(set.description()) + ",\n";
   out += "  \"provenance\": " + string_text(set.provenance()) + ",\n";
-  if (!set.metadata().empty()) {
-    // nlohmann::json keeps object keys sorted, so this is deterministic too.
-    out += "  \"metadata\": " + set.metadata().dump() + ",\n";
+  if (set.metadata_json() != "{}") {
+    // Stored as nlohmann::json's compact dump, keys sorted: deterministic too.
+    out += "  \"metadata\": " + set.metadata_json() + ",\n";
   }
   out += "  \"tables\": {";
   bool first = true;

@@ -143,7 +143,7 @@ TableSet replaced(const TableSet& set, const std::string& name, Table table) {
   out.set_variant(set.variant());
   out.set_description(set.description());
   out.set_provenance(set.provenance());
-  out.set_metadata(set.metadata());
+  out.set_metadata_json(set.metadata_json());
   for (const auto& [key, value] : set.tables()) {
     if (key != name) {
       out.add(value);

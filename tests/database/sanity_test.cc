@@ -11,6 +11,7 @@
 #include "f111/common/units.h"
 #include "f111/database/aircraft_database.h"
 #include "f111/database/table_io.h"
+#include "f111/io/table_json.h"
 
 namespace {
 
@@ -64,7 +65,7 @@ TEST_CASE("Both variants and the shared files load with strict validation", "[da
     const f111::TableSet aero = f111::load_table_set(files.aerodynamics);
     CHECK(aero.variant() == variant);
     CHECK(aero.size() == 31);  // every parameter of Table D1
-    CHECK(aero.metadata().at("validated_mach_max").get<double>() == 0.9);
+    CHECK(table_metadata(aero).at("validated_mach_max").get<double>() == 0.9);
     CHECK_NOTHROW(AircraftDatabase::load(files));
   }
 }

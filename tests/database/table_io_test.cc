@@ -12,6 +12,7 @@
 #include <string>
 
 #include "f111/common/error.h"
+#include "f111/io/table_json.h"
 
 namespace f111 {
 namespace {
@@ -94,7 +95,7 @@ TEST_CASE("a valid document parses into tables with the file's metadata", "[tabl
   CHECK(set.variant() == "windtunnel");
   CHECK(set.description() == "test tables");
   CHECK(set.provenance() == "hand-written for the tests");
-  CHECK(set.metadata().at("revision") == 3);
+  CHECK(table_metadata(set).at("revision") == 3);
   CHECK(set.names() == std::vector<std::string>{"CL", "Kconst", "T"});
 
   const Table& cl = set.at("CL");
@@ -284,7 +285,7 @@ TableSet random_set(std::uint64_t seed) {
   set.set_variant("flighttest");
   set.set_description("random \"quoted\" tables\nwith a newline");
   set.set_provenance("seed " + std::to_string(seed));
-  set.set_metadata({{"b", 1}, {"a", {{"nested", 0.1}}}});
+  set_table_metadata(set, {{"b", 1}, {"a", {{"nested", 0.1}}}});
   std::vector<double> data(std::size_t{4} * 3 * 5);
   for (double& v : data) {
     v = value(rng) * std::pow(10.0, value(rng) * 30.0);
@@ -317,7 +318,7 @@ TEST_CASE("save then load gives back the same tables, bit for bit", "[table_io]"
   for (std::size_t i = 0; i < a.size(); ++i) {
     REQUIRE(std::bit_cast<std::uint64_t>(a[i]) == std::bit_cast<std::uint64_t>(b[i]));
   }
-  CHECK(loaded.metadata() == original.metadata());
+  CHECK(table_metadata(loaded) == table_metadata(original));
   CHECK(loaded.description() == original.description());
   CHECK(to_json(loaded) == to_json(original));
   CHECK(json::parse(format_table_set(original)) == to_json(original));

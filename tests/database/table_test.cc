@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "f111/common/error.h"
+#include "f111/io/table_json.h"
 
 // Counts heap allocations so that the "no allocation per look-up" promise
 // is checked, not assumed. Forwarding to malloc keeps behaviour unchanged
@@ -663,7 +664,7 @@ TEST_CASE("TableSet finds tables by name and names the file when one is missing"
                  Contains("no table named Cmq") && Contains("CD, CL"));
   CHECK_THAT(error_message([&] { set.add(Table("CD", "1", {}, {0.03})); }),
              Contains("data/longitudinal.json") && Contains("duplicate table name"));
-  CHECK_THROWS_AS(set.set_metadata(nlohmann::json::array()), InputError);
+  CHECK_THROWS_AS(set_table_metadata(set, nlohmann::json::array()), InputError);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include "aero_model.h"
 #include "calibration.h"
 #include "f111/database/table.h"
+#include "f111/io/table_json.h"
 #include "mass_model.h"
 #include "propulsion_model.h"
 
@@ -297,7 +298,7 @@ inline TableSet aero_table_set(const Calibration& cal, const VariantParameters& 
           : "Open F-111C aerodynamic database, flight-test variant (plays the role of the "
             "report's DSTO/ARDU flight-identified data; calibrated to Table 13 and eq. 21)");
   set.set_provenance(kProvenance);
-  set.set_metadata(aero_metadata(cal, p, static_margin));
+  set_table_metadata(set, aero_metadata(cal, p, static_margin));
   add_polar_tables(set, model, g);
   add_longitudinal_tables(set, model, g);
   add_lateral_tables(set, model, g);
@@ -314,18 +315,18 @@ inline TableSet propulsion_table_set(const Calibration& cal, const Grids& g) {
       "14-15; report section 2.2.5)");
   set.set_provenance(kProvenance);
   const double k = cal.dry_throttle_exponent;
-  set.set_metadata(
-      {{"static_thrust_lbf",
-        {{"military", E::kMilitaryThrust_lbf}, {"max_afterburner", E::kMaxThrust_lbf}}},
-       {"tsfc_static_per_h",
-        {{"military", round_significant(engine_point(0.0, 0.0, 5.0, k).fuel_flow_lbph /
-                                        engine_point(0.0, 0.0, 5.0, k).thrust_lbf)},
-         {"max_afterburner", round_significant(engine_point(0.0, 0.0, 15.0, k).fuel_flow_lbph /
-                                               engine_point(0.0, 0.0, 15.0, k).thrust_lbf)}}},
-       {"dry_throttle_exponent", round_significant(k)},
-       {"throttle_gaps",
-        "positions between 5-6, 7-8, 9-10, 11-12, 13-14 carry no data; the "
-        "tables interpolate linearly across them (report section 2.2.5)"}});
+  set_table_metadata(
+      set, {{"static_thrust_lbf",
+             {{"military", E::kMilitaryThrust_lbf}, {"max_afterburner", E::kMaxThrust_lbf}}},
+            {"tsfc_static_per_h",
+             {{"military", round_significant(engine_point(0.0, 0.0, 5.0, k).fuel_flow_lbph /
+                                             engine_point(0.0, 0.0, 5.0, k).thrust_lbf)},
+              {"max_afterburner", round_significant(engine_point(0.0, 0.0, 15.0, k).fuel_flow_lbph /
+                                                    engine_point(0.0, 0.0, 15.0, k).thrust_lbf)}}},
+            {"dry_throttle_exponent", round_significant(k)},
+            {"throttle_gaps",
+             "positions between 5-6, 7-8, 9-10, 11-12, 13-14 carry no data; the "
+             "tables interpolate linearly across them (report section 2.2.5)"}});
   const std::vector<TableAxis> axes{axis(AxisKind::kAltitudeFt, g.engine_altitude),
                                     axis(AxisKind::kMach, g.engine_mach),
                                     axis(AxisKind::kThrottle, g.throttle)};
@@ -346,14 +347,14 @@ inline TableSet mass_table_set(const Grids& g) {
       "sweep and gross mass 22 600-40 800 kg (no weapons)");
   set.set_provenance(kProvenance);
   const Datum d = datum();
-  set.set_metadata({{"datum", "cg at 30000 kg, sweep 26 deg; xcg aft and zcg down positive"},
-                    {"datum_station_m", round_significant(d.station_m)},
-                    {"datum_waterline_m", round_significant(d.waterline_m)},
-                    {"empty_mass_kg", kEmptyMass_kg},
-                    {"fuel_capacity_kg", kFuelCapacity_kg},
-                    {"burn_sequence",
-                     "wing tanks first, then forward and aft fuselage tanks in "
-                     "proportion to their capacity"}});
+  set_table_metadata(set, {{"datum", "cg at 30000 kg, sweep 26 deg; xcg aft and zcg down positive"},
+                           {"datum_station_m", round_significant(d.station_m)},
+                           {"datum_waterline_m", round_significant(d.waterline_m)},
+                           {"empty_mass_kg", kEmptyMass_kg},
+                           {"fuel_capacity_kg", kFuelCapacity_kg},
+                           {"burn_sequence",
+                            "wing tanks first, then forward and aft fuselage tanks in "
+                            "proportion to their capacity"}});
   const std::vector<TableAxis> axes{axis(AxisKind::kSweepDeg, g.mass_sweep),
                                     axis(AxisKind::kMassKg, g.mass)};
   const auto totals = [](Point x) { return aircraft_totals(x[1], x[0]); };

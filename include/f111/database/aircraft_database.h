@@ -43,7 +43,9 @@ struct DatabaseFiles {
 // allowed variants for any other name.
 DatabaseFiles database_files(const std::filesystem::path& directory, std::string_view variant);
 
-// data/database of the source tree if it exists, else the installed copy.
+// default_data_dir() / "database" (common/data_path.h: F111_DATA_DIR, the
+// installed copy relative to the library, the source tree for build-tree
+// binaries); throws InputError listing the paths tried if none is found.
 std::filesystem::path default_database_directory();
 
 // The point the aerodynamic moments are referred to, from Table 2's datum

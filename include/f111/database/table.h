@@ -13,7 +13,6 @@
 #include <cstdint>
 #include <functional>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>
@@ -257,14 +256,17 @@ class TableSet {
   const std::string& variant() const { return variant_; }
   const std::string& description() const { return description_; }
   const std::string& provenance() const { return provenance_; }
-  // The file's free-form "metadata" object (empty object if none).
-  const nlohmann::json& metadata() const { return metadata_; }
+  // The file's free-form "metadata" object as compact JSON text, keys
+  // sorted ("{}" if none). Text keeps this header free of any JSON library;
+  // io/table_json.h gives it as a JSON value.
+  const std::string& metadata_json() const { return metadata_json_; }
 
   void set_variant(std::string variant) { variant_ = std::move(variant); }
   void set_description(std::string description) { description_ = std::move(description); }
   void set_provenance(std::string provenance) { provenance_ = std::move(provenance); }
-  // Throws InputError unless metadata is a JSON object.
-  void set_metadata(nlohmann::json metadata);
+  // Throws InputError unless the text is one JSON object; stores it in the
+  // compact form above, so equal objects compare equal.
+  void set_metadata_json(std::string_view metadata_json);
 
   // Throws InputError if a table of that name is already there.
   void add(Table table);
@@ -284,7 +286,7 @@ class TableSet {
   std::string variant_;
   std::string description_;
   std::string provenance_;
-  nlohmann::json metadata_ = nlohmann::json::object();
+  std::string metadata_json_ = "{}";
   std::map<std::string, Table, std::less<>> tables_;
 };
 

@@ -8,7 +8,6 @@
 // committed ones.
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 
@@ -21,11 +20,8 @@ inline constexpr std::string_view kTableFormat = "f111sim-tables/1";
 // Reads and validates a file; rejects duplicate keys in any object.
 TableSet load_table_set(const std::filesystem::path& file);
 
-// Validates an already-parsed document; source_name names it in errors.
-TableSet parse_table_set(const nlohmann::json& j, const std::string& source_name);
-
-// The document as JSON (same content as the text save_table_set writes).
-nlohmann::json to_json(const TableSet& set);
+// The JSON-value forms (parse_table_set of a parsed document, to_json) are
+// in io/table_json.h, so that this header stays free of any JSON library.
 
 // The exact text save_table_set writes.
 std::string format_table_set(const TableSet& set);

@@ -1,0 +1,27 @@
+# f111sim.pc (full library) and f111sim-core.pc for pkg-config, relocatable
+# through ${pcfiledir}. A static library needs its own dependencies on the
+# consumer's link line, so they go into Libs; a shared one keeps them in
+# Libs.private.
+set(F111_PC_DIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+file(RELATIVE_PATH F111_PC_RELATIVE_PREFIX /prefix/${F111_PC_DIR} /prefix)
+string(REGEX REPLACE "/$" "" F111_PC_RELATIVE_PREFIX "${F111_PC_RELATIVE_PREFIX}")
+set(F111_PC_CORE_DEPS "-lfmt")
+if(CMAKE_DL_LIBS)
+  string(APPEND F111_PC_CORE_DEPS " -l${CMAKE_DL_LIBS}")
+endif()
+set(F111_PC_FULL_DEPS "${F111_PC_CORE_DEPS} ${OpenMP_CXX_FLAGS}")
+if(BUILD_SHARED_LIBS)
+  set(F111_PC_CORE_LINK_DEPS "")
+  set(F111_PC_FULL_LINK_DEPS "")
+  set(F111_PC_CORE_PRIVATE_DEPS "${F111_PC_CORE_DEPS}")
+  set(F111_PC_FULL_PRIVATE_DEPS "${F111_PC_FULL_DEPS}")
+else()
+  set(F111_PC_CORE_LINK_DEPS "${F111_PC_CORE_DEPS}")
+  set(F111_PC_FULL_LINK_DEPS "${F111_PC_FULL_DEPS}")
+  set(F111_PC_CORE_PRIVATE_DEPS "")
+  set(F111_PC_FULL_PRIVATE_DEPS "")
+endif()
+foreach(f111_pc f111sim f111sim-core)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/${f111_pc}.pc.in ${PROJECT_BINARY_DIR}/${f111_pc}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/${f111_pc}.pc DESTINATION ${F111_PC_DIR})
+endforeach()
