@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# The part of install_examples.sh that runs with the source and build trees
+# out of reach (see there).
+#   run_installed.sh <work> <build dir> <source dir> hidden|strace
+set -euo pipefail
+work="$1"; build_dir="$2"; source_dir="$3"; mode="$4"
+prefix="$work/prefix"
+unset F111_DATA_DIR
+
+fail() { echo "FAILED: $*"; exit 1; }
+
+if [ "$mode" = hidden ]; then
+  [ -z "$(ls -A "$source_dir")" ] || fail "$source_dir is still visible"
+  [ ! -d "$build_dir" ] || [ -z "$(ls -A "$build_dir")" ] || fail "$build_dir is still visible"
+fi
+
+# Runs a program; in strace mode fails if it opened anything under a tree.
+run() {
+  local log="$work/run.log" status=0
+  if [ "$mode" = strace ]; then
+    strace -f -qq -e trace=file -o "$work/strace.log" "$@" > "$log" 2>&1 || status=$?
+    if grep -E "\"($source_dir|$build_dir)(/|\")" "$work/strace.log"; then
+      cat "$log"; fail "$1 looked into the source or build tree"
+    fi
+  else
+    "$@" > "$log" 2>&1 || status=$?
+  fi
+  cat "$log"
+  return "$status"
+}
+
+# The core's link interface: Eigen, and fmt/nlohmann_json as link-only
+# dependencies of the static library; never OpenMP.
+core_links="$(grep -A3 'set_target_properties(f111sim::core' "$prefix"/lib*/cmake/f111sim/f111simTargets.cmake |
+  sed -n 's/.*INTERFACE_LINK_LIBRARIES "\(.*\)".*/\1/p')"
+echo "f111sim::core INTERFACE_LINK_LIBRARIES: $core_links"
+case "$core_links" in *OpenMP*) fail "OpenMP is in f111sim::core's link interface" ;; esac
+for item in ${core_links//;/ }; do
+  case "$item" in *fmt* | *nlohmann*) [[ "$item" == '\$<LINK_ONLY:'* || "$item" == '$<LINK_ONLY:'* ]] ||
+    fail "$item is a usage requirement of f111sim::core" ;; esac
+done
+
+# Every CMake project in examples/ builds against the moved prefix and its
+# program (named after the folder) exits 0.
+examples=0
+for project in "$work"/examples/*/CMakeLists.txt; do
+  dir="$(dirname "$project")"; name="$(basename "$dir")"
+  echo "== example $name"
+  cmake -S "$dir" -B "$work/build-$name" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+    > "$work/configure-$name.log" 2>&1 || { cat "$work/configure-$name.log"; fail "configuring $name"; }
+  cmake --build "$work/build-$name" > "$work/build-$name.log" 2>&1 ||
+    { cat "$work/build-$name.log"; fail "building $name"; }
+  [ -x "$work/build-$name/$name" ] || fail "examples/$name builds no program named $name"
+  run "$work/build-$name/$name" || fail "examples/$name exited with status $?"
+  examples=$((examples + 1))
+done
+[ "$examples" -ge 3 ] || fail "only $examples example projects found"
+
+# The installed app finds the data relative to itself.
+echo "== installed app"
+run "$prefix/bin/f111sim" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 ||
+  fail "the installed app exited with status $?"
+
+# A copy outside any prefix: an InputError listing the paths tried (exit
+# 2, no abort), then F111_DATA_DIR names the data.
+echo "== app outside any prefix"
+mkdir -p "$work/elsewhere/bin"
+cp "$prefix/bin/f111sim" "$work/elsewhere/bin/"
+status=0
+run "$work/elsewhere/bin/f111sim" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 \
+  --altitude-ft 400 || status=$?
+[ "$status" = 2 ] || fail "expected exit status 2 without data, got $status"
+grep -q "F111_DATA_DIR" "$work/run.log" || fail "the message does not name F111_DATA_DIR"
+grep -q "$work/elsewhere/share/f111sim" "$work/run.log" || fail "the message does not list the paths tried"
+F111_DATA_DIR="$prefix/share/f111sim" run "$work/elsewhere/bin/f111sim" trim --mass-kg 30000 \
+  --sweep-deg 26 --mach 0.7 --altitude-ft 400 || fail "F111_DATA_DIR was not honoured"
+
+# pkg-config, relocatable through ${pcfiledir}: the full library, then the core.
+echo "== pkg-config"
+export PKG_CONFIG_PATH="$(echo "$prefix"/lib*/pkgconfig)"
+data_dir="$(pkg-config --variable=datadir f111sim)"
+[ -d "$data_dir/database" ] || fail "pkg-config's datadir $data_dir has no database/"
+# shellcheck disable=SC2046
+c++ -std=c++20 -O1 "$work/pkgconfig_consumer.cc" -o "$work/pkgconfig_consumer" \
+  -DF111SIM_DATA_DIR="\"$data_dir\"" $(pkg-config --cflags --libs f111sim)
+run "$work/pkgconfig_consumer" || fail "the pkg-config consumer exited with status $?"
+# shellcheck disable=SC2046
+c++ -std=c++20 -O1 "$work/examples/trim_and_print/main.cc" -o "$work/trim_core_pc" \
+  -DF111SIM_DATA_DIR="\"$(pkg-config --variable=datadir f111sim-core)\"" \
+  $(pkg-config --cflags --libs f111sim-core)
+run "$work/trim_core_pc" || fail "trim_and_print built with f111sim-core.pc exited with status $?"
+echo "all $examples examples and the pkg-config consumers ran against the moved prefix"
