@@ -80,6 +80,7 @@ file(RELATIVE_PATH F111_DATA_RELATIVE_TO_BINDIR /prefix/${CMAKE_INSTALL_BINDIR}
 file(RELATIVE_PATH F111_DATA_RELATIVE_TO_LIBDIR /prefix/${CMAKE_INSTALL_LIBDIR}
   /prefix/${F111_INSTALL_DATADIR})
 # Build-tree facts (not installed) and the installed version header.
+file(REAL_PATH ${PROJECT_BINARY_DIR} F111_REAL_BINARY_DIR)
 configure_file(cmake/build_config.h.in ${PROJECT_BINARY_DIR}/include/f111/build_config.h @ONLY)
 configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/include/f111/version.h @ONLY)
 

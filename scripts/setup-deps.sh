@@ -15,6 +15,9 @@ packages=(
   python3                   # the CLI contract tests parse JSON output with it
   python3-jsonschema        # tests/scenario: shipped scenarios against docs/scenario.schema.json
   python3-matplotlib        # f111sim-plot: report-style figures of runs and studies (headless Agg)
+  pkg-config                # tests/install: builds a consumer with pkg-config --cflags --libs f111sim
+  util-linux                # tests/install: unshare -m hides the checkout from the installed examples
+  strace                    # tests/install: the fallback check where unshare -m is not allowed
 )
 
 missing=()

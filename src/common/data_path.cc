@@ -85,7 +85,9 @@ std::vector<std::filesystem::path> data_dir_candidates() {
     add_unique(candidates, anchor.parent_path() / build_config::kDataRelativeToLibDir);
     add_unique(candidates, anchor.parent_path() / build_config::kDataRelativeToBinDir);
   }
-  const std::filesystem::path build_dir = canonical_or_empty(build_config::kBuildDir);
+  // Compared lexically: an installed binary must not touch the build tree,
+  // not even to resolve its path (install_examples.sh checks with strace).
+  const std::filesystem::path build_dir = build_config::kBuildDir;
   if (std::any_of(anchors.begin(), anchors.end(),
                   [&](const auto& anchor) { return is_inside(anchor, build_dir); })) {
     add_unique(candidates, build_config::kSourceDataDir);

@@ -41,7 +41,7 @@ if [ "$hide" != strace ] && unshare -m true 2> /dev/null; then
     exec bash "$3/run_installed.sh" "$3" "$1" "$2" hidden' \
     hide "$build_dir" "$source_dir" "$work"
 elif command -v strace > /dev/null; then
-  echo "unshare -m is not possible here: checking opened paths with strace instead"
+  echo "checking opened paths with strace (unshare -m not possible here, or F111_INSTALL_TEST_HIDE=strace)"
   bash "$work/run_installed.sh" "$work" "$build_dir" "$source_dir" strace
 else
   echo "SKIPPED: neither unshare -m nor strace is available to keep the trees out of reach"

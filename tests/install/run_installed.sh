@@ -40,6 +40,24 @@ for item in ${core_links//;/ }; do
     fail "$item is a usage requirement of f111sim::core" ;; esac
 done
 
+check_app() {
+  echo "== installed app"
+  run "$prefix/bin/f111sim" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 ||
+    fail "the installed app exited with status $?"
+
+  echo "== app outside any prefix"
+  mkdir -p "$work/elsewhere/bin"
+  cp "$prefix/bin/f111sim" "$work/elsewhere/bin/"
+  status=0
+  run "$work/elsewhere/bin/f111sim" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 \
+    --altitude-ft 400 || status=$?
+  [ "$status" = 2 ] || fail "expected exit status 2 without data, got $status"
+  grep -q "F111_DATA_DIR" "$work/run.log" || fail "the message does not name F111_DATA_DIR"
+  grep -q "$work/elsewhere/share/f111sim" "$work/run.log" || fail "the message does not list the paths tried"
+  F111_DATA_DIR="$prefix/share/f111sim" run "$work/elsewhere/bin/f111sim" trim --mass-kg 30000 \
+    --sweep-deg 26 --mach 0.7 --altitude-ft 400 || fail "F111_DATA_DIR was not honoured"
+}
+
 # Every CMake project in examples/ builds against the moved prefix and its
 # program (named after the folder) exits 0.
 examples=0
@@ -56,24 +74,14 @@ for project in "$work"/examples/*/CMakeLists.txt; do
 done
 [ "$examples" -ge 3 ] || fail "only $examples example projects found"
 
-# The installed app finds the data relative to itself.
-echo "== installed app"
-run "$prefix/bin/f111sim" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 ||
-  fail "the installed app exited with status $?"
-
-# A copy outside any prefix: an InputError listing the paths tried (exit
-# 2, no abort), then F111_DATA_DIR names the data.
-echo "== app outside any prefix"
-mkdir -p "$work/elsewhere/bin"
-cp "$prefix/bin/f111sim" "$work/elsewhere/bin/"
-status=0
-run "$work/elsewhere/bin/f111sim" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 \
-  --altitude-ft 400 || status=$?
-[ "$status" = 2 ] || fail "expected exit status 2 without data, got $status"
-grep -q "F111_DATA_DIR" "$work/run.log" || fail "the message does not name F111_DATA_DIR"
-grep -q "$work/elsewhere/share/f111sim" "$work/run.log" || fail "the message does not list the paths tried"
-F111_DATA_DIR="$prefix/share/f111sim" run "$work/elsewhere/bin/f111sim" trim --mass-kg 30000 \
-  --sweep-deg 26 --mach 0.7 --altitude-ft 400 || fail "F111_DATA_DIR was not honoured"
+# The installed app (if built) finds the data relative to itself; a copy
+# outside any prefix gets an InputError listing the paths tried (exit 2, no
+# abort), and then F111_DATA_DIR names the data.
+if [ -x "$prefix/bin/f111sim" ]; then
+  check_app
+else
+  echo "== no installed app (F111_BUILD_APP=OFF): app checks skipped"
+fi
 
 # pkg-config, relocatable through ${pcfiledir}: the full library, then the core.
 echo "== pkg-config"
