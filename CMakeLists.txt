@@ -98,6 +98,12 @@ target_link_libraries(f111sim_core PRIVATE fmt::fmt nlohmann_json::nlohmann_json
 target_compile_features(f111sim_core PUBLIC cxx_std_20)
 f111_set_warnings(f111sim_core)
 
+if(NOT F111_FULL_SOURCES)
+  # F111_COMPONENTS named core components only: the full target is empty.
+  file(WRITE ${PROJECT_BINARY_DIR}/f111sim_no_full_components.cc
+    "// F111_COMPONENTS selects no component of the full library.\n")
+  set(F111_FULL_SOURCES ${PROJECT_BINARY_DIR}/f111sim_no_full_components.cc)
+endif()
 add_library(f111sim ${F111_FULL_SOURCES})
 add_library(f111sim::f111sim ALIAS f111sim)
 set_target_properties(f111sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
