@@ -118,6 +118,11 @@ if(F111_BUILD_APP)
   add_executable(f111sim_app ${F111_APP_SOURCES})
   set_target_properties(f111sim_app PROPERTIES OUTPUT_NAME f111sim)
   target_link_libraries(f111sim_app PRIVATE f111sim fmt::fmt CLI11::CLI11)
+  # A shared build's installed app finds the libraries beside it, wherever the
+  # prefix is moved.
+  file(RELATIVE_PATH f111_libdir_from_bindir /prefix/${CMAKE_INSTALL_BINDIR}
+    /prefix/${CMAKE_INSTALL_LIBDIR})
+  set_target_properties(f111sim_app PROPERTIES INSTALL_RPATH "$ORIGIN/${f111_libdir_from_bindir}")
   f111_set_warnings(f111sim_app)
 endif()
 

@@ -46,8 +46,11 @@ check_app() {
     fail "the installed app exited with status $?"
 
   echo "== app outside any prefix"
-  mkdir -p "$work/elsewhere/bin"
+  # (with a shared build's libraries, so that the copy is complete: its
+  # RUNPATH is $ORIGIN/../lib)
+  mkdir -p "$work/elsewhere/bin" "$work/elsewhere/lib"
   cp "$prefix/bin/f111sim" "$work/elsewhere/bin/"
+  cp -P "$prefix"/lib/libf111sim*.so* "$work/elsewhere/lib/" 2> /dev/null || true
   status=0
   run "$work/elsewhere/bin/f111sim" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 \
     --altitude-ft 400 || status=$?
@@ -56,6 +59,14 @@ check_app() {
   grep -q "$work/elsewhere/share/f111sim" "$work/run.log" || fail "the message does not list the paths tried"
   F111_DATA_DIR="$prefix/share/f111sim" run "$work/elsewhere/bin/f111sim" trim --mass-kg 30000 \
     --sweep-deg 26 --mach 0.7 --altitude-ft 400 || fail "F111_DATA_DIR was not honoured"
+  # A shared library finds the data relative to itself (dladdr), whichever
+  # executable loads it.
+  if compgen -G "$prefix/lib/libf111sim_core.so*" > /dev/null; then
+    echo "== app outside the prefix with the prefix's shared library"
+    rm "$work"/elsewhere/lib/libf111sim*
+    LD_LIBRARY_PATH="$prefix/lib" run "$work/elsewhere/bin/f111sim" trim --mass-kg 30000 \
+      --sweep-deg 26 --mach 0.7 --altitude-ft 400 || fail "the library did not find data beside itself"
+  fi
 }
 
 # Every CMake project in examples/ builds against the moved prefix and its
@@ -87,14 +98,16 @@ fi
 echo "== pkg-config"
 export PKG_CONFIG_PATH="$(echo "$prefix"/lib*/pkgconfig)"
 data_dir="$(pkg-config --variable=datadir f111sim)"
+# For a shared build the consumers must find the libraries at run time.
+rpath="-Wl,-rpath,$(pkg-config --variable=libdir f111sim)"
 [ -d "$data_dir/database" ] || fail "pkg-config's datadir $data_dir has no database/"
 # shellcheck disable=SC2046
 c++ -std=c++20 -O1 "$work/pkgconfig_consumer.cc" -o "$work/pkgconfig_consumer" \
-  -DF111SIM_DATA_DIR="\"$data_dir\"" $(pkg-config --cflags --libs f111sim)
+  -DF111SIM_DATA_DIR="\"$data_dir\"" "$rpath" $(pkg-config --cflags --libs f111sim)
 run "$work/pkgconfig_consumer" || fail "the pkg-config consumer exited with status $?"
 # shellcheck disable=SC2046
 c++ -std=c++20 -O1 "$work/examples/trim_and_print/main.cc" -o "$work/trim_core_pc" \
   -DF111SIM_DATA_DIR="\"$(pkg-config --variable=datadir f111sim-core)\"" \
-  $(pkg-config --cflags --libs f111sim-core)
+  "$rpath" $(pkg-config --cflags --libs f111sim-core)
 run "$work/trim_core_pc" || fail "trim_and_print built with f111sim-core.pc exited with status $?"
 echo "all $examples examples and the pkg-config consumers ran against the moved prefix"
