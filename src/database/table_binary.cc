@@ -218,7 +218,7 @@ std::string encode_binary_table_set(const TableSet& set, std::string_view json_t
   out.text(set.variant());
   out.text(set.description());
   out.text(set.provenance());
-  out.text(set.metadata().empty() ? std::string() : set.metadata().dump());
+  out.text(set.metadata_json() == "{}" ? std::string() : set.metadata_json());
   out.u64(set.size());
   for (const auto& [name, table] : set.tables()) {
     write_table(out, table);
@@ -247,7 +247,7 @@ TableSet decode_binary_table_set(std::string_view bytes, std::string_view json_t
   set.set_provenance(in.text());
   const std::string metadata = in.text();
   if (!metadata.empty()) {
-    set.set_metadata(nlohmann::json::parse(metadata));
+    set.set_metadata_json(metadata);
   }
   const std::uint64_t tables = in.u64();
   for (std::uint64_t t = 0; t < tables; ++t) {

@@ -52,7 +52,7 @@ void require_bit_identical(const TableSet& a, const TableSet& b) {
     }
     CHECK(table.id() == other.id());
   }
-  CHECK(a.metadata().dump() == b.metadata().dump());
+  CHECK(a.metadata_json() == b.metadata_json());
 }
 
 TEST_CASE("every shipped table file has a binary form that loads bit-identical to its JSON") {

@@ -8,7 +8,6 @@
 // committed ones.
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 
@@ -27,11 +26,8 @@ TableSet load_table_set(const std::filesystem::path& file);
 // The JSON path alone: parses and validates the text of a table file.
 TableSet parse_table_set_text(std::string_view text, const std::string& source_name);
 
-// Validates an already-parsed document; source_name names it in errors.
-TableSet parse_table_set(const nlohmann::json& j, const std::string& source_name);
-
-// The document as JSON (same content as the text save_table_set writes).
-nlohmann::json to_json(const TableSet& set);
+// The JSON-value forms (parse_table_set of a parsed document, to_json) are
+// in io/table_json.h, so that this header stays free of any JSON library.
 
 // The exact text save_table_set writes.
 std::string format_table_set(const TableSet& set);
