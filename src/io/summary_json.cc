@@ -1,5 +1,7 @@
 #include "f111/io/summary_json.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "f111/common/units.h"
@@ -91,6 +93,11 @@ nlohmann::json to_json(const FlightSummary& summary, const nlohmann::json& scena
                       {"time_s", summary.failure->time_s},
                       {"manoeuvre", summary.failure->manoeuvre},
                       {"state", sample_to_json(summary.failure->state)}};
+    // The scenario entry of the manoeuvre flying when the flight ended.
+    out["failure"]["pointer"] =
+        summary.failure->manoeuvre > 0
+            ? nlohmann::json(fmt::format("/manoeuvres/{}", summary.failure->manoeuvre - 1))
+            : nlohmann::json(nullptr);
   } else {
     out["failure"] = nullptr;
   }

@@ -560,6 +560,21 @@ FlightSummary trim_failure(TrimSummary trim, FlightObserver& observer, const Clo
   return summary;
 }
 
+// A trim whose iterations leave the model's domain (e.g. a drag index so
+// large that no finite α balances it) is a trim that cannot be found, not
+// a crash of the run.
+TrimSummary trim_or_diagnose(const AircraftModel& model, const TrimCondition& condition) {
+  try {
+    return trim(model, condition);
+  } catch (const ComputationError& error) {
+    TrimSummary failed;
+    failed.status = TrimStatus::kNoConvergence;
+    failed.condition = condition;
+    failed.message = fmt::format("the iterations left the model's domain: {}", error.what());
+    return failed;
+  }
+}
+
 void require_database(const FlightPlan& plan) {
   if (!plan.database) {
     throw InputError({.source = "flight plan",
@@ -579,7 +594,7 @@ FlightSummary fly(FlightPlan& plan, FlightObserver& observer) {
   require_database(plan);
   const Clock clock;
   const auto model = std::make_shared<const AircraftModel>(plan.database, plan.aircraft);
-  TrimSummary trimmed = trim(*model, plan.trim);
+  TrimSummary trimmed = trim_or_diagnose(*model, plan.trim);
   observer.on_trim(trimmed);
   if (!trimmed.converged()) {
     return trim_failure(std::move(trimmed), observer, clock);
