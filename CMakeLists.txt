@@ -80,6 +80,8 @@ foreach(tool_source ${F111_TOOL_SOURCES})
   f111_set_warnings(${tool_name})
 endforeach()
 
+add_subdirectory(python)  # the Python package f111sim (python/CMakeLists.txt, docs/python.md)
+
 if(F111_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -104,7 +106,6 @@ install(FILES ${PROJECT_BINARY_DIR}/include/f111/build_config.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/f111)
 install(DIRECTORY data/ DESTINATION ${F111_INSTALL_DATADIR})
 include(cmake/plot.cmake)
-add_subdirectory(python)  # the Python package f111sim (python/CMakeLists.txt, docs/python.md)
 if(F111_BUILD_APP)
   install(TARGETS f111sim_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

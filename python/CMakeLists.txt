@@ -46,6 +46,8 @@ target_link_libraries(_f111sim PRIVATE f111sim)
 f111_set_warnings(_f111sim)
 set(f111_python_build_dir ${PROJECT_BINARY_DIR}/python/f111sim)
 set_target_properties(_f111sim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${f111_python_build_dir})
+# For tests/python/tests.cmake (another directory scope).
+set(F111_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "The Python of the f111sim package")
 
 # The pure-Python part, copied into the build tree's package at configure
 # time (configure_file re-runs when a file changes).

@@ -1,0 +1,338 @@
+"""The Python package f111sim (docs/python.md) against the f111sim CLI.
+
+Environment (tests/python/tests.cmake sets it): PYTHONPATH holding the
+package, F111SIM_CLI the f111sim executable, F111SIM_SOURCE_DIR the source
+tree. Written as unittest cases so that pytest and unittest both run them.
+"""
+
+import _thread
+import copy
+import csv
+import json
+import math
+import os
+import pathlib
+import subprocess
+import tempfile
+import threading
+import unittest
+
+import numpy
+
+import f111sim
+
+SOURCE = pathlib.Path(os.environ["F111SIM_SOURCE_DIR"])
+CLI = os.environ["F111SIM_CLI"]
+APPENDIX_E = SOURCE / "data" / "scenarios" / "appendix_e.json"
+TOLERANCE = 1e-9
+
+
+def load(path):
+    with open(path) as file:
+        return json.load(file)
+
+
+def cli(*arguments, check=True):
+    return subprocess.run([CLI, *arguments], capture_output=True, text=True, check=check)
+
+
+def cli_run(scenario):
+    """Flies `scenario` with the CLI; returns (summary.json, all.csv rows, header)."""
+    folder = tempfile.mkdtemp(prefix="f111sim-cli-")
+    cli("run", str(scenario), "--out", folder)
+    with open(os.path.join(folder, "all.csv")) as file:
+        rows = list(csv.reader(file))
+    return load(os.path.join(folder, "summary.json")), rows[1:], rows[0]
+
+
+def assert_close_mapping(test, expected, actual, where):
+    test.assertEqual(sorted(expected), sorted(actual), where)
+    for key, value in expected.items():
+        if isinstance(value, float) or isinstance(actual[key], float):
+            test.assertLessEqual(abs(value - actual[key]), TOLERANCE * max(1.0, abs(value)),
+                                 f"{where}: {key} {value} != {actual[key]}")
+        else:
+            test.assertEqual(value, actual[key], f"{where}: {key}")
+
+
+def failing_scenario():
+    """Appendix E's trim, then a 2000 ft descent from 400 ft: ground contact."""
+    scenario = load(APPENDIX_E)
+    scenario["manoeuvres"] = [{
+        "type": "altitude_change", "altitude_change_ft": -2000, "normal_accel_max_g": 2,
+        "normal_accel_min_g": 0, "throttle": {"mode": "constant_speed"}, "delay_s": 1,
+        "duration_s": 40}]
+    return scenario
+
+
+class TrimTest(unittest.TestCase):
+    def test_every_key_and_value_of_cli_trim_json(self):
+        expected = json.loads(cli("trim", "--mass-kg", "30000", "--sweep-deg", "26", "--mach",
+                                  "0.7", "--altitude-ft", "400", "--json").stdout)
+        result = f111sim.trim(mass_kg=30000, sweep_deg=26, mach=0.7, altitude_ft=400)
+        assert_close_mapping(self, expected, result.to_dict(), "trim")
+        self.assertEqual(result.alpha_deg, result["alpha_deg"])
+        self.assertIn("Trim", result.brief_report() + result.full_report())
+
+    def test_true_airspeed_drag_index_and_shared_database(self):
+        database = f111sim.Database("flighttest")
+        result = f111sim.trim(mass_kg=30000, sweep_deg=45, tas_mps=250, altitude_ft=5000,
+                              database=database, drag_index=50)
+        self.assertAlmostEqual(result.tas_mps, 250, places=9)
+        self.assertEqual(result.database, "flighttest")
+        self.assertEqual(result.drag_index, 50)
+        by_name = f111sim.trim(mass_kg=30000, sweep_deg=45, tas_mps=250, altitude_ft=5000,
+                               database="flighttest", drag_index=50)
+        self.assertEqual(result.to_dict(), by_name.to_dict())
+
+    def test_failed_trim_raises_with_the_reason(self):
+        with self.assertRaises(f111sim.TrimError) as raised:
+            f111sim.trim(mass_kg=30000, sweep_deg=26, mach=2.4, altitude_ft=400)
+        error = raised.exception
+        self.assertEqual(error.status, "insufficient thrust")
+        self.assertIn("afterburner thrust", error.message)
+        self.assertFalse(error.summary["converged"])
+        self.assertIsInstance(error, f111sim.ComputationError)
+
+    def test_bad_arguments_raise_input_error_with_its_fields(self):
+        with self.assertRaises(f111sim.InputError) as raised:
+            f111sim.trim(mass_kg=30000, sweep_deg=6, mach=0.7, altitude_ft=400)
+        self.assertEqual(raised.exception.field, "sweep_deg")
+        self.assertEqual(raised.exception.value, "6")
+        self.assertIn("16 to 72.5", raised.exception.allowed)
+        with self.assertRaises(f111sim.InputError) as raised:
+            f111sim.trim(mass_kg=30000, sweep_deg=26, mach=0.7, tas_mps=200, altitude_ft=400)
+        self.assertEqual(raised.exception.field, "mach, tas_mps")
+        with self.assertRaises(f111sim.InputError):
+            f111sim.trim(mass_kg=30000, sweep_deg=26, mach=0.7, altitude_ft=400,
+                         database="nosuchvariant")
+
+    def test_unknown_key_fails_loudly(self):
+        result = f111sim.trim(mass_kg=30000, sweep_deg=26, mach=0.7, altitude_ft=400)
+        with self.assertRaisesRegex(AttributeError, "did you mean alpha_deg"):
+            result.alpha
+        with self.assertRaisesRegex(KeyError, "unknown trim key"):
+            result["alpha"]
+
+
+class RunTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.cli_summary, cls.cli_rows, cls.cli_header = cli_run(APPENDIX_E)
+        cls.result = f111sim.run(APPENDIX_E)
+
+    def test_appendix_e_end_states_equal_the_cli_to_1e_9(self):
+        self.assertEqual(self.result.status, "ok")
+        python_manoeuvres = self.result.summary["manoeuvres"]
+        self.assertEqual(len(python_manoeuvres), len(self.cli_summary["manoeuvres"]))
+        for expected, actual in zip(self.cli_summary["manoeuvres"], python_manoeuvres):
+            self.assertEqual(expected["type"], actual["type"])
+            assert_close_mapping(self, expected["end_state"], actual["end_state"],
+                                 f"manoeuvre {expected['index']} end state")
+            self.assertAlmostEqual(expected["end_time_s"], actual["end_time_s"], delta=TOLERANCE)
+        assert_close_mapping(self, self.cli_summary["trim"], self.result.summary["trim"], "trim")
+
+    def test_summary_has_every_key_of_summary_json(self):
+        self.assertEqual(sorted(self.cli_summary), sorted(self.result.summary))
+        self.assertEqual(self.cli_summary["scenario"], self.result.summary["scenario"])
+
+    def test_columns_are_all_csv_without_a_csv_round_trip(self):
+        columns = self.result.columns
+        self.assertEqual(list(columns), self.cli_header)
+        self.assertEqual(list(f111sim.ALL_COLUMNS), self.cli_header)
+        for index, name in enumerate(self.cli_header):
+            array = columns[name]
+            self.assertIsInstance(array, numpy.ndarray)
+            self.assertFalse(array.flags.writeable)
+            self.assertEqual(len(array), len(self.cli_rows))
+            expected = numpy.array([float(row[index]) for row in self.cli_rows])
+            same_nan = numpy.isnan(expected) == numpy.isnan(array)
+            self.assertTrue(same_nan.all(), name)
+            finite = ~numpy.isnan(expected)
+            # all.csv holds about ten significant digits (format_value).
+            numpy.testing.assert_allclose(array[finite], expected[finite], rtol=1e-9, atol=1e-9,
+                                          err_msg=name)
+
+    def test_unknown_column_fails_loudly(self):
+        with self.assertRaisesRegex(KeyError, "did you mean h_ft"):
+            self.result.columns["h_fft"]
+
+    def test_to_pandas(self):
+        frame = self.result.to_pandas()
+        self.assertEqual(list(frame.columns), self.cli_header)
+        self.assertEqual(len(frame), len(self.cli_rows))
+        self.assertEqual(frame["h_ft"].iloc[-1], self.result.columns["h_ft"][-1])
+
+    def test_out_writes_the_usual_files(self):
+        with tempfile.TemporaryDirectory() as folder:
+            result = f111sim.run(str(APPENDIX_E), out=pathlib.Path(folder))
+            files = sorted(os.listdir(folder))
+            self.assertIn("all.csv", files)
+            self.assertIn("summary.json", files)
+            self.assertGreaterEqual(len(files), 7)
+            written = load(os.path.join(folder, "summary.json"))
+            written.pop("wall_time_s")
+            returned = dict(result.summary)
+            returned.pop("wall_time_s")
+            self.assertEqual(written, returned)
+
+    def test_a_dict_flies_like_its_file(self):
+        result = f111sim.run(load(APPENDIX_E))
+        for name in ("t_s", "h_ft", "phi_deg", "xe_m"):
+            numpy.testing.assert_array_equal(result.columns[name], self.result.columns[name])
+
+    def test_dict_with_a_typo_raises_with_its_json_pointer(self):
+        scenario = load(APPENDIX_E)
+        scenario["manoeuvres"][1]["normal_accel_gg"] = 2
+        with self.assertRaises(f111sim.InputError) as raised:
+            f111sim.run(scenario)
+        error = raised.exception
+        self.assertEqual(error.field, "/manoeuvres/1/normal_accel_gg")
+        self.assertEqual([p.pointer for p in error.problems], ["/manoeuvres/1/normal_accel_gg"])
+        self.assertIn('did you mean "normal_accel_g"', str(error))
+
+    def test_a_failed_flight_returns_its_failure_and_samples(self):
+        result = f111sim.run(failing_scenario())
+        self.assertFalse(result.ok)
+        self.assertEqual(result.status, "failed")
+        self.assertEqual(result.failure["kind"], "diverged")
+        self.assertGreater(len(result.columns["t_s"]), 10)
+
+    def test_values_without_json_form_are_type_errors(self):
+        scenario = load(APPENDIX_E)
+        scenario["title"] = object()
+        with self.assertRaisesRegex(TypeError, "/title"):
+            f111sim.run(scenario)
+        with self.assertRaises(TypeError):
+            f111sim.run(42)
+
+    def test_bad_rate(self):
+        with self.assertRaises(f111sim.InputError) as raised:
+            f111sim.run(APPENDIX_E, rate_hz=65)
+        self.assertEqual(raised.exception.field, "rate_hz")
+
+
+class ValidateTest(unittest.TestCase):
+    def test_valid_scenarios_have_no_problems(self):
+        self.assertEqual(f111sim.validate(APPENDIX_E), [])
+        self.assertEqual(f111sim.validate(load(APPENDIX_E)), [])
+
+    def test_problems_are_the_lines_the_cli_prints(self):
+        scenario = load(APPENDIX_E)
+        scenario["trim"]["mach"] = 7
+        scenario["manoeuvres"][0]["normal_accel_gg"] = 3
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "bad.json")
+            with open(path, "w") as file:
+                json.dump(scenario, file)
+            printed = cli("validate", path, check=False)
+            self.assertEqual(printed.returncode, 2)
+            problems = f111sim.validate(path)
+        cli_lines = printed.stderr.splitlines()[:-1]  # the last is the count
+        self.assertEqual([str(p) for p in problems], cli_lines)
+        self.assertEqual(len(problems), 2)
+        pointers = {p.pointer for p in problems}
+        self.assertEqual(pointers, {"/trim/mach", "/manoeuvres/0/normal_accel_gg"})
+        for problem in problems:
+            self.assertTrue(problem.message and problem.allowed)
+        from_dict = f111sim.validate(scenario)
+        self.assertEqual([(p.pointer, p.message, p.allowed) for p in from_dict],
+                         [(p.pointer, p.message, p.allowed) for p in problems])
+        self.assertTrue(str(from_dict[0]).startswith("<dict>: /"))
+
+
+def small_matrix():
+    return {
+        "base": load(APPENDIX_E),
+        "axes": [{"name": "mach", "pointer": "/trim/mach", "values": [0.6, 0.7, 0.8]}],
+        "figures": [{"name": "h_end_ft", "column": "h_ft", "manoeuvre": 2},
+                    {"name": "tas_end_mps", "column": "tas_mps", "manoeuvre": 1}],
+    }
+
+
+class BatchTest(unittest.TestCase):
+    def test_index_as_structured_array_and_dataframe(self):
+        with tempfile.TemporaryDirectory() as folder:
+            result = f111sim.batch(small_matrix(), jobs=2, out=folder)
+            with open(os.path.join(folder, "index.csv")) as file:
+                rows = list(csv.reader(file))
+        index = result.index
+        self.assertEqual(list(index.dtype.names), rows[0])
+        self.assertEqual(list(index["case_id"]), [row[0] for row in rows[1:]])
+        self.assertEqual(list(index["status"]), ["ok"] * 3)
+        numpy.testing.assert_allclose(index["h_end_ft"], [float(r[4]) for r in rows[1:]],
+                                      rtol=1e-9)
+        frame = result.to_pandas()
+        self.assertEqual(list(frame.columns), rows[0])
+        self.assertTrue(result.ok)
+
+    def test_jobs_do_not_change_results_and_match_run(self):
+        serial = f111sim.batch(small_matrix(), jobs=1)
+        parallel = f111sim.batch(small_matrix(), jobs=2)
+        numpy.testing.assert_array_equal(serial.index, parallel.index)
+        self.assertIsNone(serial.out)
+        scenario = load(APPENDIX_E)
+        scenario["trim"]["mach"] = 0.8
+        flown = f111sim.run(scenario)
+        self.assertEqual(serial.index["h_end_ft"][2], flown.end_states[1]["h_ft"])
+
+    def test_bad_matrix_names_its_pointer(self):
+        matrix = small_matrix()
+        matrix["axes"][0]["pointer"] = "/trim/machh"
+        with self.assertRaises(f111sim.InputError) as raised:
+            f111sim.batch(matrix)
+        self.assertTrue(any("/axes/0" in p.pointer for p in raised.exception.problems),
+                        [str(p) for p in raised.exception.problems])
+
+
+class ThreadsTest(unittest.TestCase):
+    def scenarios(self):
+        out = []
+        for mach, g in ((0.6, 3), (0.7, 2.5), (0.8, 3.5), (0.75, 2)):
+            scenario = load(APPENDIX_E)
+            scenario["trim"]["mach"] = mach
+            scenario["manoeuvres"][0]["normal_accel_g"] = g
+            out.append(scenario)
+        return out
+
+    def test_threads_give_identical_results_to_serial(self):
+        scenarios = self.scenarios()
+        serial = [f111sim.run(s) for s in scenarios]
+        threaded = [None] * len(scenarios)
+
+        def fly(i):
+            threaded[i] = f111sim.run(scenarios[i])
+
+        threads = [threading.Thread(target=fly, args=(i,)) for i in range(len(scenarios))]
+        for thread in threads:
+            thread.start()
+        for thread in threads:
+            thread.join()
+        for one, other in zip(serial, threaded):
+            for name in f111sim.ALL_COLUMNS:
+                numpy.testing.assert_array_equal(one.columns[name], other.columns[name], name)
+            self.assertEqual(one.end_states, other.end_states)
+
+
+class InterruptTest(unittest.TestCase):
+    def test_ctrl_c_interrupts_a_long_flight(self):
+        scenario = load(APPENDIX_E)
+        scenario["manoeuvres"][0]["duration_s"] = 20000  # minutes of flying
+        timer = threading.Timer(0.3, _thread.interrupt_main)
+        with tempfile.TemporaryDirectory() as folder:
+            timer.start()
+            try:
+                with self.assertRaises(KeyboardInterrupt):
+                    f111sim.run(scenario, out=folder)
+            finally:
+                timer.cancel()
+            summary = load(os.path.join(folder, "summary.json"))
+            self.assertEqual(summary["status"], "interrupted")
+            self.assertEqual(summary["failure"]["kind"], "interrupted")
+            self.assertLess(summary["failure"]["time_s"], 20000)
+            with open(os.path.join(folder, "all.csv")) as file:
+                self.assertGreater(len(file.readlines()), 2)
+
+
+if __name__ == "__main__":
+    unittest.main()
