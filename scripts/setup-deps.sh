@@ -15,6 +15,12 @@ packages=(
   python3                   # the CLI contract tests parse JSON output with it
   python3-jsonschema        # tests/scenario: shipped scenarios against docs/scenario.schema.json
   python3-matplotlib        # f111sim-plot: report-style figures of runs and studies (headless Agg)
+  python3-dev               # the Python package f111sim: headers of the extension module
+  pybind11-dev              # the Python package f111sim: C++ bindings (python/_f111sim)
+  python3-pybind11          # the same, as Python sees it (pybind11.get_cmake_dir)
+  python3-numpy             # the Python package f111sim: state and time histories as arrays
+  python3-pandas            # f111sim RunResult/BatchResult.to_pandas() and its tests
+  python3-pytest            # tests/python (falls back to unittest without it)
 )
 
 missing=()
