@@ -63,9 +63,13 @@ file(RELATIVE_PATH f111_python_data_relative
   ${CMAKE_INSTALL_PREFIX}/${F111_PYTHON_INSTALL_DIR}/f111sim
   ${CMAKE_INSTALL_PREFIX}/${F111_INSTALL_DATADIR})
 file(WRITE ${PROJECT_BINARY_DIR}/python/install/_installed.py
-  "# Written by cmake --install: the shipped data relative to this package.\n"
+  "# Installed with the package (python/CMakeLists.txt): the shipped data relative to it.\n"
   "DATA_DIR_RELATIVE = \"${f111_python_data_relative}\"\n")
 
+# With BUILD_SHARED_LIBS the module finds libf111sim relative to itself.
+file(RELATIVE_PATH f111_python_to_libdir
+  ${CMAKE_INSTALL_PREFIX}/${F111_PYTHON_INSTALL_DIR}/f111sim ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(_f111sim PROPERTIES INSTALL_RPATH "$ORIGIN/${f111_python_to_libdir}")
 install(TARGETS _f111sim LIBRARY DESTINATION ${F111_PYTHON_INSTALL_DIR}/f111sim)
 install(FILES ${f111_python_files} ${PROJECT_BINARY_DIR}/python/install/_installed.py
   DESTINATION ${F111_PYTHON_INSTALL_DIR}/f111sim)

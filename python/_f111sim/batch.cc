@@ -1,6 +1,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <vector>
 
@@ -13,7 +14,13 @@ namespace f111::python {
 namespace {
 
 Matrix read_matrix_argument(const DocumentArgument& argument) {
-  if (argument.is_file) return load_matrix(argument.file);
+  if (argument.is_file) {
+    if (!std::filesystem::is_regular_file(argument.file)) {
+      throw_argument_error("batch", "matrix", argument.file.string(),
+                           "a readable matrix file (JSON, docs/batch.md) or a dict");
+    }
+    return load_matrix(argument.file);
+  }
   std::vector<ScenarioProblem> problems = validate_matrix(argument.document, kDictSource);
   if (!problems.empty()) throw ScenarioError(kDictSource, std::move(problems));
   return parse_matrix(argument.document, kDictSource);

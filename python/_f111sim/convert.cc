@@ -13,6 +13,13 @@ namespace {
 
 using json = nlohmann::json;
 
+// The start of a message about the value at `pointer`.
+std::string at(const std::string& pointer) {
+  std::string text = "f111sim: ";
+  text += pointer.empty() ? "/" : pointer;
+  return text;
+}
+
 json number_to_json(py::handle value, const std::string& pointer) {
   // bool before int: Python's bool is an int.
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
@@ -21,8 +28,8 @@ json number_to_json(py::handle value, const std::string& pointer) {
   }
   const double number = py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
   if (!std::isfinite(number)) {
-    throw py::value_error("f111sim: " + (pointer.empty() ? "/" : pointer) + " = " +
-                          std::to_string(number) + ": JSON has no NaN or infinity");
+    throw py::value_error(at(pointer) + " = " + std::to_string(number) +
+                          ": JSON has no NaN or infinity");
   }
   return number;
 }
@@ -31,8 +38,8 @@ json mapping_to_json(py::handle value, const std::string& pointer) {
   json object = json::object();
   for (const auto& [key, item] : py::reinterpret_borrow<py::dict>(value)) {
     if (!py::isinstance<py::str>(key)) {
-      throw py::type_error("f111sim: " + (pointer.empty() ? "/" : pointer) +
-                           ": object keys must be str, got " + std::string(py::repr(key)));
+      throw py::type_error(at(pointer) + ": object keys must be str, got " +
+                           std::string(py::repr(key)));
     }
     const auto name = key.cast<std::string>();
     object[name] = to_json_value(item, pointer + "/" + name);
@@ -58,8 +65,7 @@ json to_json_value(py::handle value, const std::string& pointer) {
       py::isinstance<py::float_>(value) || py::hasattr(value, "__float__")) {
     return number_to_json(value, pointer);
   }
-  throw py::type_error("f111sim: " + (pointer.empty() ? "/" : pointer) + ": " +
-                       std::string(py::repr(value)) +
+  throw py::type_error(at(pointer) + ": " + std::string(py::repr(value)) +
                        " has no JSON form (use dict, list, str, number, bool or None)");
 }
 

@@ -54,7 +54,8 @@ void raise_trim_error(const TrimFailure& failure) {
   PyErr_SetObject(error_types().trim.ptr(), instance.ptr());
 }
 
-void translate(std::exception_ptr error) {
+// By value: pybind11's translator type is void (*)(std::exception_ptr).
+void translate(std::exception_ptr error) {  // NOLINT(performance-unnecessary-value-param)
   try {
     if (error) std::rethrow_exception(error);
   } catch (const InputError& e) {

@@ -145,9 +145,9 @@ py::array owning_array(std::vector<double>&& values) {
   auto owner = std::make_unique<std::vector<double>>(std::move(values));
   const std::size_t size = owner->size();
   const double* data = owner->data();
-  py::capsule capsule(owner.get(),
+  // From here the capsule owns the vector (NumPy frees it with the array).
+  py::capsule capsule(owner.release(),
                       [](void* vector) { delete static_cast<std::vector<double>*>(vector); });
-  owner.release();  // the capsule owns it now
   py::array array(py::dtype::of<double>(), {size}, {sizeof(double)}, data, capsule);
   array.attr("setflags")(py::arg("write") = false);
   return array;

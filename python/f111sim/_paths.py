@@ -1,6 +1,6 @@
 """Where the shipped data is for an installed package.
 
-`cmake --install` writes _installed.py beside this file with the data
+`cmake --install` puts _installed.py beside this file (not in the build tree), with the data
 folder relative to the package, so that a moved prefix still finds its own
 data. The library reads F111_DATA_DIR before anything else
 (f111/common/data_path.h), so an installed package sets it on import unless
