@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bindings.h"
+#include "columns.h"
 #include "errors.h"
 #include "f111/common/error.h"
 #include "f111/io/flight_recorder.h"
@@ -18,28 +19,6 @@
 
 namespace f111::python {
 namespace {
-
-// The samples of a flight as one array per all.csv column.
-class ColumnCollector {
- public:
-  ColumnCollector() : columns_(all_columns()), values_(columns_.size()) {}
-  void add(const Sample& sample) {
-    for (std::size_t i = 0; i < columns_.size(); ++i)
-      values_[i].push_back(columns_[i].value(sample));
-  }
-  // Read-only arrays that own the collected values (no copy); needs the GIL.
-  py::dict take_arrays() {
-    py::dict arrays;
-    for (std::size_t i = 0; i < columns_.size(); ++i) {
-      arrays[py::str(std::string(columns_[i].name))] = owning_array(std::move(values_[i]));
-    }
-    return arrays;
-  }
-
- private:
-  std::span<const Column> columns_;
-  std::vector<std::vector<double>> values_;
-};
 
 // Collects the samples, writes the usual files when given a folder, and
 // ends the flight when Python has a pending signal (Ctrl-C).
