@@ -8,6 +8,6 @@ if ! command -v clang-format > /dev/null; then
   exit 0
 fi
 git ls-files -co --exclude-standard -- 'include/*.h' 'src/*.cc' 'apps/*.cc' 'apps/*.h' 'tests/*.cc' \
-  'tests/*.h' 'tools/*.cc' 'tools/*.h' 'bench/*.cc' 'examples/*.cc' |
+  'tests/*.h' 'tools/*.cc' 'tools/*.h' 'bench/*.cc' 'examples/*.cc' 'python/*.cc' 'python/*.h' |
   xargs clang-format --dry-run --Werror
 echo "format ok"
