@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -48,7 +49,7 @@ Scenario read_scenario(const DocumentArgument& argument) {
 void apply_rate(Scenario& scenario, std::optional<double> rate_hz) {
   if (!rate_hz) return;
   if (!output_decimation(*rate_hz, scenario.output_rate_hz)) {
-    throw_argument_error("run", "rate_hz", std::to_string(*rate_hz),
+    throw_argument_error("run", "rate_hz", fmt::format("{:g}", *rate_hz),
                          "a whole multiple of the scenario's output rate, 10 to 1000 Hz");
   }
   scenario.simulation_rate_hz = *rate_hz;
