@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <utility>
 
@@ -152,28 +153,24 @@ void validate_data(const std::string& table, const std::vector<TableAxis>& axes,
   }
 }
 
-// FNV-1a over the bytes of the values, so that equal tables get equal ids
+// FNV-1a style over the values, a 64-bit word per step (a byte per step
+// cost milliseconds per database load), so that equal tables get equal ids
 // without any process-wide counter.
 class Fingerprint {
  public:
-  void add_bytes(const void* bytes, std::size_t count) {
-    const auto* p = static_cast<const unsigned char*>(bytes);
-    for (std::size_t i = 0; i < count; ++i) {
-      hash_ = (hash_ ^ p[i]) * kPrime;
-    }
-  }
+  void add_word(std::uint64_t word) { hash_ = std::rotl((hash_ ^ word) * kPrime, 27); }
   void add(double value) {
     // +0 and -0 compare equal, so they must hash equal.
     const double canonical = value == 0.0 ? 0.0 : value;
-    const auto bits = std::bit_cast<std::uint64_t>(canonical);
-    add_bytes(&bits, sizeof bits);
+    add_word(std::bit_cast<std::uint64_t>(canonical));
   }
   void add(std::string_view text) {
-    const std::uint64_t size = text.size();
-    add_bytes(&size, sizeof size);
-    add_bytes(text.data(), text.size());
+    add_word(text.size());
+    for (const char c : text) {
+      add_word(static_cast<unsigned char>(c));
+    }
   }
-  std::uint64_t value() const { return hash_; }
+  std::uint64_t value() const { return hash_ ^ (hash_ >> 31); }
 
  private:
   static constexpr std::uint64_t kPrime = 1099511628211ULL;
@@ -683,12 +680,13 @@ std::string LookupStats::report() const {
   return text;
 }
 
-void TableSet::set_metadata(nlohmann::json metadata) {
+void TableSet::set_metadata_json(std::string_view metadata_json) {
+  const nlohmann::json metadata = nlohmann::json::parse(metadata_json, nullptr, false);
   if (!metadata.is_object()) {
-    throw InputError(InputErrorDetail{source_, "metadata", metadata.dump(), "a JSON object",
-                                      "metadata must be an object"});
+    throw InputError(InputErrorDetail{source_, "metadata", std::string(metadata_json),
+                                      "a JSON object", "metadata must be an object"});
   }
-  metadata_ = std::move(metadata);
+  metadata_json_ = metadata.dump();
 }
 
 void TableSet::add(Table table) {
@@ -728,7 +726,8 @@ std::vector<std::string> TableSet::names() const {
 
 bool operator==(const TableSet& a, const TableSet& b) {
   return a.variant_ == b.variant_ && a.description_ == b.description_ &&
-         a.provenance_ == b.provenance_ && a.metadata_ == b.metadata_ && a.tables_ == b.tables_;
+         a.provenance_ == b.provenance_ && a.metadata_json_ == b.metadata_json_ &&
+         a.tables_ == b.tables_;
 }
 
 }  // namespace f111

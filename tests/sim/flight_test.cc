@@ -36,6 +36,10 @@ class HoldControls : public Manoeuvre {
     command.references.altitude_m = start_altitude_m_;
     return command;
   }
+  ManoeuvreAxes flown_axes() const override { return {.lateral = false, .throttle = false}; }
+  std::unique_ptr<Manoeuvre> clone() const override {
+    return std::make_unique<HoldControls>(*this);
+  }
   int starts_ = 0;
 
  private:
@@ -170,6 +174,7 @@ TEST_CASE("the recorder streams all.csv and the report's subset files") {
   } record(dir);
   const FlightSummary summary = fly(plan, record);
   REQUIRE(summary.ok());
+  record.recorder.flush();  // rows are buffered (flush_every_rows)
   const std::string all = read_file(dir / "all.csv");
   const std::string header = all.substr(0, all.find('\n'));
   for (const char* column : {"t_s",

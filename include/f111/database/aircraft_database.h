@@ -43,7 +43,9 @@ struct DatabaseFiles {
 // allowed variants for any other name.
 DatabaseFiles database_files(const std::filesystem::path& directory, std::string_view variant);
 
-// data/database of the source tree if it exists, else the installed copy.
+// default_data_dir() / "database" (common/data_path.h: F111_DATA_DIR, the
+// installed copy relative to the library, the source tree for build-tree
+// binaries); throws InputError listing the paths tried if none is found.
 std::filesystem::path default_database_directory();
 
 // The point the aerodynamic moments are referred to, from Table 2's datum
@@ -250,6 +252,9 @@ class AircraftDatabase {
   const TableSet& propulsion() const { return propulsion_; }
   const TableSet& mass_properties() const { return mass_properties_; }
   const MomentReference& moment_reference() const { return moment_reference_; }
+  // The aircraft without fuel: the mass properties' metadata.empty_mass_kg,
+  // else the lightest mass their tables hold. Fuel burns down to it (A36).
+  double empty_mass_kg() const { return empty_mass_kg_; }
   // The aerodynamics file's "variant" ("windtunnel", "flighttest" or a user's name).
   const std::string& variant() const { return aerodynamics_.variant(); }
 
@@ -262,6 +267,7 @@ class AircraftDatabase {
   TableSet propulsion_;
   TableSet mass_properties_;
   MomentReference moment_reference_;
+  double empty_mass_kg_ = 0.0;
 };
 
 }  // namespace f111

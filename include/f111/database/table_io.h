@@ -8,7 +8,6 @@
 // committed ones.
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 
@@ -18,14 +17,17 @@ namespace f111 {
 
 inline constexpr std::string_view kTableFormat = "f111sim-tables/1";
 
-// Reads and validates a file; rejects duplicate keys in any object.
+// Reads and validates a file; rejects duplicate keys in any object. If a
+// binary form made from exactly this file lies beside it (table_binary.h),
+// the tables are read from that instead (bit-identical, much faster); a
+// stale or foreign one is ignored with a note on stderr.
 TableSet load_table_set(const std::filesystem::path& file);
 
-// Validates an already-parsed document; source_name names it in errors.
-TableSet parse_table_set(const nlohmann::json& j, const std::string& source_name);
+// The JSON path alone: parses and validates the text of a table file.
+TableSet parse_table_set_text(std::string_view text, const std::string& source_name);
 
-// The document as JSON (same content as the text save_table_set writes).
-nlohmann::json to_json(const TableSet& set);
+// The JSON-value forms (parse_table_set of a parsed document, to_json) are
+// in io/table_json.h, so that this header stays free of any JSON library.
 
 // The exact text save_table_set writes.
 std::string format_table_set(const TableSet& set);
