@@ -19,6 +19,7 @@ void bind_errors(py::module_& module);
 void bind_trim(py::module_& module);
 void bind_run(py::module_& module);
 void bind_batch(py::module_& module);
+void bind_flight(py::module_& module);
 
 // JSON values to and from Python objects: dict, list, str, float, int,
 // bool and None (NumPy scalars as numbers). Throws py::type_error naming

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_f111sim, module) {
   f111::python::bind_trim(module);
   f111::python::bind_run(module);
   f111::python::bind_batch(module);
+  f111::python::bind_flight(module);
 }

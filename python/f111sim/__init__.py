@@ -20,6 +20,7 @@ from ._f111sim import (  # noqa: E402  (after the data folder is known)
     __version__,
 )
 from ._api import batch, run, trim, validate  # noqa: E402
+from ._flight import Flight  # noqa: E402
 from ._results import BatchResult, Fields, RunResult, TrimResult  # noqa: E402
 
 __all__ = [
@@ -28,6 +29,7 @@ __all__ = [
     "ComputationError",
     "Database",
     "Fields",
+    "Flight",
     "InputError",
     "Problem",
     "RunResult",

@@ -195,7 +195,7 @@ class RunTest(unittest.TestCase):
         result = f111sim.run(failing_scenario())
         self.assertFalse(result.ok)
         self.assertEqual(result.status, "failed")
-        self.assertEqual(result.failure["kind"], "diverged")
+        self.assertEqual(result.failure["kind"], "ground_contact")
         self.assertGreater(len(result.columns["t_s"]), 10)
 
     def test_values_without_json_form_are_type_errors(self):
@@ -332,6 +332,129 @@ class InterruptTest(unittest.TestCase):
             self.assertLess(summary["failure"]["time_s"], 20000)
             with open(os.path.join(folder, "all.csv")) as file:
                 self.assertGreater(len(file.readlines()), 2)
+
+
+
+LEVEL_TURN = {"type": "level_turn", "direction": "right", "termination": "duration",
+              "bank_duration_s": 18, "specification": "normal_accel", "normal_accel_g": 3,
+              "delay_s": 2, "duration_s": 30}
+
+
+def appendix_e_trim():
+    return f111sim.trim(mass_kg=30000, sweep_deg=26, mach=0.7, altitude_ft=400)
+
+
+class FlightTest(unittest.TestCase):
+    def test_steps_from_a_trim_stay_trimmed(self):
+        trimmed = appendix_e_trim()
+        flight = f111sim.Flight(trimmed)
+        self.assertEqual(flight.status, "flying")
+        self.assertEqual(flight.step(), "flying")
+        self.assertAlmostEqual(flight.time_s, flight.dt_s, delta=1e-12)
+        flight.step(n=59)
+        self.assertEqual(flight.steps, 60)
+        self.assertAlmostEqual(flight.time_s, 1.0, delta=1e-9)
+        self.assertAlmostEqual(math.degrees(flight.state["alpha_rad"]), trimmed.alpha_deg,
+                               delta=1e-3)
+        self.assertAlmostEqual(flight.sample["h_ft"], 400, delta=0.5)
+
+    def test_pilot_inputs_fly_the_aircraft(self):
+        flight = f111sim.Flight(appendix_e_trim())
+        throttle = flight.inputs["throttle"]
+        flight.step(n=60, stick_lon=-0.2)
+        self.assertAlmostEqual(flight.inputs["stick_lon"], -0.2, delta=1e-12)
+        self.assertAlmostEqual(flight.inputs["throttle"], throttle, delta=1e-12)
+        self.assertGreater(flight.sample["an_g"], 1.2)  # aft stick pulls g
+        self.assertGreater(flight.sample["h_ft"], 400)
+
+    def test_command_a_scenario_manoeuvre_and_advance(self):
+        flight = f111sim.Flight(appendix_e_trim())
+        self.assertEqual(flight.command(LEVEL_TURN), "flying")
+        flight.advance_to(12.0)
+        self.assertAlmostEqual(flight.time_s, 12.0, delta=flight.dt_s / 2)
+        self.assertGreater(flight.sample["phi_deg"], 60)  # right bank for 3 g
+        flight.advance_to(35.0)
+        self.assertTrue(flight.done)
+        history = flight.history()
+        self.assertEqual(list(history), list(f111sim.ALL_COLUMNS))
+        self.assertGreater(history["an_g"].max(), 2.9)
+        self.assertFalse(history["t_s"].flags.writeable)
+        self.assertEqual(len(flight.to_pandas()), len(history["t_s"]))
+
+    def test_command_with_a_typo_raises_with_its_pointer(self):
+        flight = f111sim.Flight(appendix_e_trim())
+        spec = dict(LEVEL_TURN, normal_accel_gg=3)
+        with self.assertRaises(f111sim.InputError) as raised:
+            flight.command(spec)
+        self.assertEqual(raised.exception.field, "/normal_accel_gg")
+        with self.assertRaises(f111sim.InputError) as raised:
+            flight.command({"type": "level_trun"})
+        self.assertIn('did you mean "level_turn"', str(raised.exception))
+
+    def test_named_fields_fail_loudly_and_state_is_a_snapshot(self):
+        flight = f111sim.Flight(appendix_e_trim())
+        with self.assertRaisesRegex(KeyError, "did you mean alpha_rad"):
+            flight.state["alpha_rd"]
+        with self.assertRaises(KeyError):
+            flight.sample["altitude"]
+        vector = flight.state_vector
+        self.assertFalse(vector.flags.writeable)
+        self.assertEqual(len(vector), len(flight.state))
+        before = vector.copy()
+        flight.step(n=30, stick_lon=-0.1)
+        numpy.testing.assert_array_equal(vector, before)  # not a view that changes
+        self.assertEqual(list(flight.state.values())[0], flight.state_vector[0])
+
+    def test_get_and_set_state_replay_bit_identically(self):
+        flight = f111sim.Flight(appendix_e_trim())
+        flight.command(LEVEL_TURN)
+        flight.advance_to(5.0)
+        snapshot = flight.get_state()
+        flight.step(n=120)
+        first = flight.state_vector.copy()
+        flight.set_state(snapshot)
+        self.assertAlmostEqual(flight.time_s, snapshot.time_s, delta=0)
+        flight.step(n=120)
+        numpy.testing.assert_array_equal(flight.state_vector, first)
+
+    def test_flights_in_threads_equal_serial(self):
+        trimmed = appendix_e_trim()
+
+        def fly(g):
+            flight = f111sim.Flight(trimmed)
+            flight.command(dict(LEVEL_TURN, normal_accel_g=g))
+            flight.advance_to(30.0)
+            return flight.state_vector.copy()
+
+        serial = [fly(g) for g in (2, 3)]
+        threaded = [None, None]
+
+        def worker(i, g):
+            threaded[i] = fly(g)
+
+        threads = [threading.Thread(target=worker, args=(i, g)) for i, g in enumerate((2, 3))]
+        for thread in threads:
+            thread.start()
+        for thread in threads:
+            thread.join()
+        for one, other in zip(serial, threaded):
+            numpy.testing.assert_array_equal(one, other)
+
+    def test_ctrl_c_interrupts_a_long_advance(self):
+        flight = f111sim.Flight(appendix_e_trim(), record=False)
+        timer = threading.Timer(0.3, _thread.interrupt_main)
+        timer.start()
+        try:
+            with self.assertRaises(KeyboardInterrupt):
+                flight.advance_to(1e6)
+        finally:
+            timer.cancel()
+        self.assertEqual(flight.status, "interrupted")
+        self.assertLess(flight.time_s, 1e6)
+
+    def test_needs_a_trim_result(self):
+        with self.assertRaises(TypeError):
+            f111sim.Flight({"mach": 0.7})
 
 
 if __name__ == "__main__":
