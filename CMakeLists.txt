@@ -135,6 +135,8 @@ foreach(tool_source ${F111_TOOL_SOURCES})
   f111_set_warnings(${tool_name})
 endforeach()
 
+add_subdirectory(python)  # the Python package f111sim (python/CMakeLists.txt, docs/python.md)
+
 if(F111_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -19,6 +19,12 @@ packages=(
   pkg-config                # tests/install: builds a consumer with pkg-config --cflags --libs f111sim
   util-linux                # tests/install: unshare -m hides the checkout from the installed examples
   strace                    # tests/install: the fallback check where unshare -m is not allowed
+  python3-dev               # the Python package f111sim: headers of the extension module
+  pybind11-dev              # the Python package f111sim: C++ bindings (python/_f111sim)
+  python3-pybind11          # the same, as Python sees it (pybind11.get_cmake_dir)
+  python3-numpy             # the Python package f111sim: state and time histories as arrays
+  python3-pandas            # f111sim RunResult/BatchResult.to_pandas() and its tests
+  python3-pytest            # tests/python (falls back to unittest without it)
 )
 
 missing=()
