@@ -15,6 +15,10 @@ packages=(
   python3                   # the CLI contract tests parse JSON output with it
   python3-jsonschema        # tests/scenario: shipped scenarios against docs/scenario.schema.json
   python3-matplotlib        # f111sim-plot: report-style figures of runs and studies (headless Agg)
+  clang-14                  # scripts/sanitize.sh: ASan+UBSan suite and the libFuzzer targets
+  libclang-rt-14-dev        # libFuzzer and the sanitizer runtimes for clang-14
+  libomp-14-dev             # OpenMP (src/batch) when building with clang-14
+  clang-format              # tests/format (skipped, not passed, without it)
 )
 
 missing=()

@@ -68,9 +68,10 @@ void add_atmosphere_command(CLI::App& parent, int* exit_status) {
       run_atmosphere);
   cmd->add_option("--altitude-ft", options->altitude_ft, "Altitude in feet (0 to 65000)")
       ->required();
-  auto* mach = cmd->add_option("--mach", options->mach, "Mach number")->check(CLI::Range(0.0, 5.0));
+  auto* mach =
+      cmd->add_option("--mach", options->mach, "Mach number")->check(finite_range(0.0, 5.0));
   auto* tas = cmd->add_option("--tas-mps", options->tas_mps, "True airspeed in m/s")
-                  ->check(CLI::Range(0.0, 2000.0));
+                  ->check(finite_range(0.0, 2000.0));
   mach->excludes(tas);
   cmd->add_flag("--json", options->json,
                 "Print one JSON object with keys pressure_Pa, temperature_K, density_kgpm3,\n"

@@ -70,6 +70,7 @@ int run_batch_command(const BatchCommandOptions& options) {
   // invalid one fails its case only.
   const Matrix matrix = load_matrix(options.matrix, !options.keep_going);
   const std::filesystem::path out_dir = options.out_dir;
+  check_output_dir("--out", out_dir);
   if (options.merge > 0) {
     const std::vector<CaseResult> merged = merge_shard_indexes(matrix, out_dir, options.merge);
     const auto failed = std::count_if(merged.begin(), merged.end(),
@@ -82,7 +83,8 @@ int run_batch_command(const BatchCommandOptions& options) {
   }
   const Shard shard = parse_shard(options.shard);
   const std::vector<BatchCase> cases = select_shard(expand_cases(matrix), shard);
-  BatchOptions batch{out_dir, options.jobs, options.data_dir};
+  watch_stop_signals();
+  BatchOptions batch{out_dir, options.jobs, options.data_dir, [] { return stop_signal() != 0; }};
   const auto start = std::chrono::steady_clock::now();
   const std::vector<CaseResult> results = run_batch(matrix, cases, batch, Progress());
   const double wall_s =
@@ -95,8 +97,11 @@ int run_batch_command(const BatchCommandOptions& options) {
              results.size(), shard.index, shard.count, static_cast<long>(results.size()) - failed,
              failed, wall_s, options.jobs > 0 ? fmt::format("{}", options.jobs) : "all");
   fmt::print("Index: {}\n", index.string());
-  // A shard writes no report: --merge does, from the whole index.
-  const int report = shard.count == 1 ? write_report(matrix, out_dir, !options.no_plots) : kExitOk;
+  // A shard writes no report: --merge does, from the whole index; nor does
+  // an interrupted batch (its index lists the cases not run).
+  const int report = shard.count == 1 && stop_signal() == 0
+                         ? write_report(matrix, out_dir, !options.no_plots)
+                         : kExitOk;
   return failed == 0 && report == kExitOk ? kExitOk : kExitFailure;
 }
 

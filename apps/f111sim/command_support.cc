@@ -1,6 +1,42 @@
 #include "command_support.h"
 
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+
 namespace f111::app {
+namespace {
+
+// The one global of the app: a signal handler can only reach a
+// lock-free flag (async-signal-safe), never an object.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int signal) {
+  if (g_stop_signal != 0) {
+    // The second signal: give up waiting for the flight to end.
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    return;
+  }
+  g_stop_signal = signal;
+}
+
+}  // namespace
+
+void watch_stop_signals() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  for (const int signal : {SIGINT, SIGTERM}) {
+    sigaction(signal, &action, nullptr);
+  }
+}
+
+int stop_signal() { return g_stop_signal; }
 
 CLI::Option* add_data_dir_option(CLI::App& app, std::string& data_dir, const std::string& help) {
   return app.add_option("--data-dir", data_dir, help);
@@ -10,6 +46,42 @@ InputError option_error(std::string option, std::string value, std::string allow
                         std::string problem) {
   return InputError(InputErrorDetail{"command line", std::move(option), std::move(value),
                                      std::move(allowed), std::move(problem)});
+}
+
+CLI::Validator finite_range(double min, double max) {
+  return CLI::Validator(
+      [min, max](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !(value >= min && value <= max)) {
+          return fmt::format("value {} is not a finite number in [{:g} - {:g}]", text, min, max);
+        }
+        return {};
+      },
+      fmt::format("FINITE in [{:g} - {:g}]", min, max));
+}
+
+void check_output_dir(const std::string& option, const std::filesystem::path& dir) {
+  std::error_code error;
+  if (std::filesystem::exists(dir, error) && !std::filesystem::is_directory(dir, error)) {
+    throw option_error(option, dir.string(), "a folder (created if missing)",
+                       "exists and is not a folder");
+  }
+  std::filesystem::create_directories(dir, error);
+  if (error) {
+    throw option_error(option, dir.string(), "a folder that exists or can be created",
+                       error.message());
+  }
+}
+
+int checked_stdout(int exit_status) {
+  errno = 0;
+  std::cout.flush();
+  const bool failed = std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || !std::cout;
+  if (!failed) return exit_status;
+  const int error = errno;
+  std::fprintf(stderr, "f111sim: cannot write the standard output: %s\n",
+               error != 0 ? std::strerror(error) : "write error");
+  return exit_status == kExitOk ? kExitFailure : exit_status;
 }
 
 }  // namespace f111::app

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -20,6 +21,14 @@ struct Command {
   Options* options;
 };
 
+// SIGINT and SIGTERM, for the commands that fly (run, batch): the first
+// sets a flag that their FlightObserver::stop_requested returns, so the
+// flight ends as interrupted with its outputs flushed and summary.json
+// written; a second one ends the process at once.
+void watch_stop_signals();
+// The signal received since watch_stop_signals (0 if none).
+int stop_signal();
+
 // Registers subcommand `name` on `parent` with default-constructed Options.
 // When the subcommand runs, `handler(options)` returns its exit status,
 // stored in `*exit_status`; a CLI::ParseError or InputError it throws is
@@ -29,7 +38,11 @@ Command<Options> add_command(CLI::App& parent, int* exit_status, std::string nam
                              std::string description, Handler handler) {
   auto options = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand(std::move(name), std::move(description));
-  app->callback([options, exit_status, handler] { *exit_status = handler(*options); });
+  app->callback([options, exit_status, handler] {
+    *exit_status = handler(*options);
+    // A run that SIGINT or SIGTERM stopped exits as the shell expects.
+    if (const int signal = stop_signal(); signal != 0) *exit_status = 128 + signal;
+  });
   return {app, options.get()};
 }
 
@@ -44,5 +57,19 @@ CLI::Option* add_data_dir_option(CLI::App& app, std::string& data_dir,
 // value and what is allowed (source "command line").
 InputError option_error(std::string option, std::string value, std::string allowed,
                         std::string problem = "bad option value");
+
+// A CLI11 check that a number is finite and within [min, max] (CLI::Range
+// lets NaN through, since every comparison with it is false).
+CLI::Validator finite_range(double min, double max);
+
+// Creates an --out folder: an existing non-directory or a folder that
+// cannot be created (read-only file system) is bad usage (exit 2), found
+// before anything runs, not a filesystem exception later.
+void check_output_dir(const std::string& option, const std::filesystem::path& dir);
+
+// Flushes the standard output and checks every write to it succeeded (a
+// full disk or /dev/full): otherwise prints why to stderr and returns 1
+// in place of a success.
+int checked_stdout(int exit_status);
 
 }  // namespace f111::app

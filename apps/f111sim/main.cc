@@ -4,6 +4,7 @@
 #include <iostream>
 #include <string>
 
+#include "command_support.h"
 #include "commands.h"
 #include "f111/build_config.h"
 #include "f111/common/error.h"
@@ -17,6 +18,34 @@ bool is_subcommand(const CLI::App& app, const std::string& name) {
     }
   }
   return false;
+}
+
+// Parses the command line and runs the subcommand; every exception it can
+// throw becomes the exit status of the contract (0, 2 bad input, 1 failure).
+int parse_and_run(CLI::App& app, int argc, char** argv, const int& exit_status) {
+  using namespace f111::app;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message and usage hint to stderr
+    return kExitBadInput;
+  } catch (const f111::InputError& e) {
+    std::cerr << "f111sim: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "f111sim: " << e.what() << '\n';
+    return kExitFailure;
+  } catch (...) {
+    std::cerr << "f111sim: unexpected error (not a std::exception)\n";
+    return kExitFailure;
+  }
+  return exit_status;
 }
 
 }  // namespace
@@ -43,23 +72,5 @@ int main(int argc, char** argv) {
         << "'; commands: atmosphere, trim, run, validate, track, batch (see f111sim --help)\n";
     return kExitBadInput;
   }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);  // prints the message and usage hint to stderr
-    return kExitBadInput;
-  } catch (const f111::InputError& e) {
-    std::cerr << "f111sim: " << e.what() << '\n';
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "f111sim: " << e.what() << '\n';
-    return kExitFailure;
-  }
-  return exit_status;
+  return checked_stdout(parse_and_run(app, argc, argv, exit_status));
 }

@@ -9,6 +9,7 @@
 
 #include "command_support.h"
 #include "f111/common/error.h"
+#include "f111/common/output_file.h"
 #include "f111/io/flight_recorder.h"
 #include "f111/io/summary_json.h"
 #include "f111/scenario/scenario.h"
@@ -24,10 +25,10 @@ struct RunOptions {
   std::string data_dir;
 };
 
+// Whole or not at all (a full disk is an OutputError, exit 1).
 void write_summary(const std::filesystem::path& file, const FlightSummary& summary,
                    const nlohmann::json& scenario) {
-  std::ofstream out(file);
-  out << to_json(summary, scenario).dump(2) << '\n';
+  write_file_atomically(file, to_json(summary, scenario).dump(2) + '\n');
 }
 
 // Prints the run as the report's program did (§6.4): the trim, the
@@ -62,6 +63,7 @@ class ConsoleRun : public FlightObserver {
     fmt::print(stderr, "f111sim run: flight failed at {:.3f} s (manoeuvre {}): {}\n",
                failure.time_s, failure.manoeuvre, failure.reason);
   }
+  bool stop_requested() override { return stop_signal() != 0; }
 
  private:
   void clear_progress() {
@@ -86,8 +88,10 @@ int run(const RunOptions& options) {
     }
     scenario.simulation_rate_hz = *options.rate_hz;
   }
-  FlightPlan plan = make_flight_plan(scenario, options.data_dir);
   const std::filesystem::path out_dir = options.out_dir;
+  FlightPlan plan = make_flight_plan(scenario, options.data_dir);
+  check_output_dir("--out", out_dir);  // after the plan: bad input creates no output
+  watch_stop_signals();
   ConsoleRun console(out_dir, scenario.units);
   const FlightSummary summary = fly(plan, console);
   write_summary(out_dir / "summary.json", summary, scenario.raw);
@@ -109,7 +113,7 @@ void add_run_commands(CLI::App& parent, int* exit_status) {
   cmd->add_option("--out", options->out_dir, "Output folder (created if missing; default out)");
   cmd->add_option("--rate-hz", options->rate_hz,
                   "Simulation rate in Hz (default: the scenario's, normally 60)")
-      ->check(CLI::Range(10.0, 1000.0));
+      ->check(finite_range(10.0, 1000.0));
   add_data_dir_option(*cmd, options->data_dir);
 }
 

@@ -11,12 +11,14 @@
 #include <memory>
 #include <ostream>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "f111/batch/figures.h"
 #include "f111/batch/report.h"
 #include "f111/common/data_path.h"
 #include "f111/common/error.h"
+#include "f111/common/output_file.h"
 #include "f111/database/aircraft_database.h"
 #include "f111/io/flight_recorder.h"
 #include "f111/io/summary_json.h"
@@ -75,8 +77,10 @@ Databases load_databases(const std::vector<PreparedCase>& prepared,
 // Writes the case's files and follows its event figures.
 class RecordingObserver : public FlightObserver {
  public:
-  RecordingObserver(const std::filesystem::path& out_dir, const Matrix& matrix)
-      : recorder_(out_dir), figures_(matrix.figures) {}
+  RecordingObserver(const std::filesystem::path& out_dir, const Matrix& matrix,
+                    const std::function<bool()>& stop)
+      : recorder_(out_dir), figures_(matrix.figures), stop_(stop) {}
+  bool stop_requested() override { return stop_ && stop_(); }
   void on_sample(const Sample& sample) override {
     recorder_.write(sample);
     figures_.add(sample);
@@ -86,12 +90,11 @@ class RecordingObserver : public FlightObserver {
  private:
   FlightRecorder recorder_;
   CaseFigures figures_;
+  const std::function<bool()>& stop_;
 };
 
 void write_json(const std::filesystem::path& file, const json& document) {
-  std::ofstream out(file);
-  out << document.dump(2) << '\n';
-  check_written(out, file, "output file");
+  write_file_atomically(file, document.dump(2) + '\n');
 }
 
 std::string failure_reason(const FlightSummary& summary) {
@@ -103,9 +106,10 @@ std::string failure_reason(const FlightSummary& summary) {
 
 void fly_case(const Matrix& matrix, const Scenario& scenario,
               std::shared_ptr<const AircraftDatabase> database,
-              const std::filesystem::path& case_dir, CaseResult& result) {
+              const std::filesystem::path& case_dir, const std::function<bool()>& stop,
+              CaseResult& result) {
   FlightPlan plan = make_flight_plan(scenario, std::move(database));
-  RecordingObserver observer(case_dir, matrix);
+  RecordingObserver observer(case_dir, matrix, stop);
   const FlightSummary summary = fly(plan, observer);
   write_json(case_dir / "summary.json", to_json(summary, scenario.raw));
   result.figures = observer.figures().values(summary);
@@ -116,7 +120,7 @@ void fly_case(const Matrix& matrix, const Scenario& scenario,
 // Never throws: whatever goes wrong is the case's failure reason.
 CaseResult run_one(const Matrix& matrix, const BatchCase& c, const PreparedCase& prepared,
                    const Databases& databases, const std::map<DatabaseKey, std::string>& errors,
-                   const std::filesystem::path& out_dir) {
+                   const BatchOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   CaseResult result{c.ordinal,
                     c.id,
@@ -125,15 +129,20 @@ CaseResult run_one(const Matrix& matrix, const BatchCase& c, const PreparedCase&
                     prepared.reason,
                     std::vector<std::optional<double>>(matrix.figures.size()),
                     0.0};
+  if (options.stop_requested && options.stop_requested()) {
+    result.reason = "not run: interrupted";
+    return result;
+  }
   try {
-    const std::filesystem::path case_dir = out_dir / c.id;
+    const std::filesystem::path case_dir = options.out_dir / c.id;
     std::filesystem::create_directories(case_dir);
     write_json(case_dir / "scenario.json", c.scenario);
     if (prepared.scenario) {
       if (auto error = errors.find(prepared.database); error != errors.end()) {
         result.reason = error->second;
       } else {
-        fly_case(matrix, *prepared.scenario, databases.at(prepared.database), case_dir, result);
+        fly_case(matrix, *prepared.scenario, databases.at(prepared.database), case_dir,
+                 options.stop_requested, result);
       }
     }
   } catch (const std::exception& error) {
@@ -167,7 +176,7 @@ std::vector<CaseResult> run_batch(const Matrix& matrix, const std::vector<BatchC
 #pragma omp parallel for schedule(dynamic) num_threads(jobs)
   for (int i = 0; i < total; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    results[k] = run_one(matrix, cases[k], prepared[k], databases, load_errors, options.out_dir);
+    results[k] = run_one(matrix, cases[k], prepared[k], databases, load_errors, options);
 #pragma omp critical(f111_batch_progress)
     {
       ++done;
@@ -185,11 +194,7 @@ std::string index_file_name(Shard shard) {
 void check_written(const std::ostream& out, const std::filesystem::path& file,
                    const std::string& what) {
   if (out) return;
-  throw InputError({.source = "batch",
-                    .field = what,
-                    .value = file.string(),
-                    .allowed = "a writable folder",
-                    .problem = "cannot be written"});
+  throw OutputError(fmt::format("batch: the {} {} cannot be written", what, file.string()));
 }
 
 std::string csv_field(const std::string& text) {
@@ -230,9 +235,9 @@ void write_index_csv(std::ostream& out, const Matrix& matrix,
 void write_index_file(const std::filesystem::path& file, const Matrix& matrix,
                       const std::vector<CaseResult>& results) {
   std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file);
+  std::ostringstream out;
   write_index_csv(out, matrix, results);
-  check_written(out, file, "index");
+  write_file_atomically(file, out.str());
 }
 
 std::vector<CaseResult> merge_shard_indexes(const Matrix& matrix,

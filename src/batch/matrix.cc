@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "f111/common/error.h"
+#include "f111/common/input_file.h"
 #include "f111/common/units.h"
 #include "f111/io/sample.h"
 #include "f111/scenario/scenario.h"
@@ -44,6 +45,10 @@ constexpr std::array<std::string_view, 2> kCellKeys = {"figure", "heading"};
 constexpr std::array<std::string_view, 2> kPlotKeys = {"script", "args"};
 // The most decimals a table cell may show (format_value writes 10 digits).
 constexpr int kMaxTableDigits = 9;
+// A bound on the cases a matrix may make (each a flight and a folder): the
+// product of the axes' sizes is checked against it before any is made, so
+// that a few long axes cannot exhaust the memory or the int ordinals.
+constexpr double kMaxMatrixCases = 100000;
 
 // A figure's "units": what a column in the unit its name ends with
 // (tas_mps: mps) may be converted to, and the factor.
@@ -124,10 +129,7 @@ std::string read_name(const json& object, const std::string& path, std::string_v
 }
 
 std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return read_input_file(file, "a readable JSON file", kMaxScenarioFileBytes);
 }
 
 struct Base {
@@ -164,6 +166,8 @@ Base read_base(const json& document, const std::filesystem::path& source, Proble
     base.document = parse_scenario_text(read_text(base.source), base.source, base_problems);
   } catch (const ScenarioError& error) {
     base_problems.insert(base_problems.end(), error.problems().begin(), error.problems().end());
+  } catch (const InputError& error) {
+    base_problems.push_back({"", error.detail().problem, error.detail().allowed, 0, 0});
   }
   for (const ScenarioProblem& problem : base_problems) {
     problems.push_back({"/base", format_scenario_problem(base.source, problem),
@@ -814,6 +818,21 @@ std::vector<MatrixPlot> read_plots(const json& document, Problems& problems) {
                                read_one);
 }
 
+// The product of the axes' sizes, in double so that it cannot overflow.
+double case_product(const std::vector<MatrixAxis>& axes) {
+  double product = 1.0;
+  for (const MatrixAxis& axis : axes) product *= static_cast<double>(axis.values.size());
+  return product;
+}
+
+void check_case_count(const std::vector<MatrixAxis>& axes, Problems& problems) {
+  if (axes.empty() || case_product(axes) <= kMaxMatrixCases) return;
+  problems.push_back(
+      {"/axes",
+       fmt::format("the axes make {:.0f} cases (the product of their sizes)", case_product(axes)),
+       fmt::format("at most {} cases; split the study into several matrices", kMaxMatrixCases)});
+}
+
 Matrix read_matrix(const json& document, const std::filesystem::path& source, Problems& problems) {
   Matrix matrix;
   matrix.source = source;
@@ -833,6 +852,7 @@ Matrix read_matrix(const json& document, const std::filesystem::path& source, Pr
   matrix.base = base.document;
   matrix.base_source = base.source;
   matrix.axes = read_axes(document, base, problems);
+  check_case_count(matrix.axes, problems);
   matrix.include_only = read_rules(document, "include_only", matrix.axes, problems);
   matrix.exclude = read_rules(document, "exclude", matrix.axes, problems);
   matrix.figures = read_figures(document, matrix.axes, problems);
@@ -970,15 +990,10 @@ Matrix parse_matrix(const json& document, const std::filesystem::path& source) {
 }
 
 Matrix load_matrix(const std::filesystem::path& file, bool check_cases_too) {
-  if (!std::filesystem::is_regular_file(file)) {
-    throw InputError({.source = "command line",
-                      .field = "MATRIX",
-                      .value = file.string(),
-                      .allowed = "a readable matrix file (JSON, docs/batch.md)",
-                      .problem = "no such file"});
-  }
   Problems problems;
-  const json document = parse_scenario_text(read_text(file), file, problems);
+  const json document = parse_scenario_text(
+      read_input_file(file, "a readable matrix file (JSON, docs/batch.md)", kMaxScenarioFileBytes),
+      file, problems);
   if (!check_cases_too) {
     if (!problems.empty()) throw ScenarioError(file, std::move(problems));
     return parse_matrix(document, file);
@@ -1007,7 +1022,7 @@ std::string make_case_id(int ordinal, int ordinal_width, const std::vector<std::
 
 std::vector<BatchCase> expand_cases(const Matrix& matrix) {
   std::vector<BatchCase> cases;
-  if (matrix.axes.empty()) return cases;
+  if (matrix.axes.empty() || case_product(matrix.axes) > kMaxMatrixCases) return cases;
   for (const MatrixAxis& axis : matrix.axes) {
     if (axis.values.empty() || axis.labels.size() != axis.values.size()) return cases;
   }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "f111/common/error.h"
+#include "f111/common/output_file.h"
 #include "f111/io/flight_recorder.h"
 
 namespace f111 {
@@ -214,9 +215,7 @@ std::vector<std::filesystem::path> write_tables(const Matrix& matrix,
          {std::pair{".csv", table_csv(matrix, table, results)},
           std::pair{".md", table_markdown(matrix, table, results)}}) {
       const std::filesystem::path file = out_dir / (table.name + extension);
-      std::ofstream out(file);
-      out << text;
-      check_written(out, file, "table");
+      write_file_atomically(file, text);
       written.push_back(file);
     }
   }

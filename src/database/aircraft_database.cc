@@ -235,6 +235,41 @@ void validate_propulsion(const TableSet& set) {
   check_units(set, set.at("thrust"), {"lbf", "N"});
   check_axes(set, set.at("fuel_flow"), kEngineAxes, false);
   check_units(set, set.at("fuel_flow"), {"lb/h"});
+  // A negative fuel flow would make the mass rise as the engines burn.
+  const std::span<const double> flow = set.at("fuel_flow").data();
+  for (std::size_t i = 0; i < flow.size(); ++i) {
+    if (!(flow[i] >= 0.0)) {
+      fail(set, fmt::format("tables.fuel_flow.data[{}]", i), fmt::format("{:g}", flow[i]),
+           "a fuel flow of 0 lb/h or more", "negative fuel flow");
+    }
+  }
+}
+
+// The inertia matrix must be positive definite at every breakpoint (eq.
+// A5 divides by Ixx Izz - Ixz^2), checked here so that a bad table is a
+// bad input naming the file before any output exists; tables of the same
+// shape are compared point by point.
+void check_inertia_definite(const TableSet& set) {
+  for (const std::string_view name : {"Ixx", "Iyy", "Izz"}) {
+    const std::span<const double> data = set.at(name).data();
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      if (!(data[i] > 0.0)) {
+        fail(set, fmt::format("tables.{}.data[{}]", name, i), fmt::format("{:g}", data[i]),
+             "a moment of inertia above 0 kg m^2", "the inertia matrix must be positive definite");
+      }
+    }
+  }
+  const std::span<const double> ixx = set.at("Ixx").data();
+  const std::span<const double> izz = set.at("Izz").data();
+  const std::span<const double> ixz = set.at("Ixz").data();
+  if (ixx.size() != izz.size() || ixx.size() != ixz.size()) return;
+  for (std::size_t i = 0; i < ixx.size(); ++i) {
+    if (!(ixx[i] * izz[i] - ixz[i] * ixz[i] > 0.0)) {
+      fail(set, fmt::format("tables.Ixz.data[{}]", i), fmt::format("{:g}", ixz[i]),
+           fmt::format("|Ixz| below sqrt(Ixx Izz) = {:g} kg m^2", std::sqrt(ixx[i] * izz[i])),
+           "the inertia matrix must be positive definite (Ixx Izz - Ixz^2 > 0)");
+    }
+  }
 }
 
 void validate_mass(const TableSet& set) {
@@ -253,6 +288,7 @@ void validate_mass(const TableSet& set) {
     check_mass_axes(set.at(name));
     check_units(set, set.at(name), {"m"});
   }
+  check_inertia_definite(set);
 }
 
 double metadata_number(const TableSet& set, const nlohmann::json& object, const char* key,

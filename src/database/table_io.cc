@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "f111/common/error.h"
+#include "f111/common/input_file.h"
 
 namespace f111 {
 namespace {
@@ -332,21 +333,27 @@ TableSet parse_table_set(const nlohmann::json& j, const std::string& source_name
   return set;
 }
 
-TableSet load_table_set(const std::filesystem::path& file) {
-  const std::string source = file.string();
-  std::ifstream stream(file);
-  if (!stream) {
-    throw InputError(InputErrorDetail{
-        source, "(file)", source, "a readable f111sim-tables/1 JSON file", "cannot open the file"});
+TableSet parse_table_set_text(std::string_view text, const std::string& source) {
+  if (const std::optional<TextProblem> problem = check_json_text(text)) {
+    throw InputError(
+        InputErrorDetail{source, problem->pointer.empty() ? "(JSON)" : problem->pointer,
+                         fmt::format("line {}, column {}", problem->line, problem->column),
+                         problem->allowed, problem->message});
   }
   json document;
   try {
-    document = json::parse(stream, DuplicateKeyCheck(source));
+    document = json::parse(text, DuplicateKeyCheck(source));
   } catch (const json::exception& error) {
     throw InputError(InputErrorDetail{source, "(JSON)", "", "valid JSON",
                                       fmt::format("cannot parse: {}", error.what())});
   }
   return parse_table_set(document, source);
+}
+
+TableSet load_table_set(const std::filesystem::path& file) {
+  return parse_table_set_text(
+      read_input_file(file, "a readable f111sim-tables/1 JSON file", kMaxDataFileBytes),
+      file.string());
 }
 
 nlohmann::json to_json(const TableSet& set) {

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "f111/atmosphere/atmosphere.h"
+#include "f111/common/input_file.h"
 #include "f111/database/aircraft_database.h"
 #include "f111/scenario/manoeuvre_shapes.h"
 #include "f111/scenario/object_shape.h"
@@ -25,6 +26,11 @@ constexpr const char* kJsonSchemaDialect = "https://json-schema.org/draft/2020-1
 // Output every k-th step: the rates' quotient may differ from a whole
 // number by rounding in the file's decimal values only.
 constexpr double kDecimationTolerance = 1e-9;
+// At most this many simulation steps per output sample (1000 Hz / 1e6 is
+// one sample each 1000 s): the step count is an int, and a rate ratio
+// computed from input must never overflow it (a 1e-8 Hz output rate did,
+// to 0, and the loop divided by it).
+constexpr double kMaxStepsPerSample = 1e6;
 // How many of the admissible output rates a message lists.
 constexpr int kListedOutputRates = 6;
 
@@ -219,6 +225,14 @@ void check_rates(const Scenario& s, const json&, const std::string& pointer,
                 fmt::format("{} Hz is above simulation_rate_hz ({} Hz)", s.output_rate_hz,
                             s.simulation_rate_hz),
                 admissible_output_rates(s.simulation_rate_hz));
+  } else if (s.output_rate_hz > 0.0 &&
+             s.simulation_rate_hz / s.output_rate_hz > kMaxStepsPerSample + 0.5) {
+    add_problem(problems, at,
+                fmt::format("{} Hz is more than {:g} simulation steps per output sample",
+                            s.output_rate_hz, kMaxStepsPerSample),
+                fmt::format("{:g} Hz (simulation_rate_hz / {:g}) or more, "
+                            "simulation_rate_hz divided by a whole number",
+                            s.simulation_rate_hz / kMaxStepsPerSample, kMaxStepsPerSample));
   } else if (!output_decimation(s.simulation_rate_hz, s.output_rate_hz)) {
     add_problem(problems, at,
                 fmt::format("{} Hz is not simulation_rate_hz ({} Hz) divided by a whole number",
@@ -420,18 +434,11 @@ std::string syntax_message(const std::string& what) {
 }
 
 std::string read_text(const std::filesystem::path& file) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(file, error)) {
-    throw ScenarioError(file, {{"", "no such file", "a readable JSON scenario file", 0, 0}});
+  try {
+    return read_input_file(file, "a readable JSON scenario file", kMaxScenarioFileBytes);
+  } catch (const InputError& error) {
+    throw ScenarioError(file, {{"", error.detail().problem, error.detail().allowed, 0, 0}});
   }
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) {
-    throw ScenarioError(file,
-                        {{"", "the file cannot be read", "a readable JSON scenario file", 0, 0}});
-  }
-  return text.str();
 }
 
 std::string problems_text(const std::filesystem::path& file,
@@ -495,7 +502,8 @@ std::optional<int> output_decimation(double simulation_rate_hz, double output_ra
   }
   const double steps = simulation_rate_hz / output_rate_hz;
   const double whole = std::round(steps);
-  if (std::abs(steps - whole) > kDecimationTolerance * steps) {
+  if (!(whole >= 1.0 && whole <= kMaxStepsPerSample) ||
+      std::abs(steps - whole) > kDecimationTolerance * steps) {
     return std::nullopt;
   }
   return static_cast<int>(whole);
@@ -511,6 +519,11 @@ json scenario_json_schema() {
 
 json parse_scenario_text(const std::string& text, const std::filesystem::path& file,
                          std::vector<ScenarioProblem>& problems) {
+  if (const std::optional<TextProblem> problem = check_json_text(text)) {
+    const std::string at = problem->pointer.empty() ? "" : " (at " + problem->pointer + ")";
+    throw ScenarioError(file, {{problem->pointer, problem->message + at, problem->allowed,
+                                problem->line, problem->column}});
+  }
   DuplicateKeyFinder finder;
   json document;
   try {
@@ -521,6 +534,8 @@ json parse_scenario_text(const std::string& text, const std::filesystem::path& f
     const auto [line, column] = line_and_column(text, e.byte);
     throw ScenarioError(
         file, {{"", "JSON syntax error: " + syntax_message(e.what()), "valid JSON", line, column}});
+  } catch (const json::exception& e) {
+    throw ScenarioError(file, {{"", std::string("JSON error: ") + e.what(), "valid JSON", 0, 0}});
   }
   for (const auto& pointer : finder.duplicates()) {
     problems.push_back({pointer, "key given more than once (only the last value would be used)",

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "f111/common/error.h"
+#include "f111/common/input_file.h"
 #include "f111/common/units.h"
 #include "f111/track/track.h"
 #include "track_rows.h"
@@ -85,15 +86,24 @@ std::string lower_case(std::string_view text) {
   return result;
 }
 
+// The first line of `text`, which then starts after it: LF, CR LF and
+// CR-only (old Mac) line ends all end a line.
+std::string_view next_line(std::string_view& text) {
+  const std::size_t end = text.find_first_of("\r\n");
+  const std::string_view line = text.substr(0, end);
+  const std::size_t next =
+      end == std::string_view::npos ? end : end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
+  text = next == std::string_view::npos ? std::string_view{} : text.substr(next);
+  return line;
+}
+
 // The data lines of a file: '#' starts a comment; blank lines are skipped.
 std::vector<TextLine> data_lines(std::string_view text) {
   std::vector<TextLine> lines;
   int number = 0;
   while (!text.empty()) {
     ++number;
-    const std::size_t end = text.find('\n');
-    std::string_view line = text.substr(0, end);
-    text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
+    std::string_view line = next_line(text);
     line = trim(line.substr(0, line.find('#')));
     if (!line.empty()) {
       lines.push_back(TextLine{number, line});
@@ -236,9 +246,7 @@ std::optional<TextLine> declared_columns(std::string_view text) {
   int number = 0;
   while (!text.empty()) {
     ++number;
-    const std::size_t end = text.find('\n');
-    const std::string_view line = trim(text.substr(0, end));
-    text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
+    const std::string_view line = trim(next_line(text));
     if (line.empty()) {
       continue;
     }
@@ -342,7 +350,20 @@ RowTable read_csv(const std::vector<TextLine>& lines, RowTable table, TrackKind 
   return table;
 }
 
+// A UTF-8 byte-order mark (some editors write one) is not data; a NUL
+// byte is a damaged or binary file.
+std::string_view checked_text(std::string_view text, const std::filesystem::path& source) {
+  if (const std::optional<TextProblem> problem = find_nul_byte(text)) {
+    throw InputError(InputErrorDetail{source.string(), fmt::format("line {}", problem->line),
+                                      fmt::format("column {}", problem->column), problem->allowed,
+                                      problem->message});
+  }
+  constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+  return text.substr(0, 3) == kByteOrderMark ? text.substr(3) : text;
+}
+
 RowTable read_rows(std::string_view text, const std::filesystem::path& source, TrackKind kind) {
+  text = checked_text(text, source);
   RowTable table;
   table.file = source.string();
   const std::vector<TextLine> lines = data_lines(text);
@@ -352,14 +373,7 @@ RowTable read_rows(std::string_view text, const std::filesystem::path& source, T
 }
 
 std::string read_file_text(const std::filesystem::path& file) {
-  std::ifstream stream(file, std::ios::binary);
-  if (!stream) {
-    throw InputError(InputErrorDetail{file.string(), "file", file.string(), "a readable track file",
-                                      "cannot open"});
-  }
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return text.str();
+  return read_input_file(file, "a readable track file", kMaxDataFileBytes);
 }
 
 }  // namespace

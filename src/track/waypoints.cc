@@ -71,6 +71,13 @@ std::vector<double> sample_times(double duration_s, double rate_hz) {
 
 Track track_from_waypoints(const Track& waypoints, double rate_hz) {
   RowTable table = track_detail::rows_from_track(waypoints);
+  if (table.rows.size() > kMaximumWaypoints) {
+    throw InputError(
+        InputErrorDetail{table.file, "waypoints", fmt::format("{} rows", table.rows.size()),
+                         fmt::format("{} to {} waypoints (a track, not waypoints, for more)",
+                                     kMinimumWaypoints, kMaximumWaypoints),
+                         "too many waypoints for the spline fit"});
+  }
   track_detail::validate_rows(table, waypoints.kind, track_detail::waypoint_rules());
   const double duration_s = table.rows.back()[0] - table.rows.front()[0];
   check_rate(rate_hz, duration_s, table.file);

@@ -12,8 +12,10 @@ set(F111_EXAMPLES appendix_e table08_throttle_step table09_accel_decel table10_p
 foreach(example ${F111_EXAMPLES})
   set(scenario ${PROJECT_SOURCE_DIR}/data/scenarios/${example}.json)
   set(out_dir ${PROJECT_BINARY_DIR}/examples/${example})
+  # Flies into a fresh folder and checks the summary and files it wrote.
   add_test(NAME "app: example ${example} flies"
-    COMMAND $<TARGET_FILE:f111sim_app> run ${scenario} --out ${out_dir})
+    COMMAND ${f111_example_python} ${CMAKE_CURRENT_LIST_DIR}/check_run_outputs.py
+      $<TARGET_FILE:f111sim_app> ${scenario} ${out_dir})
   set_tests_properties("app: example ${example} flies" PROPERTIES
     FIXTURES_SETUP f111_example_${example} TIMEOUT 120)
   add_test(NAME "app: example ${example} meets the report"

@@ -3,11 +3,14 @@
 # .clang-format (fix with: clang-format -i FILE).
 set -euo pipefail
 cd "$1"
-if ! command -v clang-format > /dev/null; then
-  echo "clang-format not installed: format not checked"
-  exit 0
+# Exit 77 = skipped (SKIP_RETURN_CODE in tests.cmake): a missing tool is
+# not a pass.
+FORMAT=$(command -v clang-format || command -v clang-format-14 || true)
+if [ -z "$FORMAT" ]; then
+  echo "SKIPPED: clang-format not installed (apt-get install clang-format): format not checked"
+  exit 77
 fi
 git ls-files -co --exclude-standard -- 'include/*.h' 'src/*.cc' 'apps/*.cc' 'apps/*.h' 'tests/*.cc' \
   'tests/*.h' 'tools/*.cc' 'tools/*.h' 'bench/*.cc' 'examples/*.cc' |
-  xargs clang-format --dry-run --Werror
+  xargs "$FORMAT" --dry-run --Werror
 echo "format ok"

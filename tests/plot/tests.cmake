@@ -35,7 +35,8 @@ foreach(scenario ${f111_plot_scenarios})
   get_filename_component(name ${scenario} NAME_WE)
   set(run_dir ${PROJECT_BINARY_DIR}/plot_runs/${name})
   add_test(NAME "plot: fly ${name}"
-    COMMAND $<TARGET_FILE:f111sim_app> run ${scenario} --out ${run_dir})
+    COMMAND ${f111_plot_python} ${PROJECT_SOURCE_DIR}/tests/app/check_run_outputs.py
+      $<TARGET_FILE:f111sim_app> ${scenario} ${run_dir})
   set_tests_properties("plot: fly ${name}" PROPERTIES FIXTURES_SETUP plot_run_${name}
     TIMEOUT 300)
   add_test(NAME "plot: ${name} renders PNG and SVG"

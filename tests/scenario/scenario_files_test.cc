@@ -107,6 +107,9 @@ TEST_CASE("every valid fixture and every shipped scenario is accepted", "[scenar
   std::vector<fs::path> files = json_files(kFixtures / "valid");
   CHECK(files.size() >= 3);
   const std::vector<fs::path> shipped = json_files(kSource / "data/scenarios");
+  // The examples of the report's tables and Appendix E (at least those 11):
+  // an empty or missing data/scenarios must fail, not pass vacuously.
+  REQUIRE(shipped.size() >= 11);
   files.insert(files.end(), shipped.begin(), shipped.end());
   for (const auto& file : files) {
     INFO(file.string());

@@ -31,6 +31,11 @@ struct BatchOptions {
   std::filesystem::path out_dir = "out";
   int jobs = 0;                    // threads; 0 = OpenMP's default (the local cores)
   std::filesystem::path data_dir;  // holds database/; empty = each scenario's, else shipped
+  // Polled by every flight each step and before each case: true ends the
+  // flights in progress as interrupted (their summary.json says so) and
+  // starts no more; the index lists every case, those not run as failed
+  // with reason "not run: interrupted" (e.g. a signal handler's flag).
+  std::function<bool()> stop_requested;
 };
 
 // Called once per finished case (serialised), with the count done so far.
@@ -68,7 +73,7 @@ std::vector<CaseResult> merge_shard_indexes(const Matrix& matrix,
 // A CSV field, quoted when it holds a comma, quote or line break.
 std::string csv_field(const std::string& text);
 
-// Throws InputError (source "batch", field `what`) when `out` failed.
+// Throws OutputError (exit 1) naming the file when `out` failed.
 void check_written(const std::ostream& out, const std::filesystem::path& file,
                    const std::string& what);
 

@@ -24,6 +24,11 @@ TableSet load_table_set(const std::filesystem::path& file);
 // Validates an already-parsed document; source_name names it in errors.
 TableSet parse_table_set(const nlohmann::json& j, const std::string& source_name);
 
+// A table-set file's text: checked (common/input_file.h: no NUL byte,
+// bounded nesting, finite numbers), parsed with duplicate keys rejected,
+// then read as parse_table_set does. Throws InputError naming `source_name`.
+TableSet parse_table_set_text(std::string_view text, const std::string& source_name);
+
 // The document as JSON (same content as the text save_table_set writes).
 nlohmann::json to_json(const TableSet& set);
 

@@ -105,6 +105,9 @@ Track track_from_waypoints(const Track& waypoints, double rate_hz);
 
 // The minimum waypoints track_from_waypoints needs: degree + 1 = 6.
 inline constexpr std::size_t kMinimumWaypoints = 6;
+// And the most: the spline fit solves a dense system of one row per
+// waypoint (memory n^2, time n^3), so 1000 keeps it near a second and 8 MB.
+inline constexpr std::size_t kMaximumWaypoints = 1000;
 
 // Reads a waypoint file (same formats and checks as tracks, except that the
 // first time need not be zero and at least kMinimumWaypoints rows are needed).

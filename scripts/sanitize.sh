@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer,
+# in one command, in its own build folder (default build-sanitize), with
+# clang-14 so that the libFuzzer targets (tests/fuzz) are built and their
+# smoke runs are part of the suite (docs/robustness.md).
+#
+#   bash scripts/sanitize.sh [BUILD_DIR] [ctest arguments...]
+#   e.g. bash scripts/sanitize.sh build-sanitize -R 'scenario: '
+#
+# Needs clang-14 and libclang-rt-14-dev (scripts/setup-deps.sh). JOBS sets
+# the build's and the suite's parallelism (default 2).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD_DIR=${1:-build-sanitize}
+shift || true
+JOBS=${JOBS:-2}
+CXX_BIN=$(command -v clang++-14 || command -v clang++ || true)
+if [ -z "$CXX_BIN" ]; then
+  echo "sanitize.sh: clang++-14 not found (apt-get install clang-14 libclang-rt-14-dev)" >&2
+  exit 2
+fi
+SANITIZE="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+LAUNCHER=()
+if command -v ccache > /dev/null; then LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+# fuzzer-no-link: coverage instrumentation of the library for the fuzz
+# targets; it does not change what the other tests do.
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$CXX_BIN" \
+  -DCMAKE_CXX_FLAGS="$SANITIZE -fsanitize=fuzzer-no-link" \
+  -DCMAKE_EXE_LINKER_FLAGS="$SANITIZE" -DCMAKE_SHARED_LINKER_FLAGS="$SANITIZE" \
+  -DF111_FUZZ=ON -DF111_BUILD_BENCHMARKS=OFF "${LAUNCHER[@]}"
+cmake --build "$BUILD_DIR" -j"$JOBS"
+# halt_on_error: a sanitizer report fails the test that triggered it.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+ctest --test-dir "$BUILD_DIR" -j"$JOBS" --output-on-failure "$@"

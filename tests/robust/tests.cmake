@@ -1,0 +1,16 @@
+# The robustness campaign's fault and regression cases (docs/robustness.md):
+# each runs the app against one fault and checks its exit status, message
+# and outputs. Faults the environment cannot stage (a tmpfs mount without
+# root) are reported as skipped, with the reason, not passed.
+if(TARGET f111sim_app)
+  set(F111_FAULT_CASES tiny_output_rate tiny_output_rate_batch number_overflow deep_nesting
+    file_size_cap nul_byte scenario_not_a_file database_is_directory negative_fuel_flow
+    inertia_not_definite track_line_ends batch_out_is_file nan_options waypoint_cap stdout_full
+    summary_is_directory full_disk readonly_out sigint_run sigterm_run sigint_batch)
+  foreach(fault ${F111_FAULT_CASES})
+    add_test(NAME "robust: ${fault}"
+      COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/fault_cases.sh $<TARGET_FILE:f111sim_app>
+        ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/robust ${fault})
+    set_tests_properties("robust: ${fault}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+endif()
