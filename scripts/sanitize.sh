@@ -8,7 +8,8 @@
 #   e.g. bash scripts/sanitize.sh build-sanitize -R 'scenario: '
 #
 # Needs clang-14 and libclang-rt-14-dev (scripts/setup-deps.sh). JOBS sets
-# the build's and the suite's parallelism (default 2).
+# the build's and the suite's parallelism (default 2); TARGETS (space
+# separated) builds only those targets, for a partial run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${1:-build-sanitize}
@@ -24,11 +25,14 @@ LAUNCHER=()
 if command -v ccache > /dev/null; then LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 # fuzzer-no-link: coverage instrumentation of the library for the fuzz
 # targets; it does not change what the other tests do.
+# -O1 and line tables only: what ASan recommends, and a third quicker to
+# build than -O2 -g on a shared 2-core machine.
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$CXX_BIN" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$SANITIZE -fsanitize=fuzzer-no-link" \
   -DCMAKE_EXE_LINKER_FLAGS="$SANITIZE" -DCMAKE_SHARED_LINKER_FLAGS="$SANITIZE" \
   -DF111_FUZZ=ON -DF111_BUILD_BENCHMARKS=OFF "${LAUNCHER[@]}"
-cmake --build "$BUILD_DIR" -j"$JOBS"
+cmake --build "$BUILD_DIR" -j"$JOBS" ${TARGETS:+--target $TARGETS}
 # halt_on_error: a sanitizer report fails the test that triggered it.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=0:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}

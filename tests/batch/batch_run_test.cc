@@ -56,7 +56,7 @@ TEST_CASE("a case whose trim fails is recorded and does not stop the others", "[
   std::filesystem::remove_all(out);
   int calls = 0;
   const std::vector<CaseResult> results =
-      run_batch(matrix, cases, {out, 2, {}}, [&](int done, int total, const CaseResult&) {
+      run_batch(matrix, cases, {out, 2, {}, {}}, [&](int done, int total, const CaseResult&) {
         ++calls;
         CHECK(done == calls);
         CHECK(total == 3);

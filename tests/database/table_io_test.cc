@@ -236,7 +236,18 @@ TEST_CASE("every validation error names the file, the place and the problem", "[
 TEST_CASE("file errors name the file", "[table_io]") {
   const std::filesystem::path dir = scratch_dir();
   CHECK_THAT(load_error(dir / "does_not_exist.json"),
-             Contains("does_not_exist.json") && Contains("cannot open"));
+             Contains("does_not_exist.json") && Contains("no such file"));
+  // A directory in the file's place is named as such (it was a raw
+  // basic_filebuf::underflow exception).
+  std::filesystem::create_directories(dir / "a_directory.json");
+  CHECK_THAT(load_error(dir / "a_directory.json"),
+             Contains("a_directory.json") && Contains("a directory"));
+  // 1e999 is named by pointer, line and column.
+  write_text(dir / "overflow.json",
+             "{\"format\": \"f111sim-tables/1\",\n \"tables\": {\"t\": {\"data\": [1e999]}}}");
+  CHECK_THAT(load_error(dir / "overflow.json"), Contains("overflow.json") &&
+                                                    Contains("/tables/t/data/0") &&
+                                                    Contains("line 2") && Contains("1e999"));
 
   write_text(dir / "broken.json", "{\"format\": \"f111sim-tables/1\", \"tables\": {");
   CHECK_THAT(load_error(dir / "broken.json"), Contains("broken.json") && Contains("parse"));
