@@ -18,16 +18,18 @@ namespace {
 // Writes every byte with checked stdio calls: an ofstream reports a failed
 // flush on close only through a state nobody reads. (No fsync: the point
 // is a full or read-only disk reported, not durability across a crash.)
-void write_all(const std::filesystem::path& temporary, std::string_view text) {
+// Messages name `file`, the target, not the temporary.
+void write_all(const std::filesystem::path& temporary, const std::filesystem::path& file,
+               std::string_view text) {
   std::FILE* out = std::fopen(temporary.c_str(), "wb");
-  if (out == nullptr) fail(temporary, std::strerror(errno));
+  if (out == nullptr) fail(file, std::strerror(errno));
   const std::size_t written = std::fwrite(text.data(), 1, text.size(), out);
   const int write_errno = errno;
   const bool flushed = std::fflush(out) == 0;
   const int flush_errno = errno;
   const bool closed = std::fclose(out) == 0;
-  if (written != text.size()) fail(temporary, std::strerror(write_errno));
-  if (!flushed || !closed) fail(temporary, std::strerror(flush_errno != 0 ? flush_errno : errno));
+  if (written != text.size()) fail(file, std::strerror(write_errno));
+  if (!flushed || !closed) fail(file, std::strerror(flush_errno != 0 ? flush_errno : errno));
 }
 
 }  // namespace
@@ -37,7 +39,7 @@ void write_file_atomically(const std::filesystem::path& file, std::string_view t
   temporary += fmt::format(".tmp{}", static_cast<long>(getpid()));
   try {
     errno = 0;
-    write_all(temporary, text);
+    write_all(temporary, file, text);
   } catch (const OutputError&) {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);

@@ -167,13 +167,15 @@ for i in range(20000): print(i, 250, 0, 1000)" > w.dat
     tail -3 err.txt
     [ $got -eq 1 ] || fail "run on a full disk: exit $got"
     grep -Eq "cannot write|No space left" err.txt || fail "no message about the full disk"
+    grep -q "Flight completed" out.txt && [ $got -eq 0 ] && fail "a full disk reported as success"
     [ ! -s disk/o/summary.json ] || json_field disk/o/summary.json "d['status']" > /dev/null ||
       fail "summary.json is cut"
     rm -rf disk/o
     "$BIN" batch "$SRC/data/studies/velocity_bleed_off.json" --out disk/b --jobs 1 --no-plots > out.txt 2> err.txt
     got=$?
     [ $got -eq 1 ] || fail "batch on a full disk: exit $got"
-    grep -Eq "cannot write|No space left" out.txt err.txt || fail "batch: no message" ;;
+    grep -Eq "cannot write disk/b/index.csv: No space left on device" err.txt ||
+      fail "batch: no message naming index.csv" ;;
   readonly_out)  # item 2: a read-only --out (a read-only tmpfs: root ignores file modes)
     mount_tmpfs ro 1m ro || skip "cannot mount a read-only tmpfs here (needs root)"
     trap 'umount ro' EXIT
