@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "f111/common/error.h"
+#include "f111/common/input_file.h"
 #include "f111/database/table_binary.h"
 #include "f111/io/table_json.h"
 
@@ -421,26 +422,31 @@ std::optional<TableSet> load_binary_beside(const std::filesystem::path& file,
 
 TableSet load_table_set(const std::filesystem::path& file) {
   const std::string source = file.string();
-  const MappedFile text(file);
-  if (!text.opened()) {
-    throw InputError(InputErrorDetail{
-        source, "(file)", source, "a readable f111sim-tables/1 JSON file", "cannot open the file"});
-  }
-  if (std::optional<TableSet> binary = load_binary_beside(file, text.text())) {
+  // What the file is (a regular file of bounded size) is checked before it
+  // is read; a binary form made from exactly this text is read instead.
+  const std::string text =
+      read_input_file(file, "a readable f111sim-tables/1 JSON file", kMaxDataFileBytes);
+  if (std::optional<TableSet> binary = load_binary_beside(file, text)) {
     return std::move(*binary);
   }
-  return parse_table_set_text(text.text(), source);
+  return parse_table_set_text(text, source);
 }
 
-TableSet parse_table_set_text(std::string_view text, const std::string& source_name) {
+TableSet parse_table_set_text(std::string_view text, const std::string& source) {
+  if (const std::optional<TextProblem> problem = check_json_text(text)) {
+    throw InputError(
+        InputErrorDetail{source, problem->pointer.empty() ? "(JSON)" : problem->pointer,
+                         fmt::format("line {}, column {}", problem->line, problem->column),
+                         problem->allowed, problem->message});
+  }
   json document;
   try {
-    document = json::parse(text, DuplicateKeyCheck(source_name));
+    document = json::parse(text, DuplicateKeyCheck(source));
   } catch (const json::exception& error) {
-    throw InputError(InputErrorDetail{source_name, "(JSON)", "", "valid JSON",
+    throw InputError(InputErrorDetail{source, "(JSON)", "", "valid JSON",
                                       fmt::format("cannot parse: {}", error.what())});
   }
-  return parse_table_set(document, source_name);
+  return parse_table_set(document, source);
 }
 
 nlohmann::json to_json(const TableSet& set) {

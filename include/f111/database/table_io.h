@@ -23,7 +23,9 @@ inline constexpr std::string_view kTableFormat = "f111sim-tables/1";
 // stale or foreign one is ignored with a note on stderr.
 TableSet load_table_set(const std::filesystem::path& file);
 
-// The JSON path alone: parses and validates the text of a table file.
+// The JSON path alone: a table-set file's text checked (common/input_file.h:
+// no NUL byte, bounded nesting, finite numbers), parsed with duplicate keys
+// rejected, then validated. Throws InputError naming `source_name`.
 TableSet parse_table_set_text(std::string_view text, const std::string& source_name);
 
 // The JSON-value forms (parse_table_set of a parsed document, to_json) are
