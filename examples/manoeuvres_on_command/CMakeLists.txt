@@ -9,3 +9,5 @@ find_package(f111sim REQUIRED)
 
 add_executable(manoeuvres_on_command main.cc)
 target_link_libraries(manoeuvres_on_command PRIVATE f111sim::core)
+# The installed data folder, as the package found it (follows a moved prefix).
+target_compile_definitions(manoeuvres_on_command PRIVATE F111SIM_DATA_DIR="${f111sim_DATA_DIR}")

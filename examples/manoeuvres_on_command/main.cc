@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <filesystem>
 #include <memory>
 
-#include "f111/common/data_path.h"
+#include "f111/common/error.h"
 #include "f111/common/units.h"
 #include "f111/database/aircraft_database.h"
 #include "f111/manoeuvre/specs.h"
@@ -74,9 +76,9 @@ void report(const Flight& flight, const char* what) {
 
 }  // namespace
 
-int main() {
+int fly_the_sequence(const std::filesystem::path& data_dir) {
   const auto database = std::make_shared<const AircraftDatabase>(
-      AircraftDatabase::load(default_data_dir() / "database", "windtunnel"));
+      AircraftDatabase::load(data_dir / "database", "windtunnel"));
   const auto model = std::make_shared<const AircraftModel>(database, AircraftConfig{});
   TrimCondition condition;
   condition.mass_kg = 30000.0;
@@ -130,4 +132,16 @@ int main() {
   const bool wings_level = std::abs(bank_deg) < 2.0;
   const bool bumpless = after_switch.largest_step <= std::max(in_turn.largest_step, 0.02);
   return arrived && wings_level && bumpless ? 0 : 1;
+}
+
+// The data folder: the one the CMake package reported (f111sim_DATA_DIR, it
+// follows a moved prefix), or the first argument.
+int main(int argc, char** argv) {
+  try {
+    return fly_the_sequence(argc > 1 ? std::filesystem::path(argv[1])
+                                     : std::filesystem::path(F111SIM_DATA_DIR));
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "manoeuvres_on_command: %s\n", error.what());
+    return 1;
+  }
 }

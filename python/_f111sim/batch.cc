@@ -67,7 +67,8 @@ py::dict batch(py::handle matrix, py::handle out, int jobs, py::handle data_dir)
   if (jobs < 0)
     throw_argument_error("batch", "jobs", std::to_string(jobs), "0 (every core) or more");
   const DocumentArgument argument = read_document_argument(matrix);
-  const BatchOptions options{optional_path(out), jobs, optional_path(data_dir)};
+  // No stop hook: the OpenMP threads cannot take the GIL to poll for signals.
+  const BatchOptions options{optional_path(out), jobs, optional_path(data_dir), {}};
   BatchOutcome outcome;
   {
     py::gil_scoped_release release;

@@ -257,7 +257,7 @@ TEST_CASE("a value out of range names the range", "[scenario]") {
       {"/trim/mach", 0, "0 is out of range", "a number > 0 and <= 2.5"},
       {"/trim/altitude_ft", 9, "9 ft is out of range", "a number from 10 to 50000 ft"},
       {"/trim/altitude_ft", 50001, "50001 ft is out of range", "a number from 10 to 50000 ft"},
-      {"/simulation_rate_hz", 5, "5 Hz is out of range", "a number from 10 to 1000 Hz"},
+      {"/simulation_rate_hz", 50, "50 Hz is out of range", "a number from 60 to 1000 Hz"},
       {"/output_rate_hz", 0, "0 Hz is out of range", "a number > 0 and <= 1000 Hz"},
   };
   for (const Case& c : cases) {

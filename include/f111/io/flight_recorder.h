@@ -15,16 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "f111/common/output_file.h"  // OutputError: a file could not be written
 #include "f111/io/sample.h"
 
 namespace f111 {
-
-// An output file could not be written (full disk, I/O error, ...): a
-// failure during a run (exit 1), not bad input. what() names the file.
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct RecorderOptions {
   std::size_t flush_every_rows = 256;
