@@ -14,6 +14,20 @@
 #include "f111/common/error.h"
 
 namespace f111 {
+std::pair<int, int> line_and_column(std::string_view text, std::size_t offset) {
+  int line = 1;
+  int column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
 namespace {
 
 InputError file_error(const std::filesystem::path& file, const std::string& allowed,
@@ -46,20 +60,6 @@ std::string not_regular_reason(const std::filesystem::path& file) {
     default:
       return error ? "cannot be examined: " + error.message() : "not a regular file";
   }
-}
-
-std::pair<int, int> line_and_column(std::string_view text, std::size_t offset) {
-  int line = 1;
-  int column = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
 }
 
 TextProblem problem_at(std::string_view text, std::size_t offset, std::string message,

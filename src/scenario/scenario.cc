@@ -408,23 +408,6 @@ class DuplicateKeyFinder {
   std::vector<std::string> duplicates_;
 };
 
-// 1-based line and column of a byte offset (the parser reports the byte
-// after the last one read).
-std::pair<int, int> line_and_column(const std::string& text, std::size_t byte) {
-  int line = 1;
-  int column = 1;
-  const std::size_t end = std::min(text.size(), byte > 0 ? byte - 1 : 0);
-  for (std::size_t i = 0; i < end; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
 // nlohmann's message without its "[json.exception...] parse error at line
 // L, column C: " prefix, since the problem carries the position.
 std::string syntax_message(const std::string& what) {
@@ -531,7 +514,8 @@ json parse_scenario_text(const std::string& text, const std::filesystem::path& f
       return finder.on_event(event, parsed);
     });
   } catch (const json::parse_error& e) {
-    const auto [line, column] = line_and_column(text, e.byte);
+    // The parser reports the byte after the last one read.
+    const auto [line, column] = line_and_column(text, e.byte > 0 ? e.byte - 1 : 0);
     throw ScenarioError(
         file, {{"", "JSON syntax error: " + syntax_message(e.what()), "valid JSON", line, column}});
   } catch (const json::exception& e) {

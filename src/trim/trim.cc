@@ -17,6 +17,22 @@
 namespace f111 {
 namespace {
 
+// The verdict once stage two has run: converged, or the state it left
+// moving (checked after both stages of every trim). False when it failed.
+bool settle_verdict(TrimSummary& summary, const TrimOptions& options, int iterations) {
+  if (summary.max_equilibrium_residual > options.equilibrium_tolerance) {
+    summary.status = TrimStatus::kNoConvergence;
+    summary.message =
+        fmt::format("stage two left state {} moving at {:.3e} per second (tolerance {:.1e})",
+                    summary.max_equilibrium_residual_state, summary.max_equilibrium_residual,
+                    options.equilibrium_tolerance);
+    return false;
+  }
+  summary.status = TrimStatus::kConverged;
+  summary.message = fmt::format("converged in {} iterations", iterations);
+  return true;
+}
+
 using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
 
@@ -913,16 +929,9 @@ TrimSummary trim_steady(const Problem& problem, double cl_level, const TrimOptio
                                   rad_to_deg(lift.alpha_at_cl_max_rad));
     return summary;
   }
-  if (summary.max_equilibrium_residual > options.equilibrium_tolerance) {
-    summary.status = TrimStatus::kNoConvergence;
-    summary.message =
-        fmt::format("stage two left state {} moving at {:.3e} per second (tolerance {:.1e})",
-                    summary.max_equilibrium_residual_state, summary.max_equilibrium_residual,
-                    options.equilibrium_tolerance);
+  if (!settle_verdict(summary, options, newton.iterations)) {
     return summary;
   }
-  summary.status = TrimStatus::kConverged;
-  summary.message = fmt::format("converged in {} iterations", newton.iterations);
   return summary;
 }
 
@@ -1185,16 +1194,9 @@ TrimSummary trim(const AircraftModel& model, const TrimCondition& condition,
   }
 
   check_equilibrium(problem, summary);
-  if (summary.max_equilibrium_residual > options.equilibrium_tolerance) {
-    summary.status = TrimStatus::kNoConvergence;
-    summary.message =
-        fmt::format("stage two left state {} moving at {:.3e} per second (tolerance {:.1e})",
-                    summary.max_equilibrium_residual_state, summary.max_equilibrium_residual,
-                    options.equilibrium_tolerance);
+  if (!settle_verdict(summary, options, newton.iterations)) {
     return summary;
   }
-  summary.status = TrimStatus::kConverged;
-  summary.message = fmt::format("converged in {} iterations", newton.iterations);
   summary.load_factor_g = path_load_factor_g(summary.outputs);
   return summary;
 }

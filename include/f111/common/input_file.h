@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace f111 {
 
@@ -27,6 +28,9 @@ inline constexpr int kMaxJsonDepth = 64;
 // saying what it is instead (missing, a directory, a FIFO or device, a
 // symlink loop, unreadable, too large); `allowed` describes the file wanted,
 // e.g. "a JSON scenario file".
+// 1-based line and column of the byte at `offset` of `text`.
+std::pair<int, int> line_and_column(std::string_view text, std::size_t offset);
+
 std::string read_input_file(const std::filesystem::path& file, const std::string& allowed,
                             std::uintmax_t max_bytes);
 
