@@ -201,8 +201,8 @@ class JsonScan {
 
 }  // namespace
 
-std::string read_input_file(const std::filesystem::path& file, const std::string& allowed,
-                            std::uintmax_t max_bytes) {
+void require_input_file(const std::filesystem::path& file, const std::string& allowed,
+                        std::uintmax_t max_bytes) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) {
     throw file_error(file, allowed, not_regular_reason(file));
@@ -212,6 +212,11 @@ std::string read_input_file(const std::filesystem::path& file, const std::string
     throw file_error(file, fmt::format("{} of at most {} bytes", allowed, max_bytes),
                      fmt::format("the file is too large ({} bytes)", size));
   }
+}
+
+std::string read_input_file(const std::filesystem::path& file, const std::string& allowed,
+                            std::uintmax_t max_bytes) {
+  require_input_file(file, allowed, max_bytes);
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     throw file_error(file, allowed, fmt::format("cannot be opened: {}", std::strerror(errno)));

@@ -424,12 +424,17 @@ TableSet load_table_set(const std::filesystem::path& file) {
   const std::string source = file.string();
   // What the file is (a regular file of bounded size) is checked before it
   // is read; a binary form made from exactly this text is read instead.
-  const std::string text =
-      read_input_file(file, "a readable f111sim-tables/1 JSON file", kMaxDataFileBytes);
-  if (std::optional<TableSet> binary = load_binary_beside(file, text)) {
+  // The text is mapped, not copied: the files are megabytes.
+  const char* const allowed = "a readable f111sim-tables/1 JSON file";
+  require_input_file(file, allowed, kMaxDataFileBytes);
+  const MappedFile text(file);
+  if (!text.opened()) {
+    throw InputError(InputErrorDetail{source, "(file)", source, allowed, "cannot be read"});
+  }
+  if (std::optional<TableSet> binary = load_binary_beside(file, text.text())) {
     return std::move(*binary);
   }
-  return parse_table_set_text(text, source);
+  return parse_table_set_text(text.text(), source);
 }
 
 TableSet parse_table_set_text(std::string_view text, const std::string& source) {

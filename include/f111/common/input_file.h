@@ -23,14 +23,18 @@ inline constexpr std::uintmax_t kMaxDataFileBytes = 512u << 20;
 // and keeps a parser's recursion and memory bounded.
 inline constexpr int kMaxJsonDepth = 64;
 
-// The whole text of `file`, which must be a regular file (following
-// symlinks) of at most `max_bytes`. Throws InputError naming the file and
-// saying what it is instead (missing, a directory, a FIFO or device, a
-// symlink loop, unreadable, too large); `allowed` describes the file wanted,
-// e.g. "a JSON scenario file".
 // 1-based line and column of the byte at `offset` of `text`.
 std::pair<int, int> line_and_column(std::string_view text, std::size_t offset);
 
+// Requires `file` to be a regular file (following symlinks) of at most
+// `max_bytes`. Throws InputError naming the file and saying what it is
+// instead (missing, a directory, a FIFO or device, a symlink loop, too
+// large); `allowed` describes the file wanted, e.g. "a JSON scenario file".
+void require_input_file(const std::filesystem::path& file, const std::string& allowed,
+                        std::uintmax_t max_bytes);
+
+// The whole text of such a file (require_input_file, then read; unreadable
+// is an InputError too).
 std::string read_input_file(const std::filesystem::path& file, const std::string& allowed,
                             std::uintmax_t max_bytes);
 
