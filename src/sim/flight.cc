@@ -69,10 +69,6 @@ const AircraftState& converged_state(const TrimSummary& trim) {
   return trim.state;
 }
 
-// The empty mass the fuel burns down to: the mass properties' metadata, else
-// the lightest mass their tables hold.
-double empty_mass_kg(const AircraftDatabase& database) { return database.empty_mass_kg(); }
-
 // The first state that is not a number, if any.
 std::optional<std::size_t> first_non_finite(const AircraftState& state) {
   const AircraftStateVector v = pack(state);
@@ -191,7 +187,7 @@ Flight::Flight(std::shared_ptr<const AircraftModel> model, const AircraftState& 
   require_valid(options_);
   dt_s_ = 1.0 / options_.simulation_rate_hz;
   output_every_ = std::llround(options_.simulation_rate_hz / options_.output_rate_hz);
-  empty_mass_kg_ = empty_mass_kg(model_->full_database());
+  empty_mass_kg_ = model_->full_database().empty_mass_kg();
   reset(state, inputs, 0.0);
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "database/scratch_files.h"
 #include "f111/database/table_io.h"
 
 namespace f111 {
@@ -17,24 +18,9 @@ using Catch::Matchers::Contains;
 const std::filesystem::path kDatabase =
     std::filesystem::path(F111_TEST_SOURCE_DIR) / "data" / "database";
 
-std::filesystem::path scratch_dir() {
-  std::filesystem::path dir =
-      std::filesystem::path(F111_TEST_BINARY_DIR) / "tests" / "database_table_binary";
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream stream(file, std::ios::binary);
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
-
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream stream(file, std::ios::binary | std::ios::trunc);
-  stream << text;
-}
+std::filesystem::path scratch_dir() { return test::scratch_dir("database_table_binary"); }
+using test::read_text;
+using test::write_text;
 
 bool same_bits(std::span<const double> a, std::span<const double> b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size_bytes()) == 0;

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "database/scratch_files.h"
 #include "f111/common/error.h"
 #include "f111/io/table_json.h"
 
@@ -22,24 +23,9 @@ using nlohmann::json;
 
 constexpr const char* kSource = "data/test_tables.json";
 
-std::filesystem::path scratch_dir() {
-  std::filesystem::path dir =
-      std::filesystem::path(F111_TEST_BINARY_DIR) / "tests" / "database_table_io";
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream stream(file, std::ios::binary);
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
-
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream stream(file, std::ios::binary | std::ios::trunc);
-  stream << text;
-}
+std::filesystem::path scratch_dir() { return test::scratch_dir("database_table_io"); }
+using test::read_text;
+using test::write_text;
 
 // A valid document: a 3-D table (sweep x mach x alpha = 2 x 3 x 2), a 1-D
 // table and a 0-D constant.

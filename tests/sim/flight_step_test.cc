@@ -167,6 +167,11 @@ TEST_CASE("axes a manoeuvre does not fly: held controls (report) or held wings a
   pullup.hold_s = 2.0;
   pullup.delay_s = 1.0;
   pullup.duration_s = 20.0;
+  struct Outcome {
+    AirframeState end;
+    double start_lever = 0.0;
+    double end_lever = 0.0;
+  };
   auto fly_turn_then_pullup = [&](UnflownAxes policy) {
     FlightOptions options;
     options.unflown_axes = policy;
@@ -174,18 +179,27 @@ TEST_CASE("axes a manoeuvre does not fly: held controls (report) or held wings a
     flight.command(three_g_turn());
     REQUIRE(flight.advance_to(8.0) == FlightStatus::kFlying);
     REQUIRE(std::abs(rad_to_deg(flight.state().airframe.phi_rad)) > 60.0);
+    Outcome outcome;
+    outcome.start_lever = flight.inputs().throttle_lever;
     flight.command(pullup);
     REQUIRE(flight.advance_to(28.0) == FlightStatus::kFlying);
-    return flight.state().airframe;
+    outcome.end = flight.state().airframe;
+    outcome.end_lever = flight.inputs().throttle_lever;
+    return outcome;
   };
-  const AirframeState held = fly_turn_then_pullup(UnflownAxes::kHeldControls);
-  const AirframeState levelled = fly_turn_then_pullup(UnflownAxes::kHoldWingsAndSpeed);
-  INFO("bank after 20 s: held controls " << rad_to_deg(held.phi_rad) << " deg, wings held "
-                                         << rad_to_deg(levelled.phi_rad) << " deg");
-  CHECK(std::abs(rad_to_deg(levelled.phi_rad)) < 2.0);
-  CHECK(std::abs(rad_to_deg(held.phi_rad)) > 10.0);
-  // The speed at the pull-up's start is held by the velocity controller.
-  CHECK(std::abs(levelled.tas_mps - held.tas_mps) > 0.0);
+  const Outcome held = fly_turn_then_pullup(UnflownAxes::kHeldControls);
+  const Outcome levelled = fly_turn_then_pullup(UnflownAxes::kHoldWingsAndSpeed);
+  INFO("bank after 20 s: held controls "
+       << rad_to_deg(held.end.phi_rad) << " deg, wings held " << rad_to_deg(levelled.end.phi_rad)
+       << " deg; lever " << held.start_lever << " -> " << held.end_lever << " held, "
+       << levelled.start_lever << " -> " << levelled.end_lever << " speed held");
+  CHECK(std::abs(rad_to_deg(levelled.end.phi_rad)) < 2.0);
+  CHECK(std::abs(rad_to_deg(held.end.phi_rad)) > 10.0);
+  // The pull-up holds its lever (constant_throttle). The report's held
+  // controls leave it there; held speed has the velocity controller open it
+  // as the wings-level climb bleeds speed.
+  CHECK(held.end_lever == held.start_lever);
+  CHECK(levelled.end_lever > levelled.start_lever + 5.0);
 }
 
 TEST_CASE("hitting the ground is a status with time, position and sink rate") {
