@@ -4,10 +4,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
-#include <charconv>
-#include <cmath>
 #include <cstring>
 #include <system_error>
 #include <utility>
@@ -67,27 +66,29 @@ int write_all(int descriptor, std::string_view bytes) {
 }  // namespace
 
 void append_value(std::string& out, double value) {
-  if (std::isnan(value)) {
-    out += "nan";
-    return;
-  }
   // The same text as fmt's "{:.10g}" (printf's %.10g; checked over millions
-  // of values in tests/io). Output is dominated by formatting: the exact
-  // integer path covers the magnitudes a flight writes at about a third of
-  // std::to_chars's cost, which takes the rest.
-  if (io_detail::append_general10_exact(out, value)) {
-    return;
-  }
-  std::array<char, 32> text{};
-  const std::to_chars_result end =
-      std::to_chars(text.data(), text.data() + text.size(), value, std::chars_format::general, 10);
-  out.append(text.data(), end.ptr);
+  // of values in tests/io), "nan" for every NaN.
+  std::array<char, io_detail::kGeneral10Room> text;
+  out.append(text.data(), io_detail::write_general10(text.data(), value));
 }
 
 std::string format_value(double value) {
   std::string text;
   append_value(text, value);
   return text;
+}
+
+char* FlightRecorder::Pending::end_with_room(std::size_t room) {
+  if (bytes_.size() - size_ < room) {
+    bytes_.resize(std::max(2 * bytes_.size(), size_ + room));
+  }
+  return bytes_.data() + size_;
+}
+
+void FlightRecorder::Pending::append(std::string_view text) {
+  char* const end = end_with_room(text.size());
+  std::memcpy(end, text.data(), text.size());
+  set_end(end + text.size());
 }
 
 FlightRecorder::FlightRecorder(const std::filesystem::path& out_dir, RecorderOptions options)
@@ -119,22 +120,29 @@ FlightRecorder::FlightRecorder(const std::filesystem::path& out_dir, RecorderOpt
   try {
     for (File& file : files_) {
       file.descriptor = open_output(file.path);
-      file.pending = header_row(file.columns);
+      file.pending.append(header_row(file.columns));
     }
     flush();
   } catch (...) {
     close_all();
     throw;
   }
-  field_ends_.resize(all_columns().size());
+  const std::size_t columns = all_columns().size();
+  values_.resize(columns);
+  row_.resize((columns + 1) * io_detail::kGeneral10Room);  // each field's room and a copy's
+  field_begin_.resize(columns);
+  field_size_.resize(columns);
 }
 
 FlightRecorder::FlightRecorder(FlightRecorder&& other) noexcept
     : out_dir_(std::move(other.out_dir_)),
       options_(other.options_),
       files_(std::move(other.files_)),
-      fields_(std::move(other.fields_)),
-      field_ends_(std::move(other.field_ends_)),
+      values_(std::move(other.values_)),
+      row_(std::move(other.row_)),
+      row_size_(other.row_size_),
+      field_begin_(std::move(other.field_begin_)),
+      field_size_(std::move(other.field_size_)),
       last_flush_(other.last_flush_),
       rows_pending_(other.rows_pending_),
       rows_(other.rows_) {
@@ -148,8 +156,11 @@ FlightRecorder& FlightRecorder::operator=(FlightRecorder&& other) noexcept {
     options_ = other.options_;
     files_ = std::move(other.files_);
     other.files_.clear();
-    fields_ = std::move(other.fields_);
-    field_ends_ = std::move(other.field_ends_);
+    values_ = std::move(other.values_);
+    row_ = std::move(other.row_);
+    row_size_ = other.row_size_;
+    field_begin_ = std::move(other.field_begin_);
+    field_size_ = std::move(other.field_size_);
     last_flush_ = other.last_flush_;
     rows_pending_ = other.rows_pending_;
     rows_ = other.rows_;
@@ -173,31 +184,46 @@ void FlightRecorder::close_all() noexcept {
   }
 }
 
-void FlightRecorder::format_fields(const Sample& sample) {
-  fields_.clear();
-  const std::span<const Column> columns = all_columns();
-  for (std::size_t i = 0; i < columns.size(); ++i) {
-    append_value(fields_, columns[i].value(sample));
-    field_ends_[i] = fields_.size();
+// The all.csv row, each field formatted once and its place kept for the
+// subsets.
+void FlightRecorder::format_row(const Sample& sample) {
+  column_values(sample, values_);
+  char* const row = row_.data();
+  char* end = row;
+  for (std::size_t i = 0; i < values_.size(); ++i) {
+    char* const field = end;
+    end = io_detail::write_general10(field, values_[i]);
+    field_begin_[i] = static_cast<std::uint32_t>(field - row);
+    field_size_[i] = static_cast<std::uint32_t>(end - field);
+    *end++ = ',';
   }
+  end[-1] = '\n';
+  row_size_ = static_cast<std::size_t>(end - row);
 }
 
-void FlightRecorder::append_row(File& file) {
-  for (std::size_t i = 0; i < file.columns.size(); ++i) {
-    const std::size_t column = file.columns[i];
-    const std::size_t begin = column == 0 ? 0 : field_ends_[column - 1];
-    if (i > 0) {
-      file.pending += ',';
-    }
-    file.pending.append(fields_, begin, field_ends_[column] - begin);
+// A subset's row from the formatted fields: each copied as one 32-byte
+// block (a field is at most 17 bytes; row_ and the room asked for cover the
+// block's tail), the end advanced by the field's size.
+void FlightRecorder::append_subset_row(File& file) {
+  constexpr std::size_t kBlock = 32;
+  static_assert(kBlock < io_detail::kGeneral10Room);
+  const char* const row = row_.data();
+  char* const first = file.pending.end_with_room((file.columns.size() + 1) * kBlock);
+  char* end = first;
+  for (const std::size_t column : file.columns) {
+    std::memcpy(end, row + field_begin_[column], kBlock);
+    end += field_size_[column];
+    *end++ = ',';
   }
-  file.pending += '\n';
+  end[-1] = '\n';
+  file.pending.set_end(end);
 }
 
 void FlightRecorder::write(const Sample& sample) {
-  format_fields(sample);
-  for (File& file : files_) {
-    append_row(file);
+  format_row(sample);
+  files_.front().pending.append({row_.data(), row_size_});
+  for (std::size_t f = 1; f < files_.size(); ++f) {
+    append_subset_row(files_[f]);
   }
   ++rows_;
   ++rows_pending_;
@@ -219,7 +245,7 @@ void FlightRecorder::flush_file(File& file) {
   if (file.pending.empty() || file.descriptor < 0) {
     return;
   }
-  const int error = write_all(file.descriptor, file.pending);
+  const int error = write_all(file.descriptor, file.pending.text());
   if (error != 0) {
     // No partial row: cut the file back to the rows written whole before.
     (void)::ftruncate(file.descriptor, file.written_bytes);
@@ -227,7 +253,7 @@ void FlightRecorder::flush_file(File& file) {
     file.pending.clear();
     throw OutputError(fmt::format("cannot write {}: {}", file.path.string(), std::strerror(error)));
   }
-  file.written_bytes += static_cast<long long>(file.pending.size());
+  file.written_bytes += static_cast<long long>(file.pending.text().size());
   file.pending.clear();
 }
 

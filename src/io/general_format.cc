@@ -2,8 +2,10 @@
 
 #include <array>
 #include <bit>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace f111::io_detail {
 namespace {
@@ -12,12 +14,15 @@ namespace {
 __extension__ using u128 = unsigned __int128;
 
 constexpr int kSignificantDigits = 10;  // the P of %.10g
+constexpr std::uint64_t kTenToThe9 = 1'000'000'000ULL;
 constexpr std::uint64_t kTenToThe10 = 10'000'000'000ULL;
 // Fast-path range: X = floor(log10 |x|) from −5 to 14, so that the scale
 // 10^(9 − X) runs from 10^14 down to 10^−5 and every product below fits in
-// 128 bits (m < 2^53, 10^14 < 2^47, shifts under 2^70).
+// 128 bits (m < 2^53, 10^14 < 2^47, |x| < 2^50 so the binary exponent is
+// negative and the shifts are under 2^70).
 constexpr double kFastMin = 1e-5;
 constexpr double kFastMax = 1e15;
+constexpr int kLowestPower = -5;
 
 constexpr std::array<std::uint64_t, 20> kPowersOfTen = [] {
   std::array<std::uint64_t, 20> p{};
@@ -28,6 +33,25 @@ constexpr std::array<std::uint64_t, 20> kPowersOfTen = [] {
   }
   return p;
 }();
+
+// The doubles nearest 10^k, k = −5 … 15 (exact from 10^0 up).
+constexpr double kPowerOfTenDoubles[] = {1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1e0,  1e1,
+                                         1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,
+                                         1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+
+// "00" … "99": two digits per table look-up.
+constexpr std::array<char, 200> kDigitPairs = [] {
+  std::array<char, 200> pairs{};
+  for (int i = 0; i < 100; ++i) {
+    pairs[static_cast<std::size_t>(2 * i)] = static_cast<char>('0' + i / 10);
+    pairs[static_cast<std::size_t>(2 * i + 1)] = static_cast<char>('0' + i % 10);
+  }
+  return pairs;
+}();
+
+void put_pair(char* out, std::uint32_t value) {
+  std::memcpy(out, kDigitPairs.data() + 2 * value, 2);
+}
 
 // |x| = mantissa · 2^exponent exactly (a normal double: 2^52 <= m < 2^53).
 struct BinaryValue {
@@ -41,118 +65,131 @@ BinaryValue decompose(double magnitude) {
   return {(bits & ((std::uint64_t{1} << 52) - 1)) | (std::uint64_t{1} << 52), biased - 1075};
 }
 
-// round-half-even(|x| · 10^scale), exactly: |x| · 10^scale = N / D with
-// N, D whole.
-std::uint64_t scaled_rounded(const BinaryValue& x, int scale) {
-  u128 numerator = x.mantissa;
-  u128 denominator = 1;
-  if (scale >= 0) {
-    numerator *= kPowersOfTen[static_cast<std::size_t>(scale)];
-  } else {
-    denominator = kPowersOfTen[static_cast<std::size_t>(-scale)];
-  }
-  if (x.exponent >= 0) {
-    numerator <<= x.exponent;
-  } else {
-    denominator <<= -x.exponent;
-  }
-  // With 10^scale whole the denominator is a power of two: a shift, not a
-  // 128-bit division (the common case: |x| < 1e10).
-  const bool power_of_two = scale >= 0 && x.exponent < 0;
-  const u128 quotient = power_of_two ? numerator >> -x.exponent : numerator / denominator;
-  const u128 twice_remainder = 2 * (numerator - quotient * denominator);
+// round-half-even(N / D) for whole N < 2^53, D < 2^37.
+std::uint64_t rounded_quotient(std::uint64_t numerator, std::uint64_t denominator) {
+  const std::uint64_t quotient = numerator / denominator;
+  const std::uint64_t twice_remainder = 2 * (numerator - quotient * denominator);
   const bool round_up =
       twice_remainder > denominator || (twice_remainder == denominator && (quotient & 1) != 0);
+  return quotient + (round_up ? 1 : 0);
+}
+
+// round-half-even(|x| · 10^scale), exactly; the binary exponent is negative
+// over the fast range.
+std::uint64_t scaled_rounded(const BinaryValue& x, int scale) {
+  const int shift = -x.exponent;  // 19 … 69
+  if (scale < 0) {                // |x| >= 1e10: rare; 10^5 · 2^19 < 2^37
+    return rounded_quotient(x.mantissa, kPowersOfTen[static_cast<std::size_t>(-scale)] << shift);
+  }
+  // 10^scale whole: |x| · 10^scale = m · 10^scale / 2^shift, a shift.
+  const u128 numerator = u128{x.mantissa} * kPowersOfTen[static_cast<std::size_t>(scale)];
+  const u128 quotient = numerator >> shift;
+  const u128 remainder = numerator - (quotient << shift);
+  const u128 half = u128{1} << (shift - 1);
+  const bool round_up = remainder > half || (remainder == half && (quotient & 1) != 0);
   return static_cast<std::uint64_t>(quotient) + (round_up ? 1 : 0);
 }
 
-// A small output buffer: one append to the string at the end.
-class Text {
- public:
-  void put(char c) { chars_[size_++] = c; }
-  void put(const char* first, int count) {
-    for (int i = 0; i < count; ++i) put(first[i]);
-  }
-  void fill(char c, int count) {
-    for (int i = 0; i < count; ++i) put(c);
-  }
-  void append_to(std::string& out) const { out.append(chars_.data(), size_); }
-
- private:
-  std::array<char, 32> chars_{};  // sign, 10 digits, point, 4 leading zeros, exponent
-  std::size_t size_ = 0;
-};
-
-void put_exponent(Text& out, int exponent) {
-  out.put('e');
-  out.put(exponent < 0 ? '-' : '+');
-  const int magnitude = exponent < 0 ? -exponent : exponent;
-  out.put(static_cast<char>('0' + magnitude / 10));  // at least two digits, as printf
-  out.put(static_cast<char>('0' + magnitude % 10));
+// The ten digits of 10^9 <= d < 10^10 at out.
+void put_ten_digits(char* out, std::uint64_t d) {
+  const auto high = static_cast<std::uint32_t>(d / 100'000'000);  // 10 … 99
+  const auto low = static_cast<std::uint32_t>(d % 100'000'000);
+  const std::uint32_t upper = low / 10'000;
+  const std::uint32_t lower = low % 10'000;
+  put_pair(out, high);
+  put_pair(out + 2, upper / 100);
+  put_pair(out + 4, upper % 100);
+  put_pair(out + 6, lower / 100);
+  put_pair(out + 8, lower % 100);
 }
 
-// %g's layout of the significant digits d (trailing zeros removed) times
-// 10^(X − n + 1): fixed for −4 <= X < P, scientific otherwise.
-void put_layout(Text& out, const char* digits, int count, int exponent) {
+char* put_exponent(char* out, int exponent) {
+  out[0] = 'e';
+  out[1] = exponent < 0 ? '-' : '+';
+  // At least two digits, as printf; |X| <= 15 here.
+  put_pair(out + 2, static_cast<std::uint32_t>(exponent < 0 ? -exponent : exponent));
+  return out + 4;
+}
+
+// %g's layout of the ten digits (count of them significant, the rest
+// trailing zeros) times 10^(X − 9): fixed for −4 <= X < P, scientific
+// otherwise. digits holds 32 bytes; the copies are whole 16-byte blocks.
+char* put_layout(char* out, const char* digits, int count, int exponent) {
   if (exponent < -4 || exponent >= kSignificantDigits) {
-    out.put(digits[0]);
-    if (count > 1) {
-      out.put('.');
-      out.put(digits + 1, count - 1);
+    out[0] = digits[0];
+    if (count == 1) {
+      return put_exponent(out + 1, exponent);
     }
-    put_exponent(out, exponent);
-    return;
+    out[1] = '.';
+    std::memcpy(out + 2, digits + 1, 16);
+    return put_exponent(out + count + 1, exponent);
   }
-  if (exponent < 0) {
-    out.put("0.", 2);
-    out.fill('0', -exponent - 1);
-    out.put(digits, count);
-    return;
+  if (exponent < 0) {  // "0." and −X − 1 zeros before the digits
+    std::memcpy(out, "0.000000", 8);
+    char* const first = out + 1 - exponent;
+    std::memcpy(first, digits, 16);
+    return first + count;
   }
   const int integer_digits = exponent + 1;
+  std::memcpy(out, digits, 16);  // the integer part, its trailing zeros included
   if (count <= integer_digits) {
-    out.put(digits, count);
-    out.fill('0', integer_digits - count);
-    return;
+    return out + integer_digits;
   }
-  out.put(digits, integer_digits);
-  out.put('.');
-  out.put(digits + integer_digits, count - integer_digits);
+  out[integer_digits] = '.';
+  std::memcpy(out + integer_digits + 1, digits + integer_digits, 16);
+  return out + count + 1;
 }
 
 }  // namespace
 
-bool append_general10_exact(std::string& out, double value) {
+char* write_general10_exact(char* out, double value) {
   const double magnitude = std::fabs(value);
   if (!(magnitude >= kFastMin && magnitude < kFastMax)) {
-    return false;
+    return nullptr;
   }
   const BinaryValue x = decompose(magnitude);
   // floor(log10 |x|) is X0 or X0 + 1 with X0 = floor((e + 52) log10 2)
-  // (78913 / 2^18 is log10 2 to 6e-7, exact over this range). X0 is never
-  // too large, so the digits are never fewer than ten.
+  // (78913 / 2^18 is log10 2 to 6e-7, exact over this range): it is X0 + 1
+  // when |x| reaches the double nearest 10^(X0 + 1). Only when that double
+  // is itself below the power is the comparison one too high, and then the
+  // digits round to 10^9 with either exponent: the same text.
   int exponent = ((x.exponent + 52) * 78913) >> 18;
+  exponent += magnitude >= kPowerOfTenDoubles[static_cast<std::size_t>(exponent + 1 - kLowestPower)]
+                  ? 1
+                  : 0;
   std::uint64_t digits = scaled_rounded(x, kSignificantDigits - 1 - exponent);
-  if (digits >= kTenToThe10) {  // X0 + 1, or a round-up to the next power of ten
+  if (digits == kTenToThe10) {  // rounded up to the next power of ten
+    digits = kTenToThe9;
     ++exponent;
-    digits = scaled_rounded(x, kSignificantDigits - 1 - exponent);
   }
-  std::array<char, kSignificantDigits> text{};
-  for (int i = kSignificantDigits - 1; i >= 0; --i) {
-    text[static_cast<std::size_t>(i)] = static_cast<char>('0' + digits % 10);
-    digits /= 10;
-  }
+  std::array<char, 32> text{};
+  put_ten_digits(text.data(), digits);
   int count = kSignificantDigits;
-  while (count > 1 && text[static_cast<std::size_t>(count - 1)] == '0') {
+  while (text[static_cast<std::size_t>(count - 1)] == '0') {  // text[0] is never '0'
     --count;
   }
-  Text formatted;
   if (value < 0.0) {
-    formatted.put('-');
+    *out++ = '-';
   }
-  put_layout(formatted, text.data(), count, exponent);
-  formatted.append_to(out);
-  return true;
+  return put_layout(out, text.data(), count, exponent);
+}
+
+char* write_general10(char* out, double value) {
+  if (std::isnan(value)) {
+    std::memcpy(out, "nan", 3);
+    return out + 3;
+  }
+  if (value == 0.0) {  // 10 of all.csv's 51 columns in still air
+    if (std::signbit(value)) {
+      *out++ = '-';
+    }
+    *out = '0';
+    return out + 1;
+  }
+  if (char* const end = write_general10_exact(out, value)) {
+    return end;
+  }
+  return std::to_chars(out, out + kGeneral10Room, value, std::chars_format::general, 10).ptr;
 }
 
 }  // namespace f111::io_detail

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "f111/common/units.h"
 
@@ -120,6 +121,19 @@ Sample make_sample(double time_s, int manoeuvre, const AircraftState& state,
 }
 
 std::span<const Column> all_columns() { return kColumns; }
+
+void column_values(const Sample& sample, std::span<double> values) {
+  constexpr std::size_t kCount = std::size(kColumns);
+  if (values.size() != kCount) {
+    throw std::invalid_argument("column_values: " + std::to_string(values.size()) + " values for " +
+                                std::to_string(kCount) + " columns");
+  }
+  // kColumns is constexpr: each value() is a known function, inlined here.
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    ((values[I] = kColumns[I].value(sample)), ...);
+  }
+  (std::make_index_sequence<kCount>());
+}
 
 double column_value(const Sample& sample, std::string_view name) {
   for (const Column& column : kColumns) {

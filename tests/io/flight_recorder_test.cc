@@ -5,6 +5,8 @@
 #include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -181,6 +183,92 @@ TEST_CASE("format_value's exact integer path is fmt's {:.10g} where it applies")
   }
   INFO(checked << " values");
   CHECK(differing == 0);
+}
+
+TEST_CASE("format_value's layout, exponent and zero cases are fmt's {:.10g}") {
+  // Every binary exponent of the exact path's range and either side, with
+  // random mantissas; whole numbers and short binary fractions (trailing
+  // zeros to drop, integer parts padded with zeros); the doubles nearest
+  // each power of ten and their neighbours; the zeros' fast path.
+  int differing = 0;
+  const auto check = [&](double value) {
+    const std::string ours = format_value(value);
+    const std::string reference = fmt::format("{:.10g}", value);
+    if (ours != reference && ++differing <= 10) {
+      UNSCOPED_INFO(fmt::format("{:.17g}: {} vs {}", value, ours, reference));
+    }
+  };
+  std::mt19937_64 random(20);
+  for (int exponent = -20; exponent <= 52; ++exponent) {
+    for (int i = 0; i < 2000; ++i) {
+      const double mantissa = 1.0 + static_cast<double>(random() >> 12) * 0x1p-52;
+      check(std::ldexp(mantissa, exponent));
+      check(-std::ldexp(mantissa, exponent));
+    }
+  }
+  for (int whole = 1; whole <= 100000; ++whole) {
+    check(whole);
+    check(whole * 1e5);
+    check(whole / 64.0);
+    check(-whole / 1e5);
+  }
+  for (const char* power : {"1e-6", "1e-5", "1e-4", "1e-3", "1e-2", "1e-1", "1e0", "1e1", "1e9",
+                            "1e10", "1e14", "1e15", "1e16"}) {
+    const double nearest = std::strtod(power, nullptr);
+    check(nearest);
+    check(std::nextafter(nearest, 0.0));
+    check(std::nextafter(nearest, 1e300));
+    check(-nearest);
+  }
+  for (const double zero : {0.0, -0.0}) {
+    check(zero);
+  }
+  CHECK(format_value(0.0) == "0");
+  CHECK(format_value(-0.0) == "-0");
+  CHECK(format_value(-std::nan("")) == "nan");
+  CHECK(differing == 0);
+}
+
+TEST_CASE("column_values are each column's value(), in order") {
+  Sample s = awkward_sample(3);
+  s.state.airframe.psi_rad = -2.5;
+  s.state.fcs.x51 = 4.25;
+  s.outputs.airframe.rates.xew_m = -3.0;
+  s.outputs.airframe.rates.yew_m = 1.0;
+  s.outputs.airframe.air_mass_velocity_ned_mps = {1.5, -2.5, 0.25};
+  s.turbulence_mps = {0.1, 0.2, 0.3};
+  s.turbulence_rates_radps = {0.01, 0.02, 0.03};
+  s.references.heading_rad = -1.0;
+  std::vector<double> values(all_columns().size());
+  column_values(s, values);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    INFO(all_columns()[i].name);
+    const double expected = all_columns()[i].value(s);
+    CHECK(std::bit_cast<std::uint64_t>(values[i]) == std::bit_cast<std::uint64_t>(expected));
+  }
+  std::vector<double> too_few(values.size() - 1);
+  CHECK_THROWS_AS(column_values(s, too_few), std::invalid_argument);
+}
+
+TEST_CASE("rows stay whole and in order while the buffers grow") {
+  const std::filesystem::path dir = scratch_dir("growth");
+  std::string all;
+  std::string drag;
+  {
+    FlightRecorder recorder(dir, RecorderOptions{100000, std::chrono::hours(1)});
+    for (int k = 0; k < 3000; ++k) {
+      Sample s = awkward_sample(k);
+      s.outputs.propulsion.thrust_N = -1.0 / (k + 1);
+      s.outputs.airframe.aero_forces.drag_N = k % 7 == 0 ? 0.0 : 1e20 / (k + 1);
+      recorder.write(s);
+      all += expected_row(s, all_names());
+      drag += expected_row(s, subset_files()[4].columns);
+    }
+  }
+  const std::string written = read_file(dir / "all.csv");
+  CHECK(written.substr(written.find('\n') + 1) == all);
+  const std::string written_drag = read_file(dir / std::string(subset_files()[4].file_name));
+  CHECK(written_drag.substr(written_drag.find('\n') + 1) == drag);
 }
 
 TEST_CASE("rows are written every flush_every_rows rows, on flush() and on destruction") {

@@ -10,9 +10,11 @@
 
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "f111/common/output_file.h"  // OutputError: a file could not be written
@@ -49,23 +51,42 @@ class FlightRecorder {
   const std::filesystem::path& out_dir() const { return out_dir_; }
 
  private:
+  // Bytes not yet written, grown by whole rows written in place (no
+  // per-character appends, no zero fill beyond growth).
+  class Pending {
+   public:
+    // At least room bytes writable at the returned end of the buffer.
+    char* end_with_room(std::size_t room);
+    void set_end(const char* end) { size_ = static_cast<std::size_t>(end - bytes_.data()); }
+    void append(std::string_view text);
+    std::string_view text() const { return {bytes_.data(), size_}; }
+    bool empty() const { return size_ == 0; }
+    void clear() { size_ = 0; }
+
+   private:
+    std::vector<char> bytes_;
+    std::size_t size_ = 0;
+  };
   struct File {
     std::filesystem::path path;
     int descriptor = -1;
     std::vector<std::size_t> columns;  // indices into all_columns()
-    std::string pending;               // whole rows not yet written
+    Pending pending;                   // whole rows not yet written
     long long written_bytes = 0;       // bytes in the file, all whole rows
   };
-  void format_fields(const Sample& sample);
-  void append_row(File& file);
+  void format_row(const Sample& sample);
+  void append_subset_row(File& file);
   void flush_file(File& file);
   void close_all() noexcept;
 
   std::filesystem::path out_dir_;
   RecorderOptions options_;
-  std::vector<File> files_;
-  std::string fields_;                   // this sample's formatted fields
-  std::vector<std::size_t> field_ends_;  // end offset of each column's field
+  std::vector<File> files_;                 // all.csv, then the subsets
+  std::vector<double> values_;              // this sample's column values
+  std::vector<char> row_;                   // its all.csv row, with room to spare
+  std::size_t row_size_ = 0;                // the row's bytes, '\n' included
+  std::vector<std::uint32_t> field_begin_;  // each column's field in row_
+  std::vector<std::uint32_t> field_size_;
   std::chrono::steady_clock::time_point last_flush_;
   std::size_t rows_pending_ = 0;
   int rows_ = 0;

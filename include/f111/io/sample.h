@@ -40,6 +40,11 @@ struct Column {
 // Every column of all.csv, in order (SI names, as issue 7 lists them).
 std::span<const Column> all_columns();
 
+// Every column's value, in all_columns() order, into values (which has
+// all_columns().size() elements): the same doubles as each column's value(),
+// without a call through a pointer per column.
+void column_values(const Sample& sample, std::span<double> values);
+
 // The value of a column by name; throws std::out_of_range for an unknown one.
 double column_value(const Sample& sample, std::string_view name);
 
