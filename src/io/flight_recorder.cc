@@ -129,9 +129,7 @@ FlightRecorder::FlightRecorder(const std::filesystem::path& out_dir, RecorderOpt
   }
   const std::size_t columns = all_columns().size();
   values_.resize(columns);
-  row_.resize((columns + 1) * io_detail::kGeneral10Room);  // each field's room and a copy's
-  field_begin_.resize(columns);
-  field_size_.resize(columns);
+  field_ends_.resize(columns);
 }
 
 FlightRecorder::FlightRecorder(FlightRecorder&& other) noexcept
@@ -139,10 +137,7 @@ FlightRecorder::FlightRecorder(FlightRecorder&& other) noexcept
       options_(other.options_),
       files_(std::move(other.files_)),
       values_(std::move(other.values_)),
-      row_(std::move(other.row_)),
-      row_size_(other.row_size_),
-      field_begin_(std::move(other.field_begin_)),
-      field_size_(std::move(other.field_size_)),
+      field_ends_(std::move(other.field_ends_)),
       last_flush_(other.last_flush_),
       rows_pending_(other.rows_pending_),
       rows_(other.rows_) {
@@ -157,10 +152,7 @@ FlightRecorder& FlightRecorder::operator=(FlightRecorder&& other) noexcept {
     files_ = std::move(other.files_);
     other.files_.clear();
     values_ = std::move(other.values_);
-    row_ = std::move(other.row_);
-    row_size_ = other.row_size_;
-    field_begin_ = std::move(other.field_begin_);
-    field_size_ = std::move(other.field_size_);
+    field_ends_ = std::move(other.field_ends_);
     last_flush_ = other.last_flush_;
     rows_pending_ = other.rows_pending_;
     rows_ = other.rows_;
@@ -184,46 +176,34 @@ void FlightRecorder::close_all() noexcept {
   }
 }
 
-// The all.csv row, each field formatted once and its place kept for the
-// subsets.
-void FlightRecorder::format_row(const Sample& sample) {
-  column_values(sample, values_);
-  char* const row = row_.data();
-  char* end = row;
-  for (std::size_t i = 0; i < values_.size(); ++i) {
-    char* const field = end;
-    end = io_detail::write_general10(field, values_[i]);
-    field_begin_[i] = static_cast<std::uint32_t>(field - row);
-    field_size_[i] = static_cast<std::uint32_t>(end - field);
-    *end++ = ',';
-  }
-  end[-1] = '\n';
-  row_size_ = static_cast<std::size_t>(end - row);
-}
-
-// A subset's row from the formatted fields: each copied as one 32-byte
-// block (a field is at most 17 bytes; row_ and the room asked for cover the
-// block's tail), the end advanced by the field's size.
-void FlightRecorder::append_subset_row(File& file) {
+// A subset's row from the fields of the all.csv row: each copied as one
+// 32-byte block (a field is at most 17 bytes; the room asked for here and
+// for the all.csv row cover the block's tail), the end advanced by the
+// field's size.
+void FlightRecorder::append_subset_row(File& file, const char* row) {
   constexpr std::size_t kBlock = 32;
   static_assert(kBlock < io_detail::kGeneral10Room);
-  const char* const row = row_.data();
   char* const first = file.pending.end_with_room((file.columns.size() + 1) * kBlock);
   char* end = first;
   for (const std::size_t column : file.columns) {
-    std::memcpy(end, row + field_begin_[column], kBlock);
-    end += field_size_[column];
+    const std::uint32_t begin = column == 0 ? 0 : field_ends_[column - 1] + 1;
+    std::memcpy(end, row + begin, kBlock);
+    end += field_ends_[column] - begin;
     *end++ = ',';
   }
   end[-1] = '\n';
   file.pending.set_end(end);
 }
 
+// Each field formatted once, straight into all.csv's buffer; the subsets
+// copy theirs from there.
 void FlightRecorder::write(const Sample& sample) {
-  format_row(sample);
-  files_.front().pending.append({row_.data(), row_size_});
+  column_values(sample, values_);
+  Pending& all = files_.front().pending;
+  char* const row = all.end_with_room((values_.size() + 1) * io_detail::kGeneral10Room);
+  all.set_end(io_detail::write_csv_row(row, values_, field_ends_));
   for (std::size_t f = 1; f < files_.size(); ++f) {
-    append_subset_row(files_[f]);
+    append_subset_row(files_[f], row);
   }
   ++rows_;
   ++rows_pending_;

@@ -81,26 +81,33 @@ std::uint64_t scaled_rounded(const BinaryValue& x, int scale) {
   if (scale < 0) {                // |x| >= 1e10: rare; 10^5 · 2^19 < 2^37
     return rounded_quotient(x.mantissa, kPowersOfTen[static_cast<std::size_t>(-scale)] << shift);
   }
-  // 10^scale whole: |x| · 10^scale = m · 10^scale / 2^shift, a shift.
+  // 10^scale whole: |x| · 10^scale = m · 10^scale / 2^shift, a shift. Its
+  // top bits are the quotient and the half bit; a tie has no bit below.
   const u128 numerator = u128{x.mantissa} * kPowersOfTen[static_cast<std::size_t>(scale)];
-  const u128 quotient = numerator >> shift;
-  const u128 remainder = numerator - (quotient << shift);
-  const u128 half = u128{1} << (shift - 1);
-  const bool round_up = remainder > half || (remainder == half && (quotient & 1) != 0);
-  return static_cast<std::uint64_t>(quotient) + (round_up ? 1 : 0);
+  const auto twice = static_cast<std::uint64_t>(numerator >> (shift - 1));  // < 2^35
+  const std::uint64_t quotient = twice >> 1;
+  const bool below_half = (numerator << (129 - shift)) != 0;
+  const bool round_up = (twice & 1) != 0 && (below_half || (quotient & 1) != 0);
+  return quotient + (round_up ? 1 : 0);
 }
 
-// The ten digits of 10^9 <= d < 10^10 at out.
+// The ten digits of 10^9 <= d < 10^10 at out: the first two from the table,
+// the other eight at once, as four-, two- and one-digit lanes of a 64-bit
+// word (x / 100 = x · 10486 >> 20 for x < 10^4, x / 10 = x · 103 >> 10 for
+// x < 100; no lane overflows into the next).
 void put_ten_digits(char* out, std::uint64_t d) {
-  const auto high = static_cast<std::uint32_t>(d / 100'000'000);  // 10 … 99
-  const auto low = static_cast<std::uint32_t>(d % 100'000'000);
-  const std::uint32_t upper = low / 10'000;
-  const std::uint32_t lower = low % 10'000;
-  put_pair(out, high);
-  put_pair(out + 2, upper / 100);
-  put_pair(out + 4, upper % 100);
-  put_pair(out + 6, lower / 100);
-  put_pair(out + 8, lower % 100);
+  put_pair(out, static_cast<std::uint32_t>(d / 100'000'000));  // 10 … 99
+  const std::uint64_t low = d % 100'000'000;
+  std::uint64_t lanes = (low / 10'000) | ((low % 10'000) << 32);
+  const std::uint64_t hundreds = ((lanes * 10486) >> 20) & 0x0000'007F'0000'007FULL;
+  lanes = ((lanes - hundreds * 100) << 16) | hundreds;
+  const std::uint64_t tens = ((lanes * 103) >> 10) & 0x000F'000F'000F'000FULL;
+  lanes = ((lanes - tens * 10) << 8) | tens;
+  lanes |= 0x3030'3030'3030'3030ULL;  // '0' in every byte, the first digit lowest
+  if constexpr (std::endian::native == std::endian::big) {
+    lanes = __builtin_bswap64(lanes);
+  }
+  std::memcpy(out + 2, &lanes, 8);
 }
 
 char* put_exponent(char* out, int exponent) {
@@ -140,9 +147,9 @@ char* put_layout(char* out, const char* digits, int count, int exponent) {
   return out + count + 1;
 }
 
-}  // namespace
-
-char* write_general10_exact(char* out, double value) {
+// The exact integer path: the end of the text, or nullptr (nothing written)
+// when |value| is outside 1e-5 <= |value| < 1e15.
+[[gnu::always_inline]] inline char* write_exact(char* out, double value) {
   const double magnitude = std::fabs(value);
   if (!(magnitude >= kFastMin && magnitude < kFastMax)) {
     return nullptr;
@@ -174,7 +181,7 @@ char* write_general10_exact(char* out, double value) {
   return put_layout(out, text.data(), count, exponent);
 }
 
-char* write_general10(char* out, double value) {
+[[gnu::always_inline]] inline char* write_value(char* out, double value) {
   if (std::isnan(value)) {
     std::memcpy(out, "nan", 3);
     return out + 3;
@@ -186,10 +193,28 @@ char* write_general10(char* out, double value) {
     *out = '0';
     return out + 1;
   }
-  if (char* const end = write_general10_exact(out, value)) {
+  if (char* const end = write_exact(out, value)) {
     return end;
   }
   return std::to_chars(out, out + kGeneral10Room, value, std::chars_format::general, 10).ptr;
+}
+
+}  // namespace
+
+char* write_general10(char* out, double value) { return write_value(out, value); }
+
+char* write_csv_row(char* out, std::span<const double> values,
+                    std::span<std::uint32_t> field_ends) {
+  char* end = out;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    end = write_value(end, values[i]);
+    field_ends[i] = static_cast<std::uint32_t>(end - out);
+    *end++ = ',';
+  }
+  if (end != out) {
+    end[-1] = '\n';
+  }
+  return end;
 }
 
 }  // namespace f111::io_detail

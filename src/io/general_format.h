@@ -5,6 +5,8 @@
 // a flight writes (docs/performance.md). Internal to src/io.
 
 #include <cstddef>
+#include <cstdint>
+#include <span>
 
 namespace f111::io_detail {
 
@@ -18,8 +20,10 @@ inline constexpr std::size_t kGeneral10Room = 48;
 // exact integer path for 1e-5 <= |value| < 1e15, std::to_chars otherwise.
 char* write_general10(char* out, double value);
 
-// The exact integer path alone: the end of the text, or nullptr (nothing
-// meaningful written) when |value| is outside 1e-5 <= |value| < 1e15.
-char* write_general10_exact(char* out, double value);
+// Writes values as one CSV row at out, which has (values.size() + 1) *
+// kGeneral10Room bytes: each as write_general10, commas between, '\n' at
+// the end. field_ends[i] receives the offset from out of field i's end (the
+// comma or newline after it). Returns the end of the row.
+char* write_csv_row(char* out, std::span<const double> values, std::span<std::uint32_t> field_ends);
 
 }  // namespace f111::io_detail

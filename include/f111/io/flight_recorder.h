@@ -74,19 +74,15 @@ class FlightRecorder {
     Pending pending;                   // whole rows not yet written
     long long written_bytes = 0;       // bytes in the file, all whole rows
   };
-  void format_row(const Sample& sample);
-  void append_subset_row(File& file);
+  void append_subset_row(File& file, const char* row);
   void flush_file(File& file);
   void close_all() noexcept;
 
   std::filesystem::path out_dir_;
   RecorderOptions options_;
-  std::vector<File> files_;                 // all.csv, then the subsets
-  std::vector<double> values_;              // this sample's column values
-  std::vector<char> row_;                   // its all.csv row, with room to spare
-  std::size_t row_size_ = 0;                // the row's bytes, '\n' included
-  std::vector<std::uint32_t> field_begin_;  // each column's field in row_
-  std::vector<std::uint32_t> field_size_;
+  std::vector<File> files_;                // all.csv, then the subsets
+  std::vector<double> values_;             // this sample's column values
+  std::vector<std::uint32_t> field_ends_;  // each field's end in its all.csv row
   std::chrono::steady_clock::time_point last_flush_;
   std::size_t rows_pending_ = 0;
   int rows_ = 0;
