@@ -78,11 +78,8 @@ std::string format_value(double value) {
   return text;
 }
 
-char* FlightRecorder::Pending::end_with_room(std::size_t room) {
-  if (bytes_.size() - size_ < room) {
-    bytes_.resize(std::max(2 * bytes_.size(), size_ + room));
-  }
-  return bytes_.data() + size_;
+void FlightRecorder::Pending::grow(std::size_t room) {
+  bytes_.resize(std::max(2 * bytes_.size(), size_ + room));
 }
 
 void FlightRecorder::Pending::append(std::string_view text) {

@@ -76,7 +76,7 @@ std::uint64_t rounded_quotient(std::uint64_t numerator, std::uint64_t denominato
 
 // round-half-even(|x| · 10^scale), exactly; the binary exponent is negative
 // over the fast range.
-std::uint64_t scaled_rounded(const BinaryValue& x, int scale) {
+[[gnu::always_inline]] inline std::uint64_t scaled_rounded(const BinaryValue& x, int scale) {
   const int shift = -x.exponent;  // 19 … 69
   if (scale < 0) {                // |x| >= 1e10: rare; 10^5 · 2^19 < 2^37
     return rounded_quotient(x.mantissa, kPowersOfTen[static_cast<std::size_t>(-scale)] << shift);
@@ -121,7 +121,8 @@ char* put_exponent(char* out, int exponent) {
 // %g's layout of the ten digits (count of them significant, the rest
 // trailing zeros) times 10^(X − 9): fixed for −4 <= X < P, scientific
 // otherwise. digits holds 32 bytes; the copies are whole 16-byte blocks.
-char* put_layout(char* out, const char* digits, int count, int exponent) {
+[[gnu::always_inline]] inline char* put_layout(char* out, const char* digits, int count,
+                                               int exponent) {
   if (exponent < -4 || exponent >= kSignificantDigits) {
     out[0] = digits[0];
     if (count == 1) {

@@ -56,7 +56,12 @@ class FlightRecorder {
   class Pending {
    public:
     // At least room bytes writable at the returned end of the buffer.
-    char* end_with_room(std::size_t room);
+    char* end_with_room(std::size_t room) {
+      if (bytes_.size() - size_ < room) {
+        grow(room);
+      }
+      return bytes_.data() + size_;
+    }
     void set_end(const char* end) { size_ = static_cast<std::size_t>(end - bytes_.data()); }
     void append(std::string_view text);
     std::string_view text() const { return {bytes_.data(), size_}; }
@@ -64,6 +69,7 @@ class FlightRecorder {
     void clear() { size_ = 0; }
 
    private:
+    void grow(std::size_t room);
     std::vector<char> bytes_;
     std::size_t size_ = 0;
   };
