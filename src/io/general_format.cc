@@ -91,23 +91,29 @@ std::uint64_t rounded_quotient(std::uint64_t numerator, std::uint64_t denominato
   return quotient + (round_up ? 1 : 0);
 }
 
-// The ten digits of 10^9 <= d < 10^10 at out: the first two from the table,
-// the other eight at once, as four-, two- and one-digit lanes of a 64-bit
-// word (x / 100 = x · 10486 >> 20 for x < 10^4, x / 10 = x · 103 >> 10 for
-// x < 100; no lane overflows into the next).
-void put_ten_digits(char* out, std::uint64_t d) {
-  put_pair(out, static_cast<std::uint32_t>(d / 100'000'000));  // 10 … 99
+// The ten digits of 10^9 <= d < 10^10 at out; returns how many are left
+// without the trailing zeros. The first two come from the table, the other
+// eight at once, as four-, two- and one-digit lanes of a 64-bit word
+// (x / 100 = x · 10486 >> 20 for x < 10^4, x / 10 = x · 103 >> 10 for
+// x < 100; no lane overflows into the next), the last digit in the top byte.
+int put_ten_digits(char* out, std::uint64_t d) {
+  const auto high = static_cast<std::uint32_t>(d / 100'000'000);  // 10 … 99
+  put_pair(out, high);
   const std::uint64_t low = d % 100'000'000;
   std::uint64_t lanes = (low / 10'000) | ((low % 10'000) << 32);
   const std::uint64_t hundreds = ((lanes * 10486) >> 20) & 0x0000'007F'0000'007FULL;
   lanes = ((lanes - hundreds * 100) << 16) | hundreds;
   const std::uint64_t tens = ((lanes * 103) >> 10) & 0x000F'000F'000F'000FULL;
-  lanes = ((lanes - tens * 10) << 8) | tens;
-  lanes |= 0x3030'3030'3030'3030ULL;  // '0' in every byte, the first digit lowest
+  const std::uint64_t digits = ((lanes - tens * 10) << 8) | tens;  // 0 … 9 a byte
+  std::uint64_t text = digits | 0x3030'3030'3030'3030ULL;
   if constexpr (std::endian::native == std::endian::big) {
-    lanes = __builtin_bswap64(lanes);
+    text = __builtin_bswap64(text);
   }
-  std::memcpy(out + 2, &lanes, 8);
+  std::memcpy(out + 2, &text, 8);
+  if (digits != 0) {  // each zero byte at the top is a trailing zero
+    return kSignificantDigits - std::countl_zero(digits) / 8;
+  }
+  return high % 10 != 0 ? 2 : 1;
 }
 
 char* put_exponent(char* out, int exponent) {
@@ -171,11 +177,7 @@ char* put_exponent(char* out, int exponent) {
     ++exponent;
   }
   std::array<char, 32> text{};
-  put_ten_digits(text.data(), digits);
-  int count = kSignificantDigits;
-  while (text[static_cast<std::size_t>(count - 1)] == '0') {  // text[0] is never '0'
-    --count;
-  }
+  const int count = put_ten_digits(text.data(), digits);
   if (value < 0.0) {
     *out++ = '-';
   }
