@@ -292,6 +292,20 @@ TEST_CASE("rows are written every flush_every_rows rows, on flush() and on destr
   }
 }
 
+TEST_CASE("with a zero flush interval every row is written at once") {
+  // The timer half of the flushing rule (flush_interval, 0.5 s by default),
+  // without a wait: an interval of zero is always due.
+  const std::filesystem::path dir = scratch_dir("interval");
+  FlightRecorder recorder(dir, RecorderOptions{1000, std::chrono::milliseconds(0)});
+  for (int k = 0; k < 3; ++k) {
+    recorder.write(awkward_sample(k));
+    for (const SubsetFile& subset : subset_files()) {
+      CHECK(lines(read_file(dir / std::string(subset.file_name))) == k + 2);
+    }
+    CHECK(lines(read_file(dir / "all.csv")) == k + 2);
+  }
+}
+
 TEST_CASE("a failure unwinding past the recorder leaves every row up to it") {
   const std::filesystem::path dir = scratch_dir("unwind");
   try {
