@@ -39,18 +39,22 @@ constexpr double kPowerOfTenDoubles[] = {1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1e0,  1e1
                                          1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,
                                          1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
 
+// Texts copied whole (no terminating null).
+constexpr std::array<char, 8> kZeroPoint = {'0', '.', '0', '0', '0', '0', '0', '0'};
+constexpr std::array<char, 3> kNan = {'n', 'a', 'n'};
+
 // "00" … "99": two digits per table look-up.
 constexpr std::array<char, 200> kDigitPairs = [] {
   std::array<char, 200> pairs{};
-  for (int i = 0; i < 100; ++i) {
-    pairs[static_cast<std::size_t>(2 * i)] = static_cast<char>('0' + i / 10);
-    pairs[static_cast<std::size_t>(2 * i + 1)] = static_cast<char>('0' + i % 10);
+  for (std::size_t i = 0; i < 100; ++i) {
+    pairs[2 * i] = static_cast<char>('0' + i / 10);
+    pairs[2 * i + 1] = static_cast<char>('0' + i % 10);
   }
   return pairs;
 }();
 
 void put_pair(char* out, std::uint32_t value) {
-  std::memcpy(out, kDigitPairs.data() + 2 * value, 2);
+  std::memcpy(out, kDigitPairs.data() + std::size_t{2} * value, 2);
 }
 
 // |x| = mantissa · 2^exponent exactly (a normal double: 2^52 <= m < 2^53).
@@ -139,7 +143,7 @@ char* put_exponent(char* out, int exponent) {
     return put_exponent(out + count + 1, exponent);
   }
   if (exponent < 0) {  // "0." and −X − 1 zeros before the digits
-    std::memcpy(out, "0.000000", 8);
+    std::memcpy(out, kZeroPoint.data(), kZeroPoint.size());
     char* const first = out + 1 - exponent;
     std::memcpy(first, digits, 16);
     return first + count;
@@ -186,8 +190,8 @@ char* put_exponent(char* out, int exponent) {
 
 [[gnu::always_inline]] inline char* write_value(char* out, double value) {
   if (std::isnan(value)) {
-    std::memcpy(out, "nan", 3);
-    return out + 3;
+    std::memcpy(out, kNan.data(), kNan.size());
+    return out + kNan.size();
   }
   if (value == 0.0) {  // 10 of all.csv's 51 columns in still air
     if (std::signbit(value)) {

@@ -23,7 +23,7 @@ namespace {
 using Catch::Matchers::Contains;
 
 std::filesystem::path scratch_dir(const std::string& name) {
-  const std::filesystem::path dir =
+  std::filesystem::path dir =
       std::filesystem::path(F111_TEST_BINARY_DIR) / "tests" / "io_recorder" / name;
   std::filesystem::remove_all(dir);
   return dir;
@@ -80,7 +80,7 @@ std::vector<std::string_view> all_names() {
 
 TEST_CASE("every file's rows are format_value of their columns, each field formatted once") {
   const std::filesystem::path dir = scratch_dir("rows");
-  std::string all = "";
+  std::string all;
   std::vector<std::string> subsets(subset_files().size());
   {
     FlightRecorder recorder(dir);
@@ -143,9 +143,8 @@ TEST_CASE("format_value's exact integer path is fmt's {:.10g} where it applies")
     ++checked;
     const std::string ours = format_value(value);
     const std::string reference = fmt::format("{:.10g}", value);
-    if (ours != reference) {
-      if (++differing <= 10)
-        UNSCOPED_INFO(fmt::format("{:.17g}: {} vs {}", value, ours, reference));
+    if (ours != reference && ++differing <= 10) {
+      UNSCOPED_INFO(fmt::format("{:.17g}: {} vs {}", value, ours, reference));
     }
   };
   for (int e = -6; e <= 16; ++e) {
