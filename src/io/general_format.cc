@@ -39,10 +39,6 @@ constexpr double kPowerOfTenDoubles[] = {1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1e0,  1e1
                                          1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,
                                          1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
 
-// Texts copied whole (no terminating null).
-constexpr std::array<char, 8> kZeroPoint = {'0', '.', '0', '0', '0', '0', '0', '0'};
-constexpr std::array<char, 3> kNan = {'n', 'a', 'n'};
-
 // "00" … "99": two digits per table look-up.
 constexpr std::array<char, 200> kDigitPairs = [] {
   std::array<char, 200> pairs{};
@@ -100,7 +96,7 @@ std::uint64_t rounded_quotient(std::uint64_t numerator, std::uint64_t denominato
 // eight at once, as four-, two- and one-digit lanes of a 64-bit word
 // (x / 100 = x · 10486 >> 20 for x < 10^4, x / 10 = x · 103 >> 10 for
 // x < 100; no lane overflows into the next), the last digit in the top byte.
-int put_ten_digits(char* out, std::uint64_t d) {
+[[gnu::always_inline]] inline int put_ten_digits(char* out, std::uint64_t d) {
   const auto high = static_cast<std::uint32_t>(d / 100'000'000);  // 10 … 99
   put_pair(out, high);
   const std::uint64_t low = d % 100'000'000;
@@ -142,8 +138,8 @@ char* put_exponent(char* out, int exponent) {
     std::memcpy(out + 2, digits + 1, 16);
     return put_exponent(out + count + 1, exponent);
   }
-  if (exponent < 0) {  // "0." and −X − 1 zeros before the digits
-    std::memcpy(out, kZeroPoint.data(), kZeroPoint.size());
+  if (exponent < 0) {                 // "0." and −X − 1 zeros before the digits
+    std::memcpy(out, "0.000000", 8);  // NOLINT(bugprone-not-null-terminated-result): no null wanted
     char* const first = out + 1 - exponent;
     std::memcpy(first, digits, 16);
     return first + count;
@@ -190,8 +186,8 @@ char* put_exponent(char* out, int exponent) {
 
 [[gnu::always_inline]] inline char* write_value(char* out, double value) {
   if (std::isnan(value)) {
-    std::memcpy(out, kNan.data(), kNan.size());
-    return out + kNan.size();
+    std::memcpy(out, "nan", 3);  // NOLINT(bugprone-not-null-terminated-result): no null wanted
+    return out + 3;
   }
   if (value == 0.0) {  // 10 of all.csv's 51 columns in still air
     if (std::signbit(value)) {
