@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "axis_search.h"
 #include "f111/airframe/aero_build_up.h"
 #include "f111/airframe/airframe_geometry.h"
 #include "f111/common/data_path.h"
@@ -515,7 +516,10 @@ SweptDatabase AircraftDatabase::prepare(double sweep_deg) const {
         ++slot;
       }
       if (slot == slots.size()) {
-        slots.push_back({axes[d], mirrored});
+        SweptDatabase::Slot fresh;
+        fresh.axis = axes[d];
+        fresh.mirrored = mirrored;
+        slots.push_back(std::move(fresh));
       }
       const std::size_t pool_slot = first_slot + slot;
       if (pool_slot < kMaxLookupAxes) {  // beyond: rejected below, before any look-up
@@ -561,6 +565,16 @@ SweptDatabase AircraftDatabase::prepare(double sweep_deg) const {
   for (const std::string_view name : kCentreTables) {
     add_entry(view.mass_, view.mass_slots_, 0,
               sliced_at_sweep(mass_properties_.at(name), sweep_deg), 1.0);
+  }
+  for (std::vector<SweptDatabase::Slot>* slots :
+       {&view.aero_slots_, &view.engine_slots_, &view.mass_slots_}) {
+    for (SweptDatabase::Slot& slot : *slots) {
+      const std::vector<double>& bp = slot.axis.breakpoints;
+      slot.value = static_cast<std::uint8_t>(kind_slot(slot.axis.kind));
+      slot.first_point = static_cast<std::uint32_t>(view.points_.size());
+      slot.point_count = static_cast<std::uint32_t>(bp.size());
+      view.points_.insert(view.points_.end(), bp.begin(), bp.end());
+    }
   }
   view.aero_stacks_ = SweptDatabase::make_stacks(view.aero_);
   view.engine_stacks_ = SweptDatabase::make_stacks(view.engine_);
@@ -661,6 +675,10 @@ std::vector<SweptDatabase::TableStack> SweptDatabase::make_stacks(
         stack.data[(f / row * count + k) * row + f % row] = data[f];
       }
     }
+    for (const std::size_t m : stack.members) {
+      stack.targets.push_back({entries[m].field, entries[m].scale, m});
+      stack.scaled = stack.scaled || entries[m].scale != 1.0;
+    }
     stack.slot_mask = entries[stack.members.front()].slot_mask;
     stack.odd_in_spoiler = entries[stack.members.front()].odd_in_spoiler;
     // Only the spoiler increments have a spoiler axis, so a stack is locked
@@ -697,10 +715,12 @@ std::uint64_t SweptDatabase::locate_all(const std::vector<Slot>& slots, std::siz
                                         const AxisValues& values, LookupScratch& scratch) const {
   std::uint64_t clamped = 0;
   std::size_t s = first_slot;
+  const double* points = points_.data();
   for (const Slot& slot : slots) {
-    const double value = values[kind_slot(slot.axis.kind)];
+    const double value = values[slot.value];
     const AxisPosition position =
-        locate(slot.axis, slot.mirrored ? std::abs(value) : value, scratch.hints[s]);
+        axis_search::locate(points + slot.first_point, slot.point_count,
+                            slot.mirrored ? std::abs(value) : value, scratch.hints[s]);
     // Field by field, and the flags only when set: a wide copy of the
     // just-returned struct would read across its separately stored fields,
     // which stalls store-to-load forwarding on every look-up.
@@ -735,11 +755,7 @@ void SweptDatabase::record_clamped(const Entry& entry, const AxisValues& values,
 }
 
 void SweptDatabase::record_clamped(const TableStack& stack, const std::vector<Entry>& entries,
-                                   std::uint64_t clamped_slots, const AxisValues& values,
-                                   LookupScratch& scratch) const {
-  if ((stack.slot_mask & clamped_slots) == 0) [[likely]] {
-    return;
-  }
+                                   const AxisValues& values, LookupScratch& scratch) const {
   for (const std::size_t m : stack.members) {
     record_clamped(entries[m], values, scratch);
   }
@@ -769,24 +785,41 @@ void SweptDatabase::evaluate_tables(const FlightCondition& condition, AeroCoeffi
   // Odd increments are stored for δs >= 0 only (a mirrored axis).
   const double spoiler_sign = values[kind_slot(K::kSpoilerDeg)] < 0.0 ? -1.0 : 1.0;
   for (const TableStack& stack : aero_stacks_) {
-    if (stack.locked_out) {
-      for (const std::size_t m : stack.members) {
-        out.*(aero_[m].field) = 0.0;
+    const Target* targets = stack.targets.data();
+    if (stack.locked_out) [[unlikely]] {
+      for (std::size_t k = 0; k < stack.members.size(); ++k) {
+        out.*(targets[k].field) = 0.0;
       }
       continue;
     }
-    record_clamped(stack, aero_, clamped, values, scratch);
-    const double sign = stack.odd_in_spoiler ? spoiler_sign : 1.0;
-    const bool keep_faces = faces != nullptr && stack.gives_faces;
-    interpolate(stack, scratch.positions, stack.slots,
-                [&](std::size_t k, double value, CellEdge edge) {
-                  const std::size_t m = stack.members[k];
-                  out.*(aero_[m].field) = value * sign * aero_[m].scale;
-                  if (keep_faces) {
-                    faces->low[m] = edge[0];
-                    faces->high[m] = edge[1];
-                  }
-                });
+    if ((stack.slot_mask & clamped) != 0) [[unlikely]] {
+      record_clamped(stack, aero_, values, scratch);
+    }
+    // value * sign * scale, each factor skipped where it is exactly 1
+    // (x * 1 is x, bit for bit).
+    const bool odd = stack.odd_in_spoiler;
+    const bool scaled = stack.scaled;
+    const auto store = [&](std::size_t k, double value) {
+      double v = value;
+      if (odd) {
+        v = v * spoiler_sign;
+      }
+      if (scaled) {
+        v = v * targets[k].scale;
+      }
+      out.*(targets[k].field) = v;
+    };
+    if (faces != nullptr && stack.gives_faces) {
+      interpolate(stack, scratch.positions, stack.slots,
+                  [&](std::size_t k, double value, CellEdge edge) {
+                    store(k, value);
+                    faces->low[targets[k].entry] = edge[0];
+                    faces->high[targets[k].entry] = edge[1];
+                  });
+    } else {
+      interpolate(stack, scratch.positions, stack.slots,
+                  [&](std::size_t k, double value, CellEdge /*edge*/) { store(k, value); });
+    }
   }
   // CL(Λ, h, M, 0, α) for D12–D16: the same cell with the elevator at zero.
   scratch.positions[lift_elevator_zero_slot_] = lift_elevator_zero_;
@@ -897,7 +930,9 @@ PropulsionOutput SweptDatabase::propulsion(double altitude_m, double mach, doubl
   const std::uint64_t clamped = locate_all(engine_slots_, aero_slots_.size(), values, scratch);
   std::array<double, 2> engine{};  // thrust (table unit), fuel flow
   for (const TableStack& stack : engine_stacks_) {
-    record_clamped(stack, engine_, clamped, values, scratch);
+    if ((stack.slot_mask & clamped) != 0) [[unlikely]] {
+      record_clamped(stack, engine_, values, scratch);
+    }
     interpolate(stack, scratch.positions, stack.slots,
                 [&](std::size_t k, double value, CellEdge /*edge*/) {
                   const std::size_t m = stack.members[k];
@@ -913,9 +948,13 @@ MassProperties SweptDatabase::mass_properties(double mass_kg) const {
   MassProperties m;
   m.mass_kg = mass_kg;
   for (const TableStack& stack : mass_stacks_) {
-    const AxisPosition position = stack.dimensions == 0
-                                      ? AxisPosition{}
-                                      : locate_unhinted(mass_slots_[stack.slots[0]].axis, mass_kg);
+    AxisPosition position;
+    if (stack.dimensions != 0) {
+      const Slot& slot = mass_slots_[stack.slots[0]];
+      position = axis_search::locate(points_.data() + slot.first_point, slot.point_count, mass_kg,
+                                     slot.hint.get());
+      slot.hint.set(position.index);
+    }
     interpolate(stack, std::span<const AxisPosition>(&position, 1), Slots{},
                 [&](std::size_t k, double value, CellEdge /*edge*/) {
                   m.*kMassFields[stack.members[k]] = value;

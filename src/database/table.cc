@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "axis_search.h"
 #include "f111/common/error.h"
 
 namespace f111 {
@@ -195,50 +196,6 @@ std::uint64_t table_fingerprint(const std::string& name, const std::string& unit
   return fingerprint.value();
 }
 
-AxisPosition edge_position(const std::vector<double>& points, double value) {
-  const auto last_cell = static_cast<std::uint32_t>(points.size() - 2);
-  if (value < points.front()) {
-    return {0, 0.0, true, false};
-  }
-  if (value >= points.back()) {
-    return {last_cell, 1.0, false, value > points.back()};
-  }
-  return {0, std::numeric_limits<double>::quiet_NaN(), false, false};
-}
-
-bool inside(const std::vector<double>& points, double value) {
-  return value >= points.front() && value < points.back();
-}
-
-AxisPosition position_in_cell(const std::vector<double>& points, double value, std::uint32_t cell) {
-  return {cell, (value - points[cell]) / (points[cell + 1] - points[cell]), false, false};
-}
-
-// Precondition: points.front() <= value < points.back().
-std::uint32_t bisect(const std::vector<double>& points, double value) {
-  const auto upper = std::upper_bound(points.begin(), points.end(), value);
-  return static_cast<std::uint32_t>(upper - points.begin() - 1);
-}
-
-// Precondition as bisect. Tries the hint cell, the next one up and the next
-// one down, then bisects: the result is the same as bisect's.
-std::uint32_t find_cell(const std::vector<double>& points, double value, std::uint32_t hint) {
-  const auto last_cell = static_cast<std::uint32_t>(points.size() - 2);
-  const std::uint32_t h = std::min(hint, last_cell);
-  if (points[h] <= value) {
-    if (value < points[h + 1]) {
-      return h;
-    }
-    // value >= points[h + 1] and value < points.back(), so h + 2 exists.
-    if (value < points[h + 2]) {
-      return h + 1;
-    }
-  } else if (h > 0 && points[h - 1] <= value) {
-    return h - 1;
-  }
-  return bisect(points, value);
-}
-
 // The two values of a cell along the last axis, which are adjacent in
 // memory. With GCC/Clang vector extensions both are blended in one SIMD
 // operation (SSE2 on x86-64, NEON on AArch64: no special compiler flags).
@@ -364,18 +321,13 @@ std::optional<AxisKind> axis_from_name(std::string_view name) {
 
 AxisPosition locate(const TableAxis& axis, double value, std::uint32_t hint) {
   const std::vector<double>& points = axis.breakpoints;
-  if (inside(points, value)) {
-    return position_in_cell(points, value, find_cell(points, value, hint));
-  }
-  return edge_position(points, value);
+  return axis_search::locate(points.data(), static_cast<std::uint32_t>(points.size()), value, hint);
 }
 
 AxisPosition locate_unhinted(const TableAxis& axis, double value) {
   const std::vector<double>& points = axis.breakpoints;
-  if (inside(points, value)) {
-    return position_in_cell(points, value, bisect(points, value));
-  }
-  return edge_position(points, value);
+  return axis_search::locate_unhinted(points.data(), static_cast<std::uint32_t>(points.size()),
+                                      value);
 }
 
 bool operator==(const TableAxis& a, const TableAxis& b) {
@@ -447,7 +399,9 @@ double Table::lookup(std::span<const double> values, LookupStats* stats) const {
   std::array<AxisPosition, kMaxTableDimensions> positions;
   bool clamped = false;
   for (std::size_t d = 0; d < axes_.size(); ++d) {
-    positions[d] = locate_unhinted(axes_[d], values[d]);
+    const std::vector<double>& points = axes_[d].breakpoints;
+    positions[d] = axis_search::locate_unhinted(
+        points.data(), static_cast<std::uint32_t>(points.size()), values[d]);
     clamped = clamped || positions[d].clamped();
   }
   if (clamped && stats != nullptr) {
@@ -467,7 +421,9 @@ double Table::lookup(std::span<const double> values, std::span<std::uint32_t> hi
   std::array<AxisPosition, kMaxTableDimensions> positions;
   bool clamped = false;
   for (std::size_t d = 0; d < axes_.size(); ++d) {
-    positions[d] = locate(axes_[d], values[d], hints[d]);
+    const std::vector<double>& points = axes_[d].breakpoints;
+    positions[d] = axis_search::locate(points.data(), static_cast<std::uint32_t>(points.size()),
+                                       values[d], hints[d]);
     hints[d] = positions[d].index;
     clamped = clamped || positions[d].clamped();
   }

@@ -14,6 +14,7 @@
 // same table names, axes and units drop in unchanged.
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -133,12 +134,45 @@ class SweptDatabase {
     bool locked_out = false;      // a spoiler increment with Λ >= 45°: always zero
   };
 
+  // The last cell found on an axis that is located without scratch (the
+  // mass axis): a hint only, as LookupScratch::hints (the result never
+  // depends on it). Relaxed-atomic so that concurrent const callers stay
+  // safe; copied with the database.
+  class CellHint {
+   public:
+    CellHint() = default;
+    CellHint(const CellHint& other) : cell_(other.get()) {}
+    CellHint& operator=(const CellHint& other) {
+      set(other.get());
+      return *this;
+    }
+    ~CellHint() = default;
+    std::uint32_t get() const { return cell_.load(std::memory_order_relaxed); }
+    void set(std::uint32_t cell) const { cell_.store(cell, std::memory_order_relaxed); }
+
+   private:
+    mutable std::atomic<std::uint32_t> cell_{0};
+  };
+
   // One distinct breakpoint vector and how its value is taken.
   struct Slot {
     TableAxis axis;
     // Even/odd tables stored for non-negative deflections only: the axis
     // starts at 0 and the look-up uses |value|.
     bool mirrored = false;
+    std::uint8_t value = 0;  // kind_slot of its variable in AxisValues
+    // The breakpoints' copy in points_, read by the per-evaluation pass
+    // without the vector's indirection.
+    std::uint32_t first_point = 0;
+    std::uint32_t point_count = 0;
+    CellHint hint;  // mass slots only
+  };
+  // Where a stack member's value goes (aerodynamic tables only) and the
+  // factor to its unit.
+  struct Target {
+    double AeroCoefficients::*field = nullptr;
+    double scale = 1.0;
+    std::size_t entry = 0;  // index in the stack's entries
   };
   // Entries with the same axes, their data interleaved so that one pass
   // over the located cell interpolates all of them (see the .cc).
@@ -148,6 +182,8 @@ class SweptDatabase {
     std::array<std::size_t, kMaxTableDimensions> strides{};
     std::size_t table_stride = 1;      // from one table's row to the next one's
     std::vector<std::size_t> members;  // the entry index of each stacked table
+    std::vector<Target> targets;       // by position in the stack
+    bool scaled = false;               // some member's scale is not 1
     std::vector<double> data;
     std::uint64_t slot_mask = 0;  // the members' (equal) slot masks
     bool odd_in_spoiler = false;  // the members' (equal) spoiler mirroring
@@ -196,10 +232,9 @@ class SweptDatabase {
   std::uint64_t locate_all(const std::vector<Slot>& slots, std::size_t first_slot,
                            const AxisValues& values, LookupScratch& scratch) const;
   void record_clamped(const Entry& entry, const AxisValues& values, LookupScratch& scratch) const;
-  // Records every member of the stack if one of its slots is clamped.
+  // Records every member of the stack, one of whose slots is clamped.
   void record_clamped(const TableStack& stack, const std::vector<Entry>& entries,
-                      std::uint64_t clamped_slots, const AxisValues& values,
-                      LookupScratch& scratch) const;
+                      const AxisValues& values, LookupScratch& scratch) const;
   // The Table D1 parameters and CL at δe = 0; leaves the α position in the
   // pool and, with faces, the α faces that the passes give for free.
   void evaluate_tables(const FlightCondition& condition, AeroCoefficients& out,
@@ -215,6 +250,7 @@ class SweptDatabase {
   MomentReference moment_reference_;
   double reference_chord_m_ = 0.0;
   double reference_span_m_ = 0.0;
+  std::vector<double> points_;           // every slot's breakpoints, back to back
   std::vector<Entry> aero_;              // in the order of the parameter list in the .cc
   std::vector<Slot> aero_slots_;         // pool slots 0 .. n-1
   std::vector<TableStack> aero_stacks_;  // every entry of aero_ in exactly one
