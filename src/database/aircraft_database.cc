@@ -385,17 +385,16 @@ inline CellEdge operator*(double w, const CellEdge& e) { return {w * e.low, w * 
 inline CellEdge load_edge(const double* p) { return {p[0], p[1]}; }
 #endif
 
-// Inlined whole into each stack's loop, so that the cell stays in registers.
+// Inlined whole into each stack's loop, so that the cell stays in
+// registers. lower[d] is 1 − upper[d], computed once per stack.
 template <std::size_t D, std::size_t N>
 [[gnu::always_inline]] inline CellEdge blend_cell(const double* cell, const std::size_t* strides,
-                                                  const double* fractions) {
+                                                  const double* lower, const double* upper) {
   if constexpr (D + 1 == N) {
     return load_edge(cell);
   } else {
-    const double upper = fractions[D];
-    const double lower = 1.0 - upper;
-    return lower * blend_cell<D + 1, N>(cell, strides, fractions) +
-           upper * blend_cell<D + 1, N>(cell + strides[D], strides, fractions);
+    return lower[D] * blend_cell<D + 1, N>(cell, strides, lower, upper) +
+           upper[D] * blend_cell<D + 1, N>(cell + strides[D], strides, lower, upper);
   }
 }
 
@@ -413,21 +412,22 @@ template <std::size_t N, typename Sink>
 [[gnu::always_inline]] inline void interpolate_stacked(const StackView& stack,
                                                        const AxisPosition* pool,
                                                        const std::uint8_t* slots, Sink& sink) {
-  std::array<double, N> fractions{};
+  std::array<double, N> upper{};
+  std::array<double, N> lower{};
   std::size_t base = 0;
   for (std::size_t d = 0; d < N; ++d) {
     const AxisPosition& position = pool[slots[d]];
     base += position.index * stack.strides[d];
-    fractions[d] = position.fraction;
+    upper[d] = position.fraction;
+    lower[d] = 1.0 - upper[d];
   }
-  for (std::size_t k = 0; k < stack.count; ++k) {
-    const double* cell = stack.data + base + k * stack.table_stride;
+  const double* cell = stack.data + base;
+  for (std::size_t k = 0; k < stack.count; ++k, cell += stack.table_stride) {
     if constexpr (N == 0) {
       sink(k, cell[0], CellEdge{cell[0], cell[0]});
     } else {
-      const CellEdge edge = blend_cell<0, N>(cell, stack.strides, fractions.data());
-      const double upper = fractions[N - 1];
-      sink(k, (1.0 - upper) * edge[0] + upper * edge[1], edge);
+      const CellEdge edge = blend_cell<0, N>(cell, stack.strides, lower.data(), upper.data());
+      sink(k, lower[N - 1] * edge[0] + upper[N - 1] * edge[1], edge);
     }
   }
 }
