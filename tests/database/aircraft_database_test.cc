@@ -208,15 +208,16 @@ TEST_CASE("evaluate returns every table's own value, converted to per radian",
           expected = sweep < 45.0 ? (c.spoiler_rad < 0.0 ? -expected : expected) : 0.0;
         }
         INFO(f.table << " sweep " << sweep << " sample " << i);
-        CHECK(out.*(f.member) == Approx(expected).margin(1e-12));
+        // Bit for bit: the stacked pass evaluates each table's expression
+        // tree of Table::interpolate, and the factors are applied in the
+        // same order (value * sign * scale).
+        CHECK(out.*(f.member) == expected);
       }
       // CL with the elevator at zero (D12–D16).
       FlightCondition zero = c;
       zero.elevator_rad = 0.0;
       CHECK(out.lift_elevator_zero ==
-            Approx(direct(windtunnel().aerodynamics().at("CL").slice(AxisKind::kSweepDeg, sweep),
-                          zero))
-                .margin(1e-12));
+            direct(windtunnel().aerodynamics().at("CL").slice(AxisKind::kSweepDeg, sweep), zero));
     }
   }
 }
@@ -266,6 +267,52 @@ TEST_CASE("Propulsion converts lbf to N and reads lb/h, mass properties follow t
   }
   // Clamped at the ends of the mass range.
   CHECK(swept.mass_properties(20000.0).ixx_kgm2 == swept.mass_properties(22600.0).ixx_kgm2);
+}
+
+TEST_CASE("Propulsion and mass properties equal their tables bit for bit, in any order of calls",
+          "[database][accessor]") {
+  // mass_properties keeps a cell hint between calls and propulsion the
+  // scratch's: neither may change a result, whatever the previous call
+  // was (fuel burning slowly, jumps across the table, values off the
+  // ends), and a copy of the database keeps working on its own.
+  const Table& thrust = windtunnel().propulsion().at("thrust");
+  const Table& fuel = windtunnel().propulsion().at("fuel_flow");
+  for (const double sweep : {16.0, 26.0, 72.5}) {
+    const SweptDatabase original = windtunnel().prepare(sweep);
+    const SweptDatabase copy = original;  // NOLINT(performance-unnecessary-copy-initialization)
+    std::vector<Table> mass_tables;
+    for (const char* name : {"Ixx", "Iyy", "Izz", "Ixz", "xcg", "zcg"}) {
+      mass_tables.push_back(
+          windtunnel().mass_properties().at(name).slice(AxisKind::kSweepDeg, sweep));
+    }
+    Lcg rng;
+    LookupScratch scratch;
+    double mass = 30000.0;
+    for (int i = 0; i < 2000; ++i) {
+      // Mostly small steps, sometimes a jump, sometimes off the table.
+      mass = i % 50 == 0 ? rng.uniform(15000.0, 50000.0) : mass - rng.uniform(0.0, 40.0);
+      const SweptDatabase& swept = i % 3 == 0 ? copy : original;
+      const f111::MassProperties m = swept.mass_properties(mass);
+      const std::vector<double> at_mass{mass};
+      INFO("sweep " << sweep << " mass " << mass);
+      CHECK(m.mass_kg == mass);
+      CHECK(m.ixx_kgm2 == mass_tables[0].lookup(at_mass));
+      CHECK(m.iyy_kgm2 == mass_tables[1].lookup(at_mass));
+      CHECK(m.izz_kgm2 == mass_tables[2].lookup(at_mass));
+      CHECK(m.ixz_kgm2 == mass_tables[3].lookup(at_mass));
+      CHECK(m.xcg_m == mass_tables[4].lookup(at_mass));
+      CHECK(m.zcg_m == mass_tables[5].lookup(at_mass));
+
+      const double altitude_ft = rng.uniform(-1000.0, 70000.0);
+      const double mach = rng.uniform(0.0, 2.8);
+      const double throttle = rng.uniform(0.5, 16.0);
+      const f111::PropulsionOutput p =
+          swept.propulsion(f111::ft_to_m(altitude_ft), mach, throttle, scratch);
+      const std::vector<double> at{f111::m_to_ft(f111::ft_to_m(altitude_ft)), mach, throttle};
+      CHECK(p.thrust_N == thrust.lookup(at) * f111::kNewtonsPerPoundForce);
+      CHECK(p.fuel_flow_lbph == fuel.lookup(at));
+    }
+  }
 }
 
 TEST_CASE("Moments transfer to the cg as a rigid body", "[database][accessor]") {
