@@ -1,8 +1,12 @@
 // Database load (issue 16): one table file and the whole database, from
 // the binary form beside the JSON (what load_table_set does when it is
-// there and current) and from the JSON alone. Run: build/bin/database_bench
+// there and current) and from the JSON alone. And the three per-evaluation
+// calls of the prepared database along a slowly moving flight condition,
+// as the model makes them every derivative (hints warm, no clamping).
+// Run: build/bin/database_bench
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -72,5 +76,62 @@ void BM_LoadDatabase(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LoadDatabase)->Unit(benchmark::kMillisecond);
+
+const f111::SweptDatabase& swept_database() {
+  static const f111::SweptDatabase swept =
+      f111::AircraftDatabase::load(database_dir(), "windtunnel").prepare(16.0);
+  return swept;
+}
+
+// The i-th condition of a slow manoeuvre: every variable inside its grid.
+f111::FlightCondition condition_at(std::int64_t i) {
+  const double t = static_cast<double>(i % 4096) / 4096.0;
+  f111::FlightCondition c;
+  c.altitude_m = 3000.0 + 500.0 * std::sin(6.283 * t);
+  c.mach = 0.6 + 0.1 * std::cos(6.283 * t);
+  c.alpha_rad = 0.05 + 0.04 * std::sin(12.566 * t);
+  c.elevator_rad = -0.05 + 0.03 * std::cos(12.566 * t);
+  c.aileron_rad = 0.02 * std::sin(25.13 * t);
+  c.rudder_rad = 0.01 * std::cos(25.13 * t);
+  c.spoiler_rad = 0.03 * std::sin(25.13 * t);
+  c.throttle_lagged = 6.0 + 2.0 * std::sin(6.283 * t);
+  return c;
+}
+
+// SweptDatabase::evaluate with the cg transfer: the model's aerodynamic call.
+void BM_SweptEvaluate(benchmark::State& state) {
+  const f111::SweptDatabase& swept = swept_database();
+  const f111::MassProperties mass = swept.mass_properties(35000.0);
+  f111::LookupScratch scratch;
+  f111::AeroCoefficients out;
+  std::int64_t i = 0;
+  for (auto _ : state) {
+    swept.evaluate(condition_at(i++), mass, out, scratch);
+    benchmark::DoNotOptimize(out);
+  }
+}
+BENCHMARK(BM_SweptEvaluate);
+
+void BM_SweptPropulsion(benchmark::State& state) {
+  const f111::SweptDatabase& swept = swept_database();
+  f111::LookupScratch scratch;
+  std::int64_t i = 0;
+  for (auto _ : state) {
+    const f111::FlightCondition c = condition_at(i++);
+    benchmark::DoNotOptimize(swept.propulsion(c.altitude_m, c.mach, c.throttle_lagged, scratch));
+  }
+}
+BENCHMARK(BM_SweptPropulsion);
+
+// Fuel burning by grams per call, as between time steps.
+void BM_SweptMassProperties(benchmark::State& state) {
+  const f111::SweptDatabase& swept = swept_database();
+  double mass_kg = 38000.0;
+  for (auto _ : state) {
+    mass_kg = mass_kg > 24000.0 ? mass_kg - 0.01 : 38000.0;
+    benchmark::DoNotOptimize(swept.mass_properties(mass_kg));
+  }
+}
+BENCHMARK(BM_SweptMassProperties);
 
 }  // namespace
