@@ -951,9 +951,14 @@ MassProperties SweptDatabase::mass_properties(double mass_kg) const {
     AxisPosition position;
     if (stack.dimensions != 0) {
       const Slot& slot = mass_slots_[stack.slots[0]];
-      position = axis_search::locate(points_.data() + slot.first_point, slot.point_count, mass_kg,
-                                     slot.hint.get());
-      slot.hint.set(position.index);
+      const std::uint32_t hint = slot.hint.get();
+      position =
+          axis_search::locate(points_.data() + slot.first_point, slot.point_count, mass_kg, hint);
+      // Written only when the cell changes (rarely: fuel burns slowly), so
+      // that threads sharing one model do not contend for the line.
+      if (position.index != hint) {
+        slot.hint.set(position.index);
+      }
     }
     interpolate(stack, std::span<const AxisPosition>(&position, 1), Slots{},
                 [&](std::size_t k, double value, CellEdge /*edge*/) {
