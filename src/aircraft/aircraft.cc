@@ -55,8 +55,8 @@ void require_in_domain(const AirframeState& airframe) {
 void remove_wind_from_accelerometers(const AirframeState& airframe,
                                      const AirframeDerivatives& motion, FcsSensors& sensors) {
   const BodyVector& f = motion.wind_specific_force_body_mps2;
-  const double sa = std::sin(airframe.alpha_rad), ca = std::cos(airframe.alpha_rad);
-  const double sb = std::sin(airframe.beta_rad), cb = std::cos(airframe.beta_rad);
+  const double sa = motion.trig.alpha.s, ca = motion.trig.alpha.c;
+  const double sb = motion.trig.beta.s, cb = motion.trig.beta.c;
   const double along_zs = -sa * f.x + ca * f.z;
   const double along_yw = -ca * sb * f.x + cb * f.y - sa * sb * f.z;
   sensors.alpha_dot_radps -= along_zs / (airframe.tas_mps * cb);
@@ -78,6 +78,15 @@ FcsSensors sense(const AirframeState& airframe, const AirframeDerivatives& motio
   sensors.phi_rad = airframe.phi_rad;
   sensors.theta_rad = airframe.theta_rad;
   return sensors;
+}
+
+// The sensed angles are the airframe's α, φ and θ, whose sines and cosines
+// the airframe equations computed already (std::sin and std::cos agree bit
+// for bit with the sincos the compiler merges them into).
+SensedAngleTrig sensed_trig(const AirframeDerivatives& motion) {
+  const AirframeStateTrig& t = motion.trig;
+  return {
+      .sin_alpha = t.alpha.s, .cos_alpha = t.alpha.c, .sin_phi = t.phi.s, .cos_theta = t.theta.c};
 }
 
 // Field by field over kFcsStateFields, unrolled at compile time so that
@@ -123,9 +132,11 @@ FcsConfig unscheduled_fcs_config(const AircraftConfig& config) {
 // producer stored it field by field costs a store-forwarding stall per
 // copy, which on this path added up to more than the copies themselves.
 // `air_mass` is null in still air (and for a still motion: the report's path).
+// `o` is null where nobody reads the outputs (RK4's later stages): the same
+// rates, without the copies.
 AircraftState rates_and_outputs(const AircraftModel& model, const AircraftState& state,
                                 const PilotInputs& inputs, const AirMassMotion* air_mass,
-                                AircraftScratch& scratch, AircraftOutputs& o) {
+                                AircraftScratch& scratch, AircraftOutputs* o) {
   const AirframeState& airframe = state.airframe;
   const AircraftConfig& config = model.config();
   require_in_domain(airframe);
@@ -166,20 +177,23 @@ AircraftState rates_and_outputs(const AircraftModel& model, const AircraftState&
   if (air_mass != nullptr) {
     remove_wind_from_accelerometers(airframe, motion, sensors);
   }
-  const FcsSignals signals = fcs_signals(state.fcs, inputs, sensors, fcs_config);
+  const FcsSignals signals =
+      fcs_signals(state.fcs, inputs, sensors, sensed_trig(motion), fcs_config);
 
-  o.air = air;
-  o.mach = mach;
-  o.dynamic_pressure_Pa = forces.dynamic_pressure_Pa;
-  o.condition = condition;
-  o.aero = forces.aero;
-  o.propulsion = forces.propulsion;
-  o.mass_properties = forces.mass_properties;
-  o.surfaces = deflections;
-  o.fcs_config = fcs_config;
-  o.fcs = signals;
-  o.airframe = motion;
-  o.air_mass = air_mass == nullptr ? AirMassMotion{} : *air_mass;
+  if (o != nullptr) {
+    o->air = air;
+    o->mach = mach;
+    o->dynamic_pressure_Pa = forces.dynamic_pressure_Pa;
+    o->condition = condition;
+    o->aero = forces.aero;
+    o->propulsion = forces.propulsion;
+    o->mass_properties = forces.mass_properties;
+    o->surfaces = deflections;
+    o->fcs_config = fcs_config;
+    o->fcs = signals;
+    o->airframe = motion;
+    o->air_mass = air_mass == nullptr ? AirMassMotion{} : *air_mass;
+  }
 
   AirframeState airframe_rates = motion.rates;
   if (!config.burn_fuel) {
@@ -199,7 +213,8 @@ AircraftState rates_and_outputs(const AircraftModel& model, const AircraftState&
 AircraftState rates_for_inputs(const AircraftModel& model, const AircraftState& state,
                                const PilotInputs& inputs, const AircraftOutputs& at_state) {
   const FcsSensors sensors = sense(state.airframe, at_state.airframe);
-  const FcsSignals signals = fcs_signals(state.fcs, inputs, sensors, at_state.fcs_config);
+  const FcsSignals signals =
+      fcs_signals(state.fcs, inputs, sensors, sensed_trig(at_state.airframe), at_state.fcs_config);
   AirframeState airframe_rates = at_state.airframe.rates;
   if (!model.config().burn_fuel) {
     airframe_rates.mass_kg = 0.0;
@@ -212,18 +227,17 @@ AircraftState rates_for_inputs(const AircraftModel& model, const AircraftState& 
 
 void evaluate(const AircraftModel& model, const AircraftState& state, const PilotInputs& inputs,
               AircraftScratch& scratch, AircraftDerivative& out) {
-  out.rates = rates_and_outputs(model, state, inputs, nullptr, scratch, out.outputs);
+  out.rates = rates_and_outputs(model, state, inputs, nullptr, scratch, &out.outputs);
 }
 
 void evaluate(const AircraftModel& model, const AircraftState& state, const PilotInputs& inputs,
               const AirMassMotion& motion, AircraftScratch& scratch, AircraftDerivative& out) {
-  out.rates = rates_and_outputs(model, state, inputs, &motion, scratch, out.outputs);
+  out.rates = rates_and_outputs(model, state, inputs, &motion, scratch, &out.outputs);
 }
 
 AircraftState derivatives(const AircraftModel& model, const AircraftState& state,
                           const PilotInputs& inputs, AircraftScratch& scratch) {
-  AircraftOutputs outputs;
-  return rates_and_outputs(model, state, inputs, nullptr, scratch, outputs);
+  return rates_and_outputs(model, state, inputs, nullptr, scratch, nullptr);
 }
 
 AircraftState add_scaled(const AircraftState& state, double h, const AircraftState& rate) {
@@ -232,10 +246,8 @@ AircraftState add_scaled(const AircraftState& state, double h, const AircraftSta
 
 AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
                        const PilotInputs& inputs, double dt_s, AircraftScratch& scratch) {
-  // Every field of the outputs is overwritten, so one buffer serves the four stages.
-  AircraftOutputs outputs;
   auto derivative = [&](const AircraftState& x) {
-    return rates_and_outputs(model, x, inputs, nullptr, scratch, outputs);
+    return rates_and_outputs(model, x, inputs, nullptr, scratch, nullptr);
   };
   auto step = [](const AircraftState& x, double h, const AircraftState& dx) {
     return add_scaled(x, h, dx);
@@ -246,7 +258,6 @@ AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
 AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
                        const PilotInputs& inputs, double dt_s, AircraftScratch& scratch,
                        const AircraftOutputs& at_state) {
-  AircraftOutputs outputs;
   // Outputs from moving air carry the wind's terms that a still-air step
   // must not reuse: then the first stage is evaluated in full.
   bool first_stage = is_still(at_state.air_mass);
@@ -255,7 +266,7 @@ AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
       first_stage = false;
       return rates_for_inputs(model, x, inputs, at_state);
     }
-    return rates_and_outputs(model, x, inputs, nullptr, scratch, outputs);
+    return rates_and_outputs(model, x, inputs, nullptr, scratch, nullptr);
   };
   auto step = [](const AircraftState& x, double h, const AircraftState& dx) {
     return add_scaled(x, h, dx);
@@ -266,10 +277,9 @@ AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
 AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
                        const PilotInputs& inputs, double t_s, double dt_s,
                        const AirMassMotionAt& motion_at, AircraftScratch& scratch) {
-  AircraftOutputs outputs;
   auto derivative = [&](double stage_t_s, const AircraftState& x) {
     const AirMassMotion motion = motion_at(stage_t_s, x.airframe);
-    return rates_and_outputs(model, x, inputs, &motion, scratch, outputs);
+    return rates_and_outputs(model, x, inputs, &motion, scratch, nullptr);
   };
   auto step = [](const AircraftState& x, double h, const AircraftState& dx) {
     return add_scaled(x, h, dx);

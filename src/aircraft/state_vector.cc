@@ -1,6 +1,25 @@
 #include "f111/aircraft/state_vector.h"
 
+#include <cmath>
+#include <utility>
+
 namespace f111 {
+namespace {
+
+// Each member addressed directly (a fold over the constexpr field tables),
+// and no early exit: a finite state, the usual case, reads every field anyway.
+template <const auto& kFields, class Struct, std::size_t... I>
+bool all_fields_finite(const Struct& s, std::index_sequence<I...> /*fields*/) {
+  return (static_cast<int>(std::isfinite(s.*kFields[I].member)) & ...) != 0;
+}
+
+}  // namespace
+
+bool all_finite(const AircraftState& state) {
+  return all_fields_finite<kAirframeStateFields>(state.airframe,
+                                                 std::make_index_sequence<kAirframeStateCount>{}) &&
+         all_fields_finite<kFcsStateFields>(state.fcs, std::make_index_sequence<kFcsStateCount>{});
+}
 
 AircraftStateVector pack(const AircraftState& state) {
   AircraftStateVector v;

@@ -16,16 +16,9 @@ namespace {
 constexpr double kSingularCosine = 1e-9;
 constexpr double kSingularImplicitFactor = 1e-9;
 
-struct SinCos {
-  double s;
-  double c;
-};
-
 SinCos sin_cos(double angle_rad) { return {std::sin(angle_rad), std::cos(angle_rad)}; }
 
-struct StateTrig {
-  SinCos alpha, beta, phi, theta, psi, phiw, gammaw, psiw;
-};
+using StateTrig = AirframeStateTrig;
 
 StateTrig state_trig(const AirframeState& x) {
   return {sin_cos(x.alpha_rad), sin_cos(x.beta_rad), sin_cos(x.phi_rad),    sin_cos(x.theta_rad),
@@ -419,7 +412,8 @@ AirframeDerivatives derivatives_in(const AirframeState& state, const AirframeFor
           .aero_forces = report.aero_forces,
           .coefficients = flow.coefficients,
           .air_mass_velocity_ned_mps = {},
-          .wind_specific_force_body_mps2 = {}};
+          .wind_specific_force_body_mps2 = {},
+          .trig = t};
 }
 
 // The position rates are the inertial velocity: air velocity plus the air

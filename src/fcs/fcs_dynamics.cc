@@ -106,22 +106,34 @@ double composite_pitch_rate_feedback_degps(const FcsSensors& s, const FcsConfig&
 // Lateral specific force at the accelerometer, in g (C39): the body-axis
 // side acceleration V (beta_dot - p sin(alpha) + r cos(alpha)) plus the
 // angular-acceleration terms of the offset, less gravity's body-y component.
-double lateral_acceleration_g(const FcsSensors& s, const FcsConfig& config) {
-  const double kinematic_mps2 = s.tas_mps * (s.beta_dot_radps - s.p_radps * std::sin(s.alpha_rad) +
-                                             s.r_radps * std::cos(s.alpha_rad));
+double lateral_acceleration_g(const FcsSensors& s, const SensedAngleTrig& trig,
+                              const FcsConfig& config) {
+  const double kinematic_mps2 =
+      s.tas_mps * (s.beta_dot_radps - s.p_radps * trig.sin_alpha + s.r_radps * trig.cos_alpha);
   const double offset_mps2 =
       -config.accelerometer_z_m * s.p_dot_radps2 + config.accelerometer_x_m * s.r_dot_radps2;
-  return (kinematic_mps2 + offset_mps2) / kGravity_mps2 -
-         std::cos(s.theta_rad) * std::sin(s.phi_rad);
+  return (kinematic_mps2 + offset_mps2) / kGravity_mps2 - trig.cos_theta * trig.sin_phi;
 }
 
 }  // namespace
 
+SensedAngleTrig sensed_angle_trig(const FcsSensors& sensors) {
+  return {.sin_alpha = std::sin(sensors.alpha_rad),
+          .cos_alpha = std::cos(sensors.alpha_rad),
+          .sin_phi = std::sin(sensors.phi_rad),
+          .cos_theta = std::cos(sensors.theta_rad)};
+}
+
 FcsSignals fcs_signals(const FcsState& x, const PilotInputs& inputs, const FcsSensors& sensors,
                        const FcsConfig& config) {
+  return fcs_signals(x, inputs, sensors, sensed_angle_trig(sensors), config);
+}
+
+FcsSignals fcs_signals(const FcsState& x, const PilotInputs& inputs, const FcsSensors& sensors,
+                       const SensedAngleTrig& trig, const FcsConfig& config) {
   const PilotInputs u = clamp_pilot_inputs(inputs);
   FcsSignals sig;
-  sig.demands = gearing(u, config);
+  sig.demands = gearing_of_clamped(u, config);
 
   sig.qfb_degps = composite_pitch_rate_feedback_degps(sensors, config);
   sig.pitch_demand_lagged_degps = kStickLagPole_radps * x.x15;
@@ -144,7 +156,7 @@ FcsSignals fcs_signals(const FcsState& x, const PilotInputs& inputs, const FcsSe
   sig.aileron_demand_deg = sig.demands.aileron_demand_deg + sig.roll_damper_output_deg;  // C33
   sig.spoiler_demand_deg = sig.demands.spoiler_demand_deg;                               // C34
 
-  sig.lateral_acceleration_g = lateral_acceleration_g(sensors, config);
+  sig.lateral_acceleration_g = lateral_acceleration_g(sensors, trig, config);
   sig.lateral_acceleration_filtered_g = kLateralAccelLagPole_radps * x.x45;
   sig.yaw_rate_washout_deg = kYawRateGain_deg_per_degps * (kDegPerRad * sensors.r_radps - x.x40);
   sig.yaw_damper_output_deg = kDamperOmegaSquared_radps2 * x.x48;
@@ -295,10 +307,10 @@ void roll_channel_at_rest(const PilotDemands& d, const FcsSensors& s, const FcsC
 void yaw_channel_at_rest(const PilotDemands& d, const FcsSensors& s, const FcsConfig& config,
                          FcsState& x) {
   x.x40 = kDegPerRad * s.r_radps;  // C38: the washout passes no steady yaw rate
-  const double lateral_g = lateral_acceleration_g(s, config);       // C39, at rest
-  x.x44 = notch_position_at_rest(kLateralAccelNotch60, lateral_g);  // C40-C41
-  x.x45 = lateral_g / kLateralAccelLagPole_radps;                   // C42
-  x.x48 = lateral_g / kDamperOmegaSquared_radps2;                   // C43-C44
+  const double lateral_g = lateral_acceleration_g(s, sensed_angle_trig(s), config);  // C39, at rest
+  x.x44 = notch_position_at_rest(kLateralAccelNotch60, lateral_g);                   // C40-C41
+  x.x45 = lateral_g / kLateralAccelLagPole_radps;                                    // C42
+  x.x48 = lateral_g / kDamperOmegaSquared_radps2;                                    // C43-C44
   const double rudder_deg = d.rudder_demand_deg + kDamperOmegaSquared_radps2 * x.x48;  // C45
   x.x49 = rudder_deg / kActuatorOutputScale_deg;
 }

@@ -38,7 +38,10 @@ double spoiler_demand_deg(double stick_lat) {
 }
 
 PilotDemands gearing(const PilotInputs& inputs, const FcsConfig& config) {
-  const PilotInputs u = clamp_pilot_inputs(inputs);
+  return gearing_of_clamped(clamp_pilot_inputs(inputs), config);
+}
+
+PilotDemands gearing_of_clamped(const PilotInputs& u, const FcsConfig& config) {
   PilotDemands demands;
   demands.pitch_rate_demand_degps = kPitchRateDemandPerStick_degps * u.stick_lon;  // C1
   demands.elevator_demand_deg = kElevatorPerStick_deg * u.stick_lon;               // C2

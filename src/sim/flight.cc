@@ -83,6 +83,9 @@ const AircraftState& converged_state(const TrimSummary& trim) {
 
 // The first state that is not a number, if any.
 std::optional<std::size_t> first_non_finite(const AircraftState& state) {
+  if (all_finite(state)) {
+    return std::nullopt;
+  }
   const AircraftStateVector v = pack(state);
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v[i])) {
@@ -262,6 +265,7 @@ Flight::Flight(std::shared_ptr<const AircraftModel> model, const AircraftState& 
       air_mass_(options_.environment, dt_s_, model_->config().geometry.wing_span_m) {
   output_every_ = std::llround(options_.simulation_rate_hz / options_.output_rate_hz);
   empty_mass_kg_ = model_->full_database().empty_mass_kg();
+  alpha_range_deg_ = model_->database().alpha_range_deg();
   reset(state, inputs, 0.0);
 }
 
@@ -550,7 +554,7 @@ FlightStatus Flight::check_next(const AircraftState& next) {
     return fail(FlightStatus::kGroundContact,
                 ground_contact_reason(p_.state, p_.derivative(), p_.time_s));
   }
-  const TableRange alpha = model_->database().alpha_range_deg();
+  const TableRange& alpha = alpha_range_deg_;
   const double alpha_deg = rad_to_deg(next.airframe.alpha_rad);
   if (alpha_deg < alpha.min || alpha_deg > alpha.max) {
     return fail(

@@ -5,9 +5,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "f111/aircraft/state_vector.h"
 #include "f111/common/units.h"
+#include "f111/sim/rk4.h"
 #include "support/model_fixture.h"
 
 namespace f111 {
@@ -239,6 +241,105 @@ TEST_CASE("an RK4 step reusing the outputs at its state is bit-identical to a fu
       max_bank_rad = std::max(max_bank_rad, std::abs(reused.airframe.phi_rad));
     }
     CHECK(max_bank_rad > deg_to_rad(3.0));  // the inputs did move it
+  }
+}
+
+TEST_CASE("all_finite gives the verdict of std::isfinite on every packed state") {
+  const AircraftModel model = make_model("windtunnel", 26.0);
+  const AircraftStateVector good = pack(trimmed(model, 30000.0, 0.7, 400.0).state);
+  CHECK(all_finite(unpack(good)));
+  AircraftStateVector extreme = good;
+  extreme[3] = std::numeric_limits<double>::max();
+  extreme[40] = -std::numeric_limits<double>::denorm_min();
+  CHECK(all_finite(unpack(extreme)));
+  for (Eigen::Index i = 0; i < good.size(); ++i) {
+    for (const double bad :
+         {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity()}) {
+      AircraftStateVector v = good;
+      v[i] = bad;
+      INFO("state " << state_name(static_cast<std::size_t>(i)) << " = " << bad);
+      CHECK_FALSE(all_finite(unpack(v)));
+    }
+  }
+}
+
+// A state away from trim, where every term of the derivative is at work.
+AircraftState disturbed(const AircraftState& trim, int k) {
+  AircraftState s = trim;
+  s.airframe.alpha_rad += 0.01 * std::sin(0.7 * k);
+  s.airframe.beta_rad = 0.02 * std::cos(1.1 * k);
+  s.airframe.p_radps = 0.3 * std::sin(0.3 * k);
+  s.airframe.r_radps = 0.05 * std::cos(0.5 * k);
+  s.airframe.phi_rad = 0.9 * std::sin(0.2 * k);
+  s.airframe.theta_rad += 0.2 * std::cos(0.4 * k);
+  s.airframe.psi_rad = 0.37 * k;
+  s.airframe.gammaw_rad = 0.1 * std::sin(0.6 * k);
+  s.fcs.x45 = 0.01 * std::sin(0.9 * k);
+  return s;
+}
+
+TEST_CASE("the rates-only evaluation (RK4's later stages) equals the full one") {
+  const AircraftModel model = make_model("windtunnel", 26.0);
+  const TrimSummary trim = trimmed(model, 30000.0, 0.7, 400.0);
+  AircraftScratch scratch;
+  for (int k = 0; k < 40; ++k) {
+    const AircraftState s = disturbed(trim.state, k);
+    REQUIRE(pack(derivatives(model, s, trim.inputs, scratch)) ==
+            pack(evaluated(model, s, trim.inputs).rates));
+  }
+  // The step through rates-only stages against the classical RK4 over
+  // full evaluations (each filling every output).
+  AircraftState fast = trim.state;
+  AircraftState plain = trim.state;
+  PilotInputs inputs = trim.inputs;
+  for (int step = 0; step < 300; ++step) {
+    inputs.stick_lat = 0.1 * std::sin(0.8 * step * kDt);
+    inputs.stick_lon = trim.inputs.stick_lon - 0.05 * std::sin(1.7 * step * kDt);
+    fast = rk4_step(model, fast, inputs, kDt, scratch);
+    auto full = [&](const AircraftState& x) { return evaluated(model, x, inputs).rates; };
+    plain =
+        rk4_step(plain, kDt, full, [](const AircraftState& x, double h, const AircraftState& d) {
+          return add_scaled(x, h, d);
+        });
+    REQUIRE(pack(fast) == pack(plain));
+  }
+}
+
+TEST_CASE("the FCS reads the airframe's sines and cosines, equal to its own") {
+  // std::sin and std::cos called apart, so that the compiler cannot merge
+  // them into the sincos the airframe's pair becomes.
+  double (*volatile sin_of)(double) = static_cast<double (*)(double)>(std::sin);
+  double (*volatile cos_of)(double) = static_cast<double (*)(double)>(std::cos);
+  const AircraftModel model = make_model("windtunnel", 26.0);
+  const TrimSummary trim = trimmed(model, 30000.0, 0.7, 400.0);
+  for (int k = 0; k < 200; ++k) {
+    const AircraftState s = disturbed(trim.state, k);
+    const AircraftOutputs o = evaluated(model, s, trim.inputs).outputs;
+    const AirframeStateTrig& t = o.airframe.trig;
+    REQUIRE(t.alpha.s == sin_of(s.airframe.alpha_rad));
+    REQUIRE(t.alpha.c == cos_of(s.airframe.alpha_rad));
+    REQUIRE(t.phi.s == sin_of(s.airframe.phi_rad));
+    REQUIRE(t.theta.c == cos_of(s.airframe.theta_rad));
+    REQUIRE(t.psi.s == sin_of(s.airframe.psi_rad));
+    REQUIRE(t.gammaw.c == cos_of(s.airframe.gammaw_rad));
+    // The plain FCS path computes its own trigonometry from the sensors.
+    FcsSensors sensors;
+    sensors.tas_mps = s.airframe.tas_mps;
+    sensors.alpha_rad = s.airframe.alpha_rad;
+    sensors.alpha_dot_radps = o.airframe.alpha_dot_radps;
+    sensors.beta_dot_radps = o.airframe.beta_dot_radps;
+    sensors.p_radps = s.airframe.p_radps;
+    sensors.q_radps = s.airframe.q_radps;
+    sensors.r_radps = s.airframe.r_radps;
+    sensors.p_dot_radps2 = o.airframe.p_dot_radps2;
+    sensors.q_dot_radps2 = o.airframe.q_dot_radps2;
+    sensors.r_dot_radps2 = o.airframe.r_dot_radps2;
+    sensors.phi_rad = s.airframe.phi_rad;
+    sensors.theta_rad = s.airframe.theta_rad;
+    const FcsSignals plain = fcs_signals(s.fcs, trim.inputs, sensors, o.fcs_config);
+    REQUIRE(o.fcs.lateral_acceleration_g == plain.lateral_acceleration_g);
+    REQUIRE(o.fcs.rudder_demand_deg == plain.rudder_demand_deg);
   }
 }
 

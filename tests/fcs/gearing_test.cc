@@ -139,4 +139,24 @@ TEST_CASE("rudder pedal gearing C9", "[fcs][gearing]") {
   CHECK(gearing(u, FcsConfig{}).rudder_demand_deg == Approx(-4.5));
 }
 
+TEST_CASE("gearing of clamped inputs is gearing of the raw inputs", "[fcs][gearing]") {
+  // fcs_signals clamps once and gears the clamped inputs: clamping again
+  // (gearing) must change nothing, inside the travel or beyond it.
+  const PilotInputs cases[] = {{20.0, -3.0, 1.7, -4.0}, {0.0, 0.9, -1.2, 1.5},
+                               {7.0, -0.3, 0.04, 0.2},  {3.0, 0.1, -0.6, -0.9},
+                               {1.0, 0.64, -1.0, 1.0},  {15.0, -1.0, 0.2, -1.0}};
+  for (const PilotInputs& u : cases) {
+    for (const double sweep_deg : {16.0, 26.0, 54.0}) {
+      const PilotDemands once = gearing_of_clamped(clamp_pilot_inputs(u), swept(sweep_deg));
+      const PilotDemands twice = gearing(u, swept(sweep_deg));
+      CHECK(once.pitch_rate_demand_degps == twice.pitch_rate_demand_degps);
+      CHECK(once.elevator_demand_deg == twice.elevator_demand_deg);
+      CHECK(once.roll_rate_demand_degps == twice.roll_rate_demand_degps);
+      CHECK(once.aileron_demand_deg == twice.aileron_demand_deg);
+      CHECK(once.spoiler_demand_deg == twice.spoiler_demand_deg);
+      CHECK(once.rudder_demand_deg == twice.rudder_demand_deg);
+    }
+  }
+}
+
 }  // namespace f111

@@ -51,6 +51,11 @@ using AircraftStateVector = Eigen::Matrix<double, static_cast<int>(kAircraftStat
 AircraftStateVector pack(const AircraftState& state);
 AircraftState unpack(const AircraftStateVector& vector);
 
+// True when every one of the 53 states is finite: the same verdict as
+// std::isfinite on each entry of pack(state), read straight from the fields
+// (a simulation checks every step's state with it).
+bool all_finite(const AircraftState& state);
+
 // Name of entry i of the packed vector ("alpha_rad", ..., "x15", ...).
 std::string_view state_name(std::size_t index);
 

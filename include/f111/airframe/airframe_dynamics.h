@@ -57,6 +57,18 @@ struct AeroForces {
   double side_N = 0.0;  // along y_s, = q̄ S Cy
 };
 
+// A sine and cosine of one angle.
+struct SinCos {
+  double s = 0.0;
+  double c = 1.0;
+};
+
+// The sines and cosines of the eight angle states, each computed once per
+// evaluation by the equations that read them (A3–A35, C39).
+struct AirframeStateTrig {
+  SinCos alpha, beta, phi, theta, psi, phiw, gammaw, psiw;
+};
+
 struct AirframeDerivatives {
   // d/dt of every state field, each in its field's unit per second, so that
   // add_scaled(state, h, rates) advances the state.
@@ -91,6 +103,10 @@ struct AirframeDerivatives {
   // The specific force the moving air adds to the air-relative translational
   // equations, −ω×u_g − C_bn Ẇ − u̇_g, in body axes, m/s².
   BodyVector wind_specific_force_body_mps2;
+
+  // The trigonometry of the state's angles these were computed with, for the
+  // rest of the same evaluation (the FCS's lateral acceleration, C39).
+  AirframeStateTrig trig;
 };
 
 // Eqs A3–A36 and C39. Throws ComputationError where the equations are

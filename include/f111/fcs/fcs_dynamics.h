@@ -68,6 +68,25 @@ struct FcsSignals {
 FcsSignals fcs_signals(const FcsState& state, const PilotInputs& inputs, const FcsSensors& sensors,
                        const FcsConfig& config);
 
+// The sines and cosines of the sensed angles that the lateral acceleration
+// (C39) reads.
+struct SensedAngleTrig {
+  double sin_alpha = 0.0;
+  double cos_alpha = 1.0;
+  double sin_phi = 0.0;
+  double cos_theta = 1.0;
+};
+
+// std::sin and std::cos of sensors.alpha_rad, phi_rad and theta_rad.
+SensedAngleTrig sensed_angle_trig(const FcsSensors& sensors);
+
+// fcs_signals with the trigonometry given, for a caller that has it already
+// (the airframe evaluation of the same instant computes the same sines and
+// cosines). Equal to fcs_signals(state, inputs, sensors, config) when
+// trig == sensed_angle_trig(sensors).
+FcsSignals fcs_signals(const FcsState& state, const PilotInputs& inputs, const FcsSensors& sensors,
+                       const SensedAngleTrig& trig, const FcsConfig& config);
+
 // The time derivative of every FCS and engine state (C10-C46), returned in
 // an FcsState whose field xN holds dxN/dt.
 FcsState fcs_derivatives(const FcsState& state, const PilotInputs& inputs,

@@ -45,6 +45,11 @@ inline constexpr double kRudderPerPedal_deg = 11.25;
 // demand is zero unless spoilers_active(config).
 PilotDemands gearing(const PilotInputs& inputs, const FcsConfig& config);
 
+// The same for inputs already clamped by clamp_pilot_inputs (which is
+// idempotent, so the result equals gearing's), for a caller that clamped
+// them for its own use.
+PilotDemands gearing_of_clamped(const PilotInputs& clamped, const FcsConfig& config);
+
 // The individual gearing laws of the lateral stick (C3-C8), odd in u3.
 double roll_rate_demand_degps(double stick_lat);
 double aileron_demand_deg(double stick_lat);

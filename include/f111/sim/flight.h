@@ -289,6 +289,7 @@ class Flight {
   AirMass air_mass_;
   std::int64_t output_every_ = 1;
   double empty_mass_kg_ = 0.0;
+  TableRange alpha_range_deg_;  // the database's α range, checked every step
   FlightObserver* observer_ = nullptr;
   Progress p_;
   std::unique_ptr<Manoeuvre> manoeuvre_;
