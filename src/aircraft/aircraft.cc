@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "f111/aircraft/state_vector.h"
 #include "f111/common/error.h"
 #include "f111/common/units.h"
 #include "f111/fcs/gain_schedule.h"
@@ -106,6 +107,33 @@ FcsState add_scaled_fcs(const FcsState& state, double h, const FcsState& rate) {
   return add_scaled_fcs(state, h, rate, std::make_index_sequence<kFcsStateCount>{});
 }
 
+// RK4's combination of one part of the state in one pass, each field summed
+// as rk4_combination sums it: ((((x + dt/6 k1) + dt/3 k2) + dt/3 k3) + dt/6 k4).
+template <const auto& kFields, class Part, std::size_t... I>
+Part rk4_combination_of(const Part& x, double dt_s, const Part& k1, const Part& k2, const Part& k3,
+                        const Part& k4, std::index_sequence<I...> /*fields*/) {
+  const double sixth = dt_s / 6.0;
+  const double third = dt_s / 3.0;
+  Part out;
+  ((out.*kFields[I].member = x.*kFields[I].member + sixth * (k1.*kFields[I].member) +
+                             third * (k2.*kFields[I].member) + third * (k3.*kFields[I].member) +
+                             sixth * (k4.*kFields[I].member)),
+   ...);
+  return out;
+}
+
+// rk4_combination(x, dt_s, k1, k2, k3, k4, add_scaled), bit for bit, without
+// the three intermediate states.
+AircraftState aircraft_rk4_combination(const AircraftState& x, double dt_s, const AircraftState& k1,
+                                       const AircraftState& k2, const AircraftState& k3,
+                                       const AircraftState& k4) {
+  return {rk4_combination_of<kAirframeStateFields>(x.airframe, dt_s, k1.airframe, k2.airframe,
+                                                   k3.airframe, k4.airframe,
+                                                   std::make_index_sequence<kAirframeStateCount>{}),
+          rk4_combination_of<kFcsStateFields>(x.fcs, dt_s, k1.fcs, k2.fcs, k3.fcs, k4.fcs,
+                                              std::make_index_sequence<kFcsStateCount>{})};
+}
+
 }  // namespace
 
 AircraftModel::AircraftModel(std::shared_ptr<const AircraftDatabase> database,
@@ -167,9 +195,12 @@ AircraftState rates_and_outputs(const AircraftModel& model, const AircraftState&
   if (air_mass != nullptr && is_still(*air_mass)) {
     air_mass = nullptr;
   }
+  const AirframeEvaluation what =
+      o == nullptr ? AirframeEvaluation::kRatesOnly : AirframeEvaluation::kFull;
   const AirframeDerivatives motion =
-      air_mass == nullptr ? airframe_derivatives(airframe, forces, config.geometry)
-                          : airframe_derivatives(airframe, forces, config.geometry, *air_mass);
+      air_mass == nullptr
+          ? airframe_derivatives(airframe, forces, config.geometry, what)
+          : airframe_derivatives(airframe, forces, config.geometry, *air_mass, what);
 
   // The CAS gains follow the instantaneous Mach number and altitude (§2.2.2).
   const FcsConfig fcs_config = schedule_gains(fcs_base, mach, airframe.altitude_m);
@@ -252,7 +283,7 @@ AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
   auto step = [](const AircraftState& x, double h, const AircraftState& dx) {
     return add_scaled(x, h, dx);
   };
-  return rk4_step(state, dt_s, derivative, step);
+  return rk4_step(state, dt_s, derivative, step, aircraft_rk4_combination);
 }
 
 AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
@@ -271,7 +302,7 @@ AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
   auto step = [](const AircraftState& x, double h, const AircraftState& dx) {
     return add_scaled(x, h, dx);
   };
-  return rk4_step(state, dt_s, derivative, step);
+  return rk4_step(state, dt_s, derivative, step, aircraft_rk4_combination);
 }
 
 AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,

@@ -364,7 +364,7 @@ ReportOutputs report_outputs(const AirframeState& x, const AirframeForcesInput& 
 // `air` is null in still air.
 AirframeDerivatives derivatives_in(const AirframeState& state, const AirframeForcesInput& input,
                                    const AirframeGeometry& geometry, const StateTrig& t,
-                                   const MovingAir* air) {
+                                   const MovingAir* air, AirframeEvaluation what) {
   require_valid_inertia(input.mass_properties);
   const ThrustComponents thrust = thrust_components(input.propulsion.thrust_N, t, geometry);
 
@@ -375,8 +375,10 @@ AirframeDerivatives derivatives_in(const AirframeState& state, const AirframeFor
   const AngleKinematics body = body_kinematics(state, t);
   const AirPathRates w = air_path_rates(state, t, flow.alpha_dot_radps, flow.beta_dot_radps);
   const AngleKinematics path = air_path_kinematics(state, t, w);
-  const ReportOutputs report =
-      report_outputs(state, input, geometry, t, thrust, flow, omega_dot, body.air.down_mps, air);
+  const ReportOutputs report = what == AirframeEvaluation::kFull
+                                   ? report_outputs(state, input, geometry, t, thrust, flow,
+                                                    omega_dot, body.air.down_mps, air)
+                                   : ReportOutputs{};
 
   return {.rates = {.alpha_rad = flow.alpha_dot_radps,
                     .beta_rad = flow.beta_dot_radps,
@@ -434,23 +436,24 @@ void add_air_mass_velocity(AirframeDerivatives& d, const MovingAir& air) {
 
 AirframeDerivatives airframe_derivatives(const AirframeState& state,
                                          const AirframeForcesInput& input,
-                                         const AirframeGeometry& geometry) {
+                                         const AirframeGeometry& geometry,
+                                         AirframeEvaluation what) {
   const StateTrig t = state_trig(state);
   require_nonsingular(state, t);
-  return derivatives_in(state, input, geometry, t, nullptr);
+  return derivatives_in(state, input, geometry, t, nullptr, what);
 }
 
 AirframeDerivatives airframe_derivatives(const AirframeState& state,
                                          const AirframeForcesInput& input,
                                          const AirframeGeometry& geometry,
-                                         const AirMassMotion& motion) {
+                                         const AirMassMotion& motion, AirframeEvaluation what) {
   if (is_still(motion)) {
-    return airframe_derivatives(state, input, geometry);
+    return airframe_derivatives(state, input, geometry, what);
   }
   const StateTrig t = state_trig(state);
   require_nonsingular(state, t);
   const MovingAir air = moving_air(state, t, motion);
-  AirframeDerivatives d = derivatives_in(state, input, geometry, t, &air);
+  AirframeDerivatives d = derivatives_in(state, input, geometry, t, &air, what);
   add_air_mass_velocity(d, air);
   return d;
 }

@@ -702,5 +702,46 @@ TEST_CASE("moving air: the accelerometer outputs stay specific force", "[airfram
   CHECK(vec(d.wind_specific_force_body_mps2).isApprox(expected, 1e-14));
 }
 
+// What a rates-only evaluation keeps equals the full evaluation's, bit for
+// bit; the report's outputs it skips are zero.
+void require_rates_only_matches(const AirframeDerivatives& full, const AirframeDerivatives& fast) {
+  require_identical(full.rates, fast.rates);
+  const double kept[][2] = {
+      {full.alpha_dot_radps, fast.alpha_dot_radps},
+      {full.beta_dot_radps, fast.beta_dot_radps},
+      {full.tas_dot_mps2, fast.tas_dot_mps2},
+      {full.p_dot_radps2, fast.p_dot_radps2},
+      {full.q_dot_radps2, fast.q_dot_radps2},
+      {full.r_dot_radps2, fast.r_dot_radps2},
+      {full.air_path_rates.qw_radps, fast.air_path_rates.qw_radps},
+      {full.coefficients.z_force, fast.coefficients.z_force},
+      {full.coefficients.rolling_moment, fast.coefficients.rolling_moment},
+      {full.trig.alpha.s, fast.trig.alpha.s},
+      {full.trig.psiw.c, fast.trig.psiw.c},
+      {full.wind_specific_force_body_mps2.y, fast.wind_specific_force_body_mps2.y},
+      {full.air_mass_velocity_ned_mps.down, fast.air_mass_velocity_ned_mps.down}};
+  for (const auto& pair : kept) {
+    CHECK(same_bits(pair[0], pair[1]));
+  }
+  CHECK(fast.normal_accel_g == 0.0);
+  CHECK(fast.climb_angle_rad == 0.0);
+  CHECK(fast.lateral_accel_g == 0.0);
+  CHECK(fast.aero_forces.lift_N == 0.0);
+  CHECK(full.normal_accel_g != 0.0);  // the full one did compute them
+}
+
+TEST_CASE("a rates-only evaluation gives the full one's rates, still and moving air",
+          "[airframe][rates]") {
+  AirframeState x = general_state();
+  align_air_path_angles(x);
+  const AirframeForcesInput in = general_input();
+  const AirframeGeometry geo = offset_geometry();
+  require_rates_only_matches(airframe_derivatives(x, in, geo),
+                             airframe_derivatives(x, in, geo, AirframeEvaluation::kRatesOnly));
+  const AirMassMotion m = general_motion();
+  require_rates_only_matches(airframe_derivatives(x, in, geo, m),
+                             airframe_derivatives(x, in, geo, m, AirframeEvaluation::kRatesOnly));
+}
+
 }  // namespace
 }  // namespace f111

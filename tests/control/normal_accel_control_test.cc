@@ -75,4 +75,21 @@ TEST_CASE("eqs. 25, 47 and 67 stick limits", "[control][normal_accel]") {
   CHECK_THROWS_AS(normal_accel_stick_bounds(2.0, 1.0, 0.0, 0.0, kAppendixETas_mps), InputError);
 }
 
+TEST_CASE("the band's limits are eq. 47's stick at each limit, exactly",
+          "[control][normal_accel]") {
+  // The band shares cos γ cos φ and 4 + g rd / V between its two limits.
+  for (const double gamma_deg : {-20.0, 0.0, 7.5, 31.0}) {
+    for (const double bank_deg : {-70.0, 0.0, 12.0, 60.0}) {
+      for (const double tas_mps : {90.0, kAppendixETas_mps, 310.0}) {
+        const double gamma = deg_to_rad(gamma_deg);
+        const double bank = deg_to_rad(bank_deg);
+        const StickLonBounds band = normal_accel_stick_bounds(-0.5, 3.7, gamma, bank, tas_mps);
+        CHECK(band.lower == banked_stick_limit(3.7, gamma, bank, tas_mps));
+        CHECK(band.upper == banked_stick_limit(-0.5, gamma, bank, tas_mps));
+      }
+    }
+  }
+  CHECK_THROWS_AS(normal_accel_stick_bounds(0.0, 4.0, 0.0, 0.0, 0.0), InputError);
+}
+
 }  // namespace f111

@@ -109,20 +109,28 @@ struct AirframeDerivatives {
   AirframeStateTrig trig;
 };
 
+// What an evaluation fills. kRatesOnly, for an integrator's intermediate
+// stages, leaves the report's outputs that no state rate reads at zero
+// (air_path_accelerations, normal_accel_g, both climb angles,
+// lateral_accel_g, aero_forces); every other field equals kFull's.
+enum class AirframeEvaluation { kFull, kRatesOnly };
+
 // Eqs A3–A36 and C39. Throws ComputationError where the equations are
 // singular: V ≤ 0, m ≤ 0, |β| ≥ 90°, θ or θw at ±90°, an implicit α̇/β̇
 // equation without a solution, or inertias with Ixx Izz − Ixz² ≤ 0 or
 // Iyy ≤ 0.
 AirframeDerivatives airframe_derivatives(const AirframeState& state,
                                          const AirframeForcesInput& input,
-                                         const AirframeGeometry& geometry);
+                                         const AirframeGeometry& geometry,
+                                         AirframeEvaluation what = AirframeEvaluation::kFull);
 
 // The same in an air mass moving as `motion` says at this instant. Takes the
 // still-air path above exactly when is_still(motion).
 AirframeDerivatives airframe_derivatives(const AirframeState& state,
                                          const AirframeForcesInput& input,
                                          const AirframeGeometry& geometry,
-                                         const AirMassMotion& motion);
+                                         const AirMassMotion& motion,
+                                         AirframeEvaluation what = AirframeEvaluation::kFull);
 
 // state + h · rate, field by field: the step of explicit integrators.
 AirframeState add_scaled(const AirframeState& state, double h, const AirframeState& rate);
