@@ -47,18 +47,34 @@ double effective_throttle_upper_limit(double upper_limit) {
   return containing_gap(upper_limit).value_or(upper_limit);
 }
 
-double throttle_profile_step(double demand, double previous_output, double dt_s,
-                             double upper_limit) {
+namespace {
+
+void require_step_inputs(double demand, double dt_s) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
     throw InputError({kSource, "dt_s", text(dt_s), "a finite step > 0 s", ""});
   }
   if (!std::isfinite(demand)) {
     throw ComputationError("throttle profile: non-finite throttle demand");
   }
-  const double limit = effective_throttle_upper_limit(upper_limit);
-  const double target = resolve_afterburner_gap(std::clamp(demand, kThrottleLeverMin, limit));
+}
+
+// One step under a limit already through effective_throttle_upper_limit
+// (which is idempotent: its result lies in no gap).
+double step_under_effective_limit(double demand, double previous_output, double dt_s,
+                                  double effective_limit) {
+  const double target =
+      resolve_afterburner_gap(std::clamp(demand, kThrottleLeverMin, effective_limit));
   const double max_change = kThrottleRateLimit_perS * dt_s;
   return previous_output + std::clamp(target - previous_output, -max_change, max_change);
+}
+
+}  // namespace
+
+double throttle_profile_step(double demand, double previous_output, double dt_s,
+                             double upper_limit) {
+  require_step_inputs(demand, dt_s);
+  return step_under_effective_limit(demand, previous_output, dt_s,
+                                    effective_throttle_upper_limit(upper_limit));
 }
 
 ThrottleProfile::ThrottleProfile(double initial_lever, double upper_limit)
@@ -66,8 +82,10 @@ ThrottleProfile::ThrottleProfile(double initial_lever, double upper_limit)
   require_lever_range(initial_lever, "initial_lever");
 }
 
+// The limit was made effective at construction: not again every step.
 double ThrottleProfile::step(double demand, double dt_s) {
-  output_ = throttle_profile_step(demand, output_, dt_s, upper_limit_);
+  require_step_inputs(demand, dt_s);
+  output_ = step_under_effective_limit(demand, output_, dt_s, upper_limit_);
   return output_;
 }
 

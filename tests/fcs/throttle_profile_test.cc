@@ -100,4 +100,17 @@ TEST_CASE("the profile rejects bad settings", "[fcs][throttle]") {
   }
 }
 
+TEST_CASE("the profile steps as throttle_profile_step with its raw limit", "[fcs][throttle]") {
+  // ThrottleProfile resolves its limit once; the free function every step.
+  for (const double limit : {15.0, 13.0, 11.5, 7.3, 6.0, 5.9, 2.0}) {
+    ThrottleProfile profile(3.0, limit);
+    double free_output = 3.0;
+    for (int k = 0; k < 400; ++k) {
+      const double demand = 8.0 + 7.5 * std::sin(0.05 * k) + (k % 7 == 0 ? 3.0 : 0.0);
+      free_output = throttle_profile_step(demand, free_output, 1.0 / 60.0, limit);
+      REQUIRE(profile.step(demand, 1.0 / 60.0) == free_output);
+    }
+  }
+}
+
 }  // namespace f111
