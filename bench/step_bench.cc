@@ -3,6 +3,9 @@
 // next step's controllers read, as the flight loop does, over the
 // Appendix E manoeuvres (3 g level turn, altitude change with turn), with
 // heap allocations counted inside the timed loop.
+// BM_FlightStep… times f111::Flight::step itself over the same flight as
+// fly() sequences it (the loop's own checks, the manoeuvre's and controllers'
+// decisions, RK4 and the evaluation after the step), with no observer.
 // Run: build/bin/step_bench
 #include <benchmark/benchmark.h>
 
@@ -19,6 +22,7 @@
 #include "f111/control/controller_gains.h"
 #include "f111/manoeuvre/specs.h"
 #include "f111/scenario/scenario.h"
+#include "f111/sim/flight.h"
 #include "f111/trim/trim.h"
 
 namespace {
@@ -47,7 +51,7 @@ namespace {
 struct Fixture {
   f111::Scenario scenario;
   std::shared_ptr<const f111::AircraftDatabase> database;
-  std::unique_ptr<f111::AircraftModel> model;
+  std::shared_ptr<const f111::AircraftModel> model;
   f111::TrimSummary trim;
 };
 
@@ -60,7 +64,7 @@ const Fixture& fixture() {
     f111::AircraftConfig config;
     config.sweep_deg = out.scenario.aircraft.sweep_deg;
     config.weapons_drag_index = out.scenario.aircraft.drag_index;
-    out.model = std::make_unique<f111::AircraftModel>(out.database, config);
+    out.model = std::make_shared<const f111::AircraftModel>(out.database, config);
     f111::TrimCondition condition;
     condition.mass_kg = out.scenario.aircraft.mass_kg;
     condition.altitude_ft = out.scenario.trim.altitude_ft;
@@ -176,5 +180,65 @@ void BM_StepAltitudeChangeTurnFullFirstStage(benchmark::State& state) {
   step_manoeuvre(state, 1, FirstStage::kFull);
 }
 BENCHMARK(BM_StepAltitudeChangeTurnFullFirstStage)->Unit(benchmark::kMicrosecond);
+
+// f111::Flight flying the Appendix E manoeuvres in turn, as fly() does.
+class FlightRun {
+ public:
+  explicit FlightRun(const Fixture& f) : f_(f), flight_(f.model, f.trim, options()) { next(); }
+
+  bool done() const { return finished_; }
+  // Between manoeuvres: the next one must be commanded (not timed).
+  bool manoeuvre_ended() const { return flight_.done(); }
+
+  void step() { flight_.step(); }
+
+  // Commands the next manoeuvre, or marks the run finished.
+  void next() {
+    if (manoeuvre_ == f_.scenario.manoeuvres.size() ||
+        flight_.status() != f111::FlightStatus::kFlying) {
+      finished_ = true;
+      return;
+    }
+    flight_.command(f_.scenario.manoeuvres[manoeuvre_++], /*bumpless=*/false);
+  }
+
+  const f111::AircraftState& state() const { return flight_.state(); }
+
+ private:
+  static f111::FlightOptions options() {
+    f111::FlightOptions o;
+    o.output_rate_hz = 1.0;
+    return o;
+  }
+
+  const Fixture& f_;
+  f111::Flight flight_;
+  std::size_t manoeuvre_ = 0;
+  bool finished_ = false;
+};
+
+void BM_FlightStepAppendixE(benchmark::State& state) {
+  const Fixture& f = fixture();
+  auto run = std::make_unique<FlightRun>(f);
+  long allocations = 0;
+  for (auto _ : state) {
+    if (run->manoeuvre_ended()) {
+      state.PauseTiming();
+      run->next();
+      if (run->done()) run = std::make_unique<FlightRun>(f);
+      state.ResumeTiming();
+    }
+    const long before = g_allocations.load(std::memory_order_relaxed);
+    run->step();
+    allocations += g_allocations.load(std::memory_order_relaxed) - before;
+    benchmark::DoNotOptimize(run->state());
+  }
+  state.SetItemsProcessed(state.iterations());
+  // A manoeuvre's end (its record, the holds) allocates once per manoeuvre,
+  // not per step: the counter shows that share.
+  state.counters["allocs_per_step"] =
+      static_cast<double>(allocations) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_FlightStepAppendixE)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
