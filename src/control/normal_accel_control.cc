@@ -18,32 +18,36 @@ void require_speed(double tas_mps, const char* field) {
   }
 }
 
-// The factors of eq. 20 that depend on the flight condition and not on the
-// normal acceleration: a band's two limits share them.
-struct SteadyStickCondition {
-  double level_flight_g;        // cos γ cos φ
-  double feedback_per_g_degps;  // 4 + g rd / V
-};
-
-SteadyStickCondition steady_stick_condition(double climb_angle_rad, double bank_rad,
-                                            double tas_mps) {
-  require_speed(tas_mps, "tas_mps");
-  return {std::cos(climb_angle_rad) * std::cos(bank_rad),
-          kCompositeFeedbackPerG_degps + kGravity_mps2 * kDegPerRad / tas_mps};
-}
-
 double steady_state_stick_lon(double normal_accel_g, const SteadyStickCondition& condition) {
   const double incremental_g = normal_accel_g - condition.level_flight_g;
   return -incremental_g / kPitchRateDemandPerStick_degps *
          condition.feedback_per_g_degps;  // eq. 20
 }
 
+SteadyStickCondition condition_at(double climb_angle_rad, double bank_rad, double tas_mps) {
+  return steady_stick_condition(std::cos(climb_angle_rad), std::cos(bank_rad), tas_mps);
+}
+
+void require_ordered(double normal_accel_min_g, double normal_accel_max_g) {
+  if (!(normal_accel_min_g <= normal_accel_max_g)) {
+    throw InputError({"normal-acceleration control", "normal_accel_min_g",
+                      std::to_string(normal_accel_min_g),
+                      "at most normal_accel_max_g = " + std::to_string(normal_accel_max_g), ""});
+  }
+}
+
 }  // namespace
+
+SteadyStickCondition steady_stick_condition(double cos_climb_angle, double cos_bank,
+                                            double tas_mps) {
+  require_speed(tas_mps, "tas_mps");
+  return {cos_climb_angle * cos_bank,
+          kCompositeFeedbackPerG_degps + kGravity_mps2 * kDegPerRad / tas_mps};
+}
 
 double steady_state_stick_lon(double normal_accel_g, double climb_angle_rad, double bank_rad,
                               double tas_mps) {
-  return steady_state_stick_lon(normal_accel_g,
-                                steady_stick_condition(climb_angle_rad, bank_rad, tas_mps));
+  return steady_state_stick_lon(normal_accel_g, condition_at(climb_angle_rad, bank_rad, tas_mps));
 }
 
 double alpha_reference_for_normal_accel(double normal_accel_ref_g, double tas_mps,
@@ -68,14 +72,16 @@ double banked_stick_limit(double normal_accel_limit_g, double climb_angle_rad, d
 
 StickLonBounds normal_accel_stick_bounds(double normal_accel_min_g, double normal_accel_max_g,
                                          double climb_angle_rad, double bank_rad, double tas_mps) {
-  if (!(normal_accel_min_g <= normal_accel_max_g)) {
-    throw InputError({"normal-acceleration control", "normal_accel_min_g",
-                      std::to_string(normal_accel_min_g),
-                      "at most normal_accel_max_g = " + std::to_string(normal_accel_max_g), ""});
-  }
+  require_ordered(normal_accel_min_g, normal_accel_max_g);
+  // Both limits are banked_stick_limit's eq. 20 in one condition.
+  return normal_accel_stick_bounds(normal_accel_min_g, normal_accel_max_g,
+                                   condition_at(climb_angle_rad, bank_rad, tas_mps));
+}
+
+StickLonBounds normal_accel_stick_bounds(double normal_accel_min_g, double normal_accel_max_g,
+                                         const SteadyStickCondition& condition) {
+  require_ordered(normal_accel_min_g, normal_accel_max_g);
   // More g needs more aft (negative) stick: a_n,max bounds the stick below.
-  // Both are banked_stick_limit's eq. 20 in one condition.
-  const SteadyStickCondition condition = steady_stick_condition(climb_angle_rad, bank_rad, tas_mps);
   return {steady_state_stick_lon(normal_accel_max_g, condition),
           steady_state_stick_lon(normal_accel_min_g, condition)};
 }

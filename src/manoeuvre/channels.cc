@@ -27,6 +27,8 @@ Measured measure(const AircraftState& state, const AircraftDerivative& derivativ
   m.bank_rate_radps = rate.phi_rad;
   m.track_heading_rad = x.psiw_rad;
   m.mach = derivative.outputs.mach;
+  m.cos_gamma = derivative.outputs.airframe.trig.gammaw.c;
+  m.cos_bank = derivative.outputs.airframe.trig.phi.c;
   return m;
 }
 

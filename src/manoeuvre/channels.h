@@ -36,6 +36,10 @@ struct Measured {
   double bank_rate_radps = 0.0;
   double track_heading_rad = 0.0;
   double mach = 0.0;
+  // cos γ and cos φ as the airframe's evaluation at the state computed them
+  // (equal to std::cos of gamma_rad and bank_rad), for eq. 20's limits.
+  double cos_gamma = 1.0;
+  double cos_bank = 1.0;
 };
 
 Measured measure(const AircraftState& state, const AircraftDerivative& derivative);

@@ -80,7 +80,7 @@ class AltitudeChange final : public GeneratorBase {
     const ReferenceSample altitude_ref = altitude_filter_.step(preliminary, c.dt_s);  // eq. 37
     ManoeuvreCommand command{start_inputs(), {}};
     double bank_ref = 0.0;
-    double bank_for_limit = 0.0;
+    double cos_bank_for_limit = 1.0;  // cos 0: wings level until the turn
     if (turn_) {
       const double climbed_m =
           std::copysign(1.0, p_.altitude_change_m) * (m.altitude_m - m0.altitude_m);
@@ -90,7 +90,7 @@ class AltitudeChange final : public GeneratorBase {
       const TurnReferenceOutput turn =
           turn_->step(c.time_s, c.dt_s, manoeuvre_detail::turn_measurement(m));
       bank_ref = turn.bank_rad;
-      bank_for_limit = m.bank_rad;  // eq. 47: the aircraft's bank
+      cos_bank_for_limit = m.cos_bank;  // eq. 47: the aircraft's bank
       command.inputs.stick_lat =
           bank_->step(manoeuvre_detail::bank_input(bank_ref, turn.bank_rate_radps, m), c.dt_s);
       command.references.phi_rad = bank_ref;
@@ -98,7 +98,8 @@ class AltitudeChange final : public GeneratorBase {
     }
     // Eqs. 25 / 47: the stick that would settle at a_n,max and a_n,min.
     const StickLonBounds bounds = normal_accel_stick_bounds(
-        p_.normal_accel_min_g, p_.normal_accel_max_g, m.gamma_rad, bank_for_limit, m.tas_mps);
+        p_.normal_accel_min_g, p_.normal_accel_max_g,
+        steady_stick_condition(m.cos_gamma, cos_bank_for_limit, m.tas_mps));
     command.inputs.stick_lon = altitude_->step(
         manoeuvre_detail::altitude_input(altitude_ref.value, altitude_ref.rate, bank_ref, m),
         c.dt_s, bounds);
@@ -149,7 +150,8 @@ class DiveClimb final : public GeneratorBase {
     const Measured& m0 = start_measured();
     const ReferenceSample gamma_ref = reference_->step(c.time_s, c.dt_s, m.altitude_m, m.tas_mps);
     const StickLonBounds bounds = normal_accel_stick_bounds(
-        spec_.normal_accel_min_g, spec_.normal_accel_max_g, m.gamma_rad, 0.0, m.tas_mps);  // eq. 25
+        spec_.normal_accel_min_g, spec_.normal_accel_max_g,
+        steady_stick_condition(m.cos_gamma, 1.0, m.tas_mps));  // eq. 25, wings level
     ManoeuvreCommand command{start_inputs(), {}};
     command.inputs.stick_lon =
         climb_->step(manoeuvre_detail::climb_angle_input(gamma_ref.value, m), c.dt_s, bounds);

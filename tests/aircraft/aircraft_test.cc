@@ -320,6 +320,7 @@ TEST_CASE("the FCS reads the airframe's sines and cosines, equal to its own") {
     REQUIRE(t.alpha.s == sin_of(s.airframe.alpha_rad));
     REQUIRE(t.alpha.c == cos_of(s.airframe.alpha_rad));
     REQUIRE(t.phi.s == sin_of(s.airframe.phi_rad));
+    REQUIRE(t.phi.c == cos_of(s.airframe.phi_rad));  // the manoeuvres' eq. 47 reads it
     REQUIRE(t.theta.c == cos_of(s.airframe.theta_rad));
     REQUIRE(t.psi.s == sin_of(s.airframe.psi_rad));
     REQUIRE(t.gammaw.c == cos_of(s.airframe.gammaw_rad));

@@ -86,10 +86,18 @@ TEST_CASE("the band's limits are eq. 47's stick at each limit, exactly",
         const StickLonBounds band = normal_accel_stick_bounds(-0.5, 3.7, gamma, bank, tas_mps);
         CHECK(band.lower == banked_stick_limit(3.7, gamma, bank, tas_mps));
         CHECK(band.upper == banked_stick_limit(-0.5, gamma, bank, tas_mps));
+        // From the cosines, as a manoeuvre forms it from the airframe's.
+        const StickLonBounds from_cosines = normal_accel_stick_bounds(
+            -0.5, 3.7, steady_stick_condition(std::cos(gamma), std::cos(bank), tas_mps));
+        CHECK(from_cosines.lower == band.lower);
+        CHECK(from_cosines.upper == band.upper);
       }
     }
   }
   CHECK_THROWS_AS(normal_accel_stick_bounds(0.0, 4.0, 0.0, 0.0, 0.0), InputError);
+  CHECK_THROWS_AS(steady_stick_condition(1.0, 1.0, 0.0), InputError);
+  CHECK_THROWS_AS(normal_accel_stick_bounds(2.0, 1.0, steady_stick_condition(1.0, 1.0, 200.0)),
+                  InputError);
 }
 
 }  // namespace f111

@@ -52,6 +52,23 @@ double banked_stick_limit(double normal_accel_limit_g, double climb_angle_rad, d
 StickLonBounds normal_accel_stick_bounds(double normal_accel_min_g, double normal_accel_max_g,
                                          double climb_angle_rad, double bank_rad, double tas_mps);
 
+// The factors of eq. 20 set by the flight condition, not by the normal
+// acceleration, which a band's two limits share.
+struct SteadyStickCondition {
+  double level_flight_g = 1.0;        // cos γ cos φ
+  double feedback_per_g_degps = 0.0;  // 4 + g rd / V
+};
+
+// From cos γ and cos φ, for a caller that has them (the airframe's
+// evaluation of the state computes both); std::cos of the angles gives the
+// angle functions' values exactly. Throws InputError unless V > 0.
+SteadyStickCondition steady_stick_condition(double cos_climb_angle, double cos_bank,
+                                            double tas_mps);
+
+// normal_accel_stick_bounds in a condition already formed.
+StickLonBounds normal_accel_stick_bounds(double normal_accel_min_g, double normal_accel_max_g,
+                                         const SteadyStickCondition& condition);
+
 // Eq. 67's one-sided band: only the lower bound from a_n,max.
 StickLonBounds normal_accel_upper_limit_bounds(double normal_accel_max_g, double climb_angle_rad,
                                                double bank_rad, double tas_mps);
