@@ -165,6 +165,22 @@ AircraftState step_in(const AircraftModel& model, const AirMass& air, const AirM
   return rk4_step(model, state, inputs, t_s, dt_s, motion, scratch);
 }
 
+// step_in's state, or `state` itself with the reason when the model
+// throws. Returned, not assigned, so that the step's result is built in
+// place rather than copied over a default state.
+AircraftState step_or_failure(const AircraftModel& model, const AirMass& air,
+                              const AirMassState& air_state, double t_s, double dt_s,
+                              const AircraftState& state, const PilotInputs& inputs,
+                              AircraftScratch& scratch, const AircraftOutputs& at_state,
+                              std::optional<std::string>& failure) {
+  try {
+    return step_in(model, air, air_state, t_s, dt_s, state, inputs, scratch, at_state);
+  } catch (const ComputationError& error) {
+    failure = error.what();
+    return state;
+  }
+}
+
 struct Clock {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   double seconds() const {
@@ -504,15 +520,14 @@ FlightStatus Flight::integrate(const ManoeuvreCommand& command) {
   if (observer_ != nullptr && observer_->stop_requested()) {
     return fail(FlightStatus::kInterrupted, "interrupted at the host's request");
   }
-  AircraftState next;
-  try {
-    // derivatives[current] holds the outputs at p_.state (evaluated after
-    // the previous step, or at reset): a still-air step's first stage
-    // reuses them.
-    next = step_in(*model_, air_mass_, p_.air_mass, p_.time_s, dt_s_, p_.state, p_.inputs,
-                   p_.scratch, p_.derivatives[p_.current].outputs);
-  } catch (const ComputationError& error) {
-    return classify_step_failure(p_.state, error.what());
+  // derivatives[current] holds the outputs at p_.state (evaluated after the
+  // previous step, or at reset): a still-air step's first stage reuses them.
+  std::optional<std::string> step_failure;
+  const AircraftState next =
+      step_or_failure(*model_, air_mass_, p_.air_mass, p_.time_s, dt_s_, p_.state, p_.inputs,
+                      p_.scratch, p_.derivatives[p_.current].outputs, step_failure);
+  if (step_failure) {
+    return classify_step_failure(p_.state, *step_failure);
   }
   if (const FlightStatus verdict = check_next(next); verdict != FlightStatus::kFlying) {
     return verdict;
