@@ -62,10 +62,8 @@ double ReferenceRate::update(double reference, std::optional<double> supplied_ra
   return supplied_rate.value_or(differenced);
 }
 
-void require_time_step(double dt_s, const char* source) {
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
-    throw InputError({source, "dt_s", std::to_string(dt_s), "a finite step > 0 s", ""});
-  }
+void throw_bad_time_step(double dt_s, const char* source) {
+  throw InputError({source, "dt_s", std::to_string(dt_s), "a finite step > 0 s", ""});
 }
 
 }  // namespace f111

@@ -31,9 +31,15 @@ Bracket bracket(const std::array<double, N>& axis, double value) {
 
 double lerp(double a, double b, double fraction) { return a + fraction * (b - a); }
 
+[[noreturn]] void throw_non_finite(const char* name) {
+  throw ComputationError(std::string("gain schedule: non-finite ") + name);
+}
+
+// The check inlines (every evaluation schedules the gains); the message is
+// built out of line.
 void require_finite(double value, const char* name) {
-  if (!std::isfinite(value)) {
-    throw ComputationError(std::string("gain schedule: non-finite ") + name);
+  if (!std::isfinite(value)) [[unlikely]] {
+    throw_non_finite(name);
   }
 }
 

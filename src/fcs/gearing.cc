@@ -13,16 +13,15 @@ double odd(double stick_lat, double magnitude) { return std::copysign(magnitude,
 
 bool inside_detent(double stick_lat) { return std::abs(stick_lat) <= kLateralStickDetent; }
 
-}  // namespace
-
-double roll_rate_demand_degps(double stick_lat) {
+// The laws, internal so that the gearing of every evaluation inlines them.
+double roll_rate_demand(double stick_lat) {
   if (inside_detent(stick_lat)) {
     return odd(stick_lat, kRollRateDemandCurvature_degps * stick_lat * stick_lat);  // C3
   }
   return odd(stick_lat, kRollRateDemandMax_degps);  // C6
 }
 
-double aileron_demand_deg(double stick_lat) {
+double aileron_demand(double stick_lat) {
   if (inside_detent(stick_lat)) {
     return kAileronPerStickInner_deg * stick_lat;  // C4
   }
@@ -30,12 +29,18 @@ double aileron_demand_deg(double stick_lat) {
              kAileronPerStickOuter_deg * std::abs(stick_lat) - kAileronOuterOffset_deg);  // C7
 }
 
-double spoiler_demand_deg(double stick_lat) {
+double spoiler_demand(double stick_lat) {
   if (inside_detent(stick_lat)) {
     return odd(stick_lat, kSpoilerDemandCurvature_deg * stick_lat * stick_lat);  // C5
   }
   return odd(stick_lat, kSpoilerDemandMax_deg);  // C8
 }
+
+}  // namespace
+
+double roll_rate_demand_degps(double stick_lat) { return roll_rate_demand(stick_lat); }
+double aileron_demand_deg(double stick_lat) { return aileron_demand(stick_lat); }
+double spoiler_demand_deg(double stick_lat) { return spoiler_demand(stick_lat); }
 
 PilotDemands gearing(const PilotInputs& inputs, const FcsConfig& config) {
   return gearing_of_clamped(clamp_pilot_inputs(inputs), config);
@@ -45,9 +50,9 @@ PilotDemands gearing_of_clamped(const PilotInputs& u, const FcsConfig& config) {
   PilotDemands demands;
   demands.pitch_rate_demand_degps = kPitchRateDemandPerStick_degps * u.stick_lon;  // C1
   demands.elevator_demand_deg = kElevatorPerStick_deg * u.stick_lon;               // C2
-  demands.roll_rate_demand_degps = roll_rate_demand_degps(u.stick_lat);
-  demands.aileron_demand_deg = aileron_demand_deg(u.stick_lat);
-  demands.spoiler_demand_deg = spoilers_active(config) ? spoiler_demand_deg(u.stick_lat) : 0.0;
+  demands.roll_rate_demand_degps = roll_rate_demand(u.stick_lat);
+  demands.aileron_demand_deg = aileron_demand(u.stick_lat);
+  demands.spoiler_demand_deg = spoilers_active(config) ? spoiler_demand(u.stick_lat) : 0.0;
   demands.rudder_demand_deg = kRudderPerPedal_deg * u.pedal;  // C9
   return demands;
 }

@@ -279,6 +279,7 @@ Flight::Flight(std::shared_ptr<const AircraftModel> model, const AircraftState& 
       options_(validated(std::move(options))),
       dt_s_(1.0 / options_.simulation_rate_hz),
       air_mass_(options_.environment, dt_s_, model_->config().geometry.wing_span_m) {
+  still_air_ = air_mass_.still();
   output_every_ = std::llround(options_.simulation_rate_hz / options_.output_rate_hz);
   empty_mass_kg_ = model_->full_database().empty_mass_kg();
   alpha_range_deg_ = model_->database().alpha_range_deg();
@@ -535,7 +536,7 @@ FlightStatus Flight::integrate(const ManoeuvreCommand& command) {
   const double next_time_s = p_.time_origin_s + static_cast<double>(p_.step + 1) * dt_s_;
   AircraftDerivative& spare = p_.derivatives[1 - p_.current];
   try {
-    if (air_mass_.still()) {
+    if (still_air_) {
       evaluate(*model_, next, p_.inputs, p_.scratch, spare);
     } else {
       // The air over the next step, from the state this one ended in; kept
@@ -616,7 +617,7 @@ void Flight::interrupt(const std::string& reason) {
 Sample Flight::sample() const {
   Sample s = make_sample(p_.time_s, static_cast<int>(p_.records.size()), p_.state, p_.inputs,
                          p_.derivative().outputs, p_.references);
-  if (!air_mass_.still()) {
+  if (!still_air_) {
     const TurbulenceSample turbulence = turbulence_at(air_mass_, p_.air_mass, p_.time_s);
     s.turbulence_mps = turbulence.velocity_mps;
     s.turbulence_rates_radps = turbulence.rates_radps;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <optional>
 
 #include "f111/fcs/pilot_inputs.h"
@@ -80,7 +81,15 @@ class ReferenceRate {
   std::optional<double> previous_;
 };
 
-// Throws InputError unless dt_s is finite and positive.
-void require_time_step(double dt_s, const char* source);
+// Throws InputError naming `source` for a bad step (out of line).
+[[noreturn]] void throw_bad_time_step(double dt_s, const char* source);
+
+// Throws InputError unless dt_s is finite and positive. Inline: every
+// controller checks its step, every step.
+inline void require_time_step(double dt_s, const char* source) {
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) [[unlikely]] {
+    throw_bad_time_step(dt_s, source);
+  }
+}
 
 }  // namespace f111

@@ -287,6 +287,7 @@ class Flight {
   FlightOptions options_;
   double dt_s_ = 1.0 / 60.0;
   AirMass air_mass_;
+  bool still_air_ = true;  // air_mass_.still(), asked every step
   std::int64_t output_every_ = 1;
   double empty_mass_kg_ = 0.0;
   TableRange alpha_range_deg_;  // the database's α range, checked every step
