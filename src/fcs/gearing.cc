@@ -46,14 +46,14 @@ PilotDemands gearing(const PilotInputs& inputs, const FcsConfig& config) {
   return gearing_of_clamped(clamp_pilot_inputs(inputs), config);
 }
 
-PilotDemands gearing_of_clamped(const PilotInputs& u, const FcsConfig& config) {
+PilotDemands gearing_of_clamped(const PilotInputs& clamped, const FcsConfig& config) {
   PilotDemands demands;
-  demands.pitch_rate_demand_degps = kPitchRateDemandPerStick_degps * u.stick_lon;  // C1
-  demands.elevator_demand_deg = kElevatorPerStick_deg * u.stick_lon;               // C2
-  demands.roll_rate_demand_degps = roll_rate_demand(u.stick_lat);
-  demands.aileron_demand_deg = aileron_demand(u.stick_lat);
-  demands.spoiler_demand_deg = spoilers_active(config) ? spoiler_demand(u.stick_lat) : 0.0;
-  demands.rudder_demand_deg = kRudderPerPedal_deg * u.pedal;  // C9
+  demands.pitch_rate_demand_degps = kPitchRateDemandPerStick_degps * clamped.stick_lon;  // C1
+  demands.elevator_demand_deg = kElevatorPerStick_deg * clamped.stick_lon;               // C2
+  demands.roll_rate_demand_degps = roll_rate_demand(clamped.stick_lat);
+  demands.aileron_demand_deg = aileron_demand(clamped.stick_lat);
+  demands.spoiler_demand_deg = spoilers_active(config) ? spoiler_demand(clamped.stick_lat) : 0.0;
+  demands.rudder_demand_deg = kRudderPerPedal_deg * clamped.pedal;  // C9
   return demands;
 }
 
