@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "f111/aircraft/state_vector.h"
 #include "f111/common/error.h"
 #include "f111/common/units.h"
 #include "f111/fcs/gain_schedule.h"
@@ -55,8 +56,8 @@ void require_in_domain(const AirframeState& airframe) {
 void remove_wind_from_accelerometers(const AirframeState& airframe,
                                      const AirframeDerivatives& motion, FcsSensors& sensors) {
   const BodyVector& f = motion.wind_specific_force_body_mps2;
-  const double sa = std::sin(airframe.alpha_rad), ca = std::cos(airframe.alpha_rad);
-  const double sb = std::sin(airframe.beta_rad), cb = std::cos(airframe.beta_rad);
+  const double sa = motion.trig.alpha.s, ca = motion.trig.alpha.c;
+  const double sb = motion.trig.beta.s, cb = motion.trig.beta.c;
   const double along_zs = -sa * f.x + ca * f.z;
   const double along_yw = -ca * sb * f.x + cb * f.y - sa * sb * f.z;
   sensors.alpha_dot_radps -= along_zs / (airframe.tas_mps * cb);
@@ -80,6 +81,15 @@ FcsSensors sense(const AirframeState& airframe, const AirframeDerivatives& motio
   return sensors;
 }
 
+// The sensed angles are the airframe's α, φ and θ, whose sines and cosines
+// the airframe equations computed already (std::sin and std::cos agree bit
+// for bit with the sincos the compiler merges them into).
+SensedAngleTrig sensed_trig(const AirframeDerivatives& motion) {
+  const AirframeStateTrig& t = motion.trig;
+  return {
+      .sin_alpha = t.alpha.s, .cos_alpha = t.alpha.c, .sin_phi = t.phi.s, .cos_theta = t.theta.c};
+}
+
 // Field by field over kFcsStateFields, unrolled at compile time so that
 // each member is addressed directly (and state is read field by field, not
 // copied whole just after it was stored).
@@ -95,6 +105,33 @@ FcsState add_scaled_fcs(const FcsState& state, double h, const FcsState& rate,
 
 FcsState add_scaled_fcs(const FcsState& state, double h, const FcsState& rate) {
   return add_scaled_fcs(state, h, rate, std::make_index_sequence<kFcsStateCount>{});
+}
+
+// RK4's combination of one part of the state in one pass, each field summed
+// as rk4_combination sums it: ((((x + dt/6 k1) + dt/3 k2) + dt/3 k3) + dt/6 k4).
+template <const auto& kFields, class Part, std::size_t... I>
+Part rk4_combination_of(const Part& x, double dt_s, const Part& k1, const Part& k2, const Part& k3,
+                        const Part& k4, std::index_sequence<I...> /*fields*/) {
+  const double sixth = dt_s / 6.0;
+  const double third = dt_s / 3.0;
+  Part out;
+  ((out.*kFields[I].member = x.*kFields[I].member + sixth * (k1.*kFields[I].member) +
+                             third * (k2.*kFields[I].member) + third * (k3.*kFields[I].member) +
+                             sixth * (k4.*kFields[I].member)),
+   ...);
+  return out;
+}
+
+// rk4_combination(x, dt_s, k1, k2, k3, k4, add_scaled), bit for bit, without
+// the three intermediate states.
+AircraftState aircraft_rk4_combination(const AircraftState& x, double dt_s, const AircraftState& k1,
+                                       const AircraftState& k2, const AircraftState& k3,
+                                       const AircraftState& k4) {
+  return {rk4_combination_of<kAirframeStateFields>(x.airframe, dt_s, k1.airframe, k2.airframe,
+                                                   k3.airframe, k4.airframe,
+                                                   std::make_index_sequence<kAirframeStateCount>{}),
+          rk4_combination_of<kFcsStateFields>(x.fcs, dt_s, k1.fcs, k2.fcs, k3.fcs, k4.fcs,
+                                              std::make_index_sequence<kFcsStateCount>{})};
 }
 
 }  // namespace
@@ -123,9 +160,11 @@ FcsConfig unscheduled_fcs_config(const AircraftConfig& config) {
 // producer stored it field by field costs a store-forwarding stall per
 // copy, which on this path added up to more than the copies themselves.
 // `air_mass` is null in still air (and for a still motion: the report's path).
+// `o` is null where nobody reads the outputs (RK4's later stages): the same
+// rates, without the copies.
 AircraftState rates_and_outputs(const AircraftModel& model, const AircraftState& state,
                                 const PilotInputs& inputs, const AirMassMotion* air_mass,
-                                AircraftScratch& scratch, AircraftOutputs& o) {
+                                AircraftScratch& scratch, AircraftOutputs* o) {
   const AirframeState& airframe = state.airframe;
   const AircraftConfig& config = model.config();
   require_in_domain(airframe);
@@ -156,9 +195,12 @@ AircraftState rates_and_outputs(const AircraftModel& model, const AircraftState&
   if (air_mass != nullptr && is_still(*air_mass)) {
     air_mass = nullptr;
   }
+  const AirframeEvaluation what =
+      o == nullptr ? AirframeEvaluation::kRatesOnly : AirframeEvaluation::kFull;
   const AirframeDerivatives motion =
-      air_mass == nullptr ? airframe_derivatives(airframe, forces, config.geometry)
-                          : airframe_derivatives(airframe, forces, config.geometry, *air_mass);
+      air_mass == nullptr
+          ? airframe_derivatives(airframe, forces, config.geometry, what)
+          : airframe_derivatives(airframe, forces, config.geometry, *air_mass, what);
 
   // The CAS gains follow the instantaneous Mach number and altitude (§2.2.2).
   const FcsConfig fcs_config = schedule_gains(fcs_base, mach, airframe.altitude_m);
@@ -166,20 +208,23 @@ AircraftState rates_and_outputs(const AircraftModel& model, const AircraftState&
   if (air_mass != nullptr) {
     remove_wind_from_accelerometers(airframe, motion, sensors);
   }
-  const FcsSignals signals = fcs_signals(state.fcs, inputs, sensors, fcs_config);
+  const FcsSignals signals =
+      fcs_signals(state.fcs, inputs, sensors, sensed_trig(motion), fcs_config);
 
-  o.air = air;
-  o.mach = mach;
-  o.dynamic_pressure_Pa = forces.dynamic_pressure_Pa;
-  o.condition = condition;
-  o.aero = forces.aero;
-  o.propulsion = forces.propulsion;
-  o.mass_properties = forces.mass_properties;
-  o.surfaces = deflections;
-  o.fcs_config = fcs_config;
-  o.fcs = signals;
-  o.airframe = motion;
-  o.air_mass = air_mass == nullptr ? AirMassMotion{} : *air_mass;
+  if (o != nullptr) {
+    o->air = air;
+    o->mach = mach;
+    o->dynamic_pressure_Pa = forces.dynamic_pressure_Pa;
+    o->condition = condition;
+    o->aero = forces.aero;
+    o->propulsion = forces.propulsion;
+    o->mass_properties = forces.mass_properties;
+    o->surfaces = deflections;
+    o->fcs_config = fcs_config;
+    o->fcs = signals;
+    o->airframe = motion;
+    o->air_mass = air_mass == nullptr ? AirMassMotion{} : *air_mass;
+  }
 
   AirframeState airframe_rates = motion.rates;
   if (!config.burn_fuel) {
@@ -199,7 +244,8 @@ AircraftState rates_and_outputs(const AircraftModel& model, const AircraftState&
 AircraftState rates_for_inputs(const AircraftModel& model, const AircraftState& state,
                                const PilotInputs& inputs, const AircraftOutputs& at_state) {
   const FcsSensors sensors = sense(state.airframe, at_state.airframe);
-  const FcsSignals signals = fcs_signals(state.fcs, inputs, sensors, at_state.fcs_config);
+  const FcsSignals signals =
+      fcs_signals(state.fcs, inputs, sensors, sensed_trig(at_state.airframe), at_state.fcs_config);
   AirframeState airframe_rates = at_state.airframe.rates;
   if (!model.config().burn_fuel) {
     airframe_rates.mass_kg = 0.0;
@@ -212,18 +258,17 @@ AircraftState rates_for_inputs(const AircraftModel& model, const AircraftState& 
 
 void evaluate(const AircraftModel& model, const AircraftState& state, const PilotInputs& inputs,
               AircraftScratch& scratch, AircraftDerivative& out) {
-  out.rates = rates_and_outputs(model, state, inputs, nullptr, scratch, out.outputs);
+  out.rates = rates_and_outputs(model, state, inputs, nullptr, scratch, &out.outputs);
 }
 
 void evaluate(const AircraftModel& model, const AircraftState& state, const PilotInputs& inputs,
               const AirMassMotion& motion, AircraftScratch& scratch, AircraftDerivative& out) {
-  out.rates = rates_and_outputs(model, state, inputs, &motion, scratch, out.outputs);
+  out.rates = rates_and_outputs(model, state, inputs, &motion, scratch, &out.outputs);
 }
 
 AircraftState derivatives(const AircraftModel& model, const AircraftState& state,
                           const PilotInputs& inputs, AircraftScratch& scratch) {
-  AircraftOutputs outputs;
-  return rates_and_outputs(model, state, inputs, nullptr, scratch, outputs);
+  return rates_and_outputs(model, state, inputs, nullptr, scratch, nullptr);
 }
 
 AircraftState add_scaled(const AircraftState& state, double h, const AircraftState& rate) {
@@ -232,21 +277,18 @@ AircraftState add_scaled(const AircraftState& state, double h, const AircraftSta
 
 AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
                        const PilotInputs& inputs, double dt_s, AircraftScratch& scratch) {
-  // Every field of the outputs is overwritten, so one buffer serves the four stages.
-  AircraftOutputs outputs;
   auto derivative = [&](const AircraftState& x) {
-    return rates_and_outputs(model, x, inputs, nullptr, scratch, outputs);
+    return rates_and_outputs(model, x, inputs, nullptr, scratch, nullptr);
   };
   auto step = [](const AircraftState& x, double h, const AircraftState& dx) {
     return add_scaled(x, h, dx);
   };
-  return rk4_step(state, dt_s, derivative, step);
+  return rk4_step(state, dt_s, derivative, step, aircraft_rk4_combination);
 }
 
 AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
                        const PilotInputs& inputs, double dt_s, AircraftScratch& scratch,
                        const AircraftOutputs& at_state) {
-  AircraftOutputs outputs;
   // Outputs from moving air carry the wind's terms that a still-air step
   // must not reuse: then the first stage is evaluated in full.
   bool first_stage = is_still(at_state.air_mass);
@@ -255,21 +297,20 @@ AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
       first_stage = false;
       return rates_for_inputs(model, x, inputs, at_state);
     }
-    return rates_and_outputs(model, x, inputs, nullptr, scratch, outputs);
+    return rates_and_outputs(model, x, inputs, nullptr, scratch, nullptr);
   };
   auto step = [](const AircraftState& x, double h, const AircraftState& dx) {
     return add_scaled(x, h, dx);
   };
-  return rk4_step(state, dt_s, derivative, step);
+  return rk4_step(state, dt_s, derivative, step, aircraft_rk4_combination);
 }
 
 AircraftState rk4_step(const AircraftModel& model, const AircraftState& state,
                        const PilotInputs& inputs, double t_s, double dt_s,
                        const AirMassMotionAt& motion_at, AircraftScratch& scratch) {
-  AircraftOutputs outputs;
   auto derivative = [&](double stage_t_s, const AircraftState& x) {
     const AirMassMotion motion = motion_at(stage_t_s, x.airframe);
-    return rates_and_outputs(model, x, inputs, &motion, scratch, outputs);
+    return rates_and_outputs(model, x, inputs, &motion, scratch, nullptr);
   };
   auto step = [](const AircraftState& x, double h, const AircraftState& dx) {
     return add_scaled(x, h, dx);

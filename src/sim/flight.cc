@@ -83,6 +83,9 @@ const AircraftState& converged_state(const TrimSummary& trim) {
 
 // The first state that is not a number, if any.
 std::optional<std::size_t> first_non_finite(const AircraftState& state) {
+  if (all_finite(state)) {
+    return std::nullopt;
+  }
   const AircraftStateVector v = pack(state);
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v[i])) {
@@ -160,6 +163,22 @@ AircraftState step_in(const AircraftModel& model, const AirMass& air, const AirM
     return motion_at(air, air_state, stage_t_s, x.altitude_m);
   };
   return rk4_step(model, state, inputs, t_s, dt_s, motion, scratch);
+}
+
+// step_in's state, or `state` itself with the reason when the model
+// throws. Returned, not assigned, so that the step's result is built in
+// place rather than copied over a default state.
+AircraftState step_or_failure(const AircraftModel& model, const AirMass& air,
+                              const AirMassState& air_state, double t_s, double dt_s,
+                              const AircraftState& state, const PilotInputs& inputs,
+                              AircraftScratch& scratch, const AircraftOutputs& at_state,
+                              std::optional<std::string>& failure) {
+  try {
+    return step_in(model, air, air_state, t_s, dt_s, state, inputs, scratch, at_state);
+  } catch (const ComputationError& error) {
+    failure = error.what();
+    return state;
+  }
 }
 
 struct Clock {
@@ -260,8 +279,10 @@ Flight::Flight(std::shared_ptr<const AircraftModel> model, const AircraftState& 
       options_(validated(std::move(options))),
       dt_s_(1.0 / options_.simulation_rate_hz),
       air_mass_(options_.environment, dt_s_, model_->config().geometry.wing_span_m) {
+  still_air_ = air_mass_.still();
   output_every_ = std::llround(options_.simulation_rate_hz / options_.output_rate_hz);
   empty_mass_kg_ = model_->full_database().empty_mass_kg();
+  alpha_range_deg_ = model_->database().alpha_range_deg();
   reset(state, inputs, 0.0);
 }
 
@@ -500,15 +521,14 @@ FlightStatus Flight::integrate(const ManoeuvreCommand& command) {
   if (observer_ != nullptr && observer_->stop_requested()) {
     return fail(FlightStatus::kInterrupted, "interrupted at the host's request");
   }
-  AircraftState next;
-  try {
-    // derivatives[current] holds the outputs at p_.state (evaluated after
-    // the previous step, or at reset): a still-air step's first stage
-    // reuses them.
-    next = step_in(*model_, air_mass_, p_.air_mass, p_.time_s, dt_s_, p_.state, p_.inputs,
-                   p_.scratch, p_.derivatives[p_.current].outputs);
-  } catch (const ComputationError& error) {
-    return classify_step_failure(p_.state, error.what());
+  // derivatives[current] holds the outputs at p_.state (evaluated after the
+  // previous step, or at reset): a still-air step's first stage reuses them.
+  std::optional<std::string> step_failure;
+  const AircraftState next =
+      step_or_failure(*model_, air_mass_, p_.air_mass, p_.time_s, dt_s_, p_.state, p_.inputs,
+                      p_.scratch, p_.derivatives[p_.current].outputs, step_failure);
+  if (step_failure) {
+    return classify_step_failure(p_.state, *step_failure);
   }
   if (const FlightStatus verdict = check_next(next); verdict != FlightStatus::kFlying) {
     return verdict;
@@ -516,7 +536,7 @@ FlightStatus Flight::integrate(const ManoeuvreCommand& command) {
   const double next_time_s = p_.time_origin_s + static_cast<double>(p_.step + 1) * dt_s_;
   AircraftDerivative& spare = p_.derivatives[1 - p_.current];
   try {
-    if (air_mass_.still()) {
+    if (still_air_) {
       evaluate(*model_, next, p_.inputs, p_.scratch, spare);
     } else {
       // The air over the next step, from the state this one ended in; kept
@@ -550,7 +570,7 @@ FlightStatus Flight::check_next(const AircraftState& next) {
     return fail(FlightStatus::kGroundContact,
                 ground_contact_reason(p_.state, p_.derivative(), p_.time_s));
   }
-  const TableRange alpha = model_->database().alpha_range_deg();
+  const TableRange& alpha = alpha_range_deg_;
   const double alpha_deg = rad_to_deg(next.airframe.alpha_rad);
   if (alpha_deg < alpha.min || alpha_deg > alpha.max) {
     return fail(
@@ -597,7 +617,7 @@ void Flight::interrupt(const std::string& reason) {
 Sample Flight::sample() const {
   Sample s = make_sample(p_.time_s, static_cast<int>(p_.records.size()), p_.state, p_.inputs,
                          p_.derivative().outputs, p_.references);
-  if (!air_mass_.still()) {
+  if (!still_air_) {
     const TurbulenceSample turbulence = turbulence_at(air_mass_, p_.air_mass, p_.time_s);
     s.turbulence_mps = turbulence.velocity_mps;
     s.turbulence_rates_radps = turbulence.rates_radps;

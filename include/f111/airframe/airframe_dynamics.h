@@ -57,6 +57,18 @@ struct AeroForces {
   double side_N = 0.0;  // along y_s, = q̄ S Cy
 };
 
+// A sine and cosine of one angle.
+struct SinCos {
+  double s = 0.0;
+  double c = 1.0;
+};
+
+// The sines and cosines of the eight angle states, each computed once per
+// evaluation by the equations that read them (A3–A35, C39).
+struct AirframeStateTrig {
+  SinCos alpha, beta, phi, theta, psi, phiw, gammaw, psiw;
+};
+
 struct AirframeDerivatives {
   // d/dt of every state field, each in its field's unit per second, so that
   // add_scaled(state, h, rates) advances the state.
@@ -91,7 +103,17 @@ struct AirframeDerivatives {
   // The specific force the moving air adds to the air-relative translational
   // equations, −ω×u_g − C_bn Ẇ − u̇_g, in body axes, m/s².
   BodyVector wind_specific_force_body_mps2;
+
+  // The trigonometry of the state's angles these were computed with, for the
+  // rest of the same evaluation (the FCS's lateral acceleration, C39).
+  AirframeStateTrig trig;
 };
+
+// What an evaluation fills. kRatesOnly, for an integrator's intermediate
+// stages, leaves the report's outputs that no state rate reads at zero
+// (air_path_accelerations, normal_accel_g, both climb angles,
+// lateral_accel_g, aero_forces); every other field equals kFull's.
+enum class AirframeEvaluation { kFull, kRatesOnly };
 
 // Eqs A3–A36 and C39. Throws ComputationError where the equations are
 // singular: V ≤ 0, m ≤ 0, |β| ≥ 90°, θ or θw at ±90°, an implicit α̇/β̇
@@ -99,14 +121,16 @@ struct AirframeDerivatives {
 // Iyy ≤ 0.
 AirframeDerivatives airframe_derivatives(const AirframeState& state,
                                          const AirframeForcesInput& input,
-                                         const AirframeGeometry& geometry);
+                                         const AirframeGeometry& geometry,
+                                         AirframeEvaluation what = AirframeEvaluation::kFull);
 
 // The same in an air mass moving as `motion` says at this instant. Takes the
 // still-air path above exactly when is_still(motion).
 AirframeDerivatives airframe_derivatives(const AirframeState& state,
                                          const AirframeForcesInput& input,
                                          const AirframeGeometry& geometry,
-                                         const AirMassMotion& motion);
+                                         const AirMassMotion& motion,
+                                         AirframeEvaluation what = AirframeEvaluation::kFull);
 
 // state + h · rate, field by field: the step of explicit integrators.
 AirframeState add_scaled(const AirframeState& state, double h, const AirframeState& rate);
