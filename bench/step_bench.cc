@@ -131,6 +131,21 @@ class ManoeuvreRun {
   long k_ = 0;
 };
 
+// One timed step of `run`, its heap allocations added to `allocations`.
+template <class Run>
+void counted_step(Run& run, long& allocations) {
+  const long before = g_allocations.load(std::memory_order_relaxed);
+  run.step();
+  allocations += g_allocations.load(std::memory_order_relaxed) - before;
+  benchmark::DoNotOptimize(run.state());
+}
+
+void set_allocation_counter(benchmark::State& state, long allocations) {
+  state.SetItemsProcessed(state.iterations());
+  state.counters["allocs_per_step"] =
+      static_cast<double>(allocations) / static_cast<double>(state.iterations());
+}
+
 void step_manoeuvre(benchmark::State& state, std::size_t index, FirstStage first_stage) {
   const Fixture& f = fixture();
   // Manoeuvre 2 starts where manoeuvre 1 ends, as in the run.
@@ -150,14 +165,9 @@ void step_manoeuvre(benchmark::State& state, std::size_t index, FirstStage first
       run = std::make_unique<ManoeuvreRun>(f, index, start, inputs, first_stage);
       state.ResumeTiming();
     }
-    const long before = g_allocations.load(std::memory_order_relaxed);
-    run->step();
-    allocations += g_allocations.load(std::memory_order_relaxed) - before;
-    benchmark::DoNotOptimize(run->state());
+    counted_step(*run, allocations);
   }
-  state.SetItemsProcessed(state.iterations());
-  state.counters["allocs_per_step"] =
-      static_cast<double>(allocations) / static_cast<double>(state.iterations());
+  set_allocation_counter(state, allocations);
   state.counters["realtime_factor"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * ManoeuvreRun::kDt, benchmark::Counter::kIsRate);
 }
@@ -228,16 +238,11 @@ void BM_FlightStepAppendixE(benchmark::State& state) {
       if (run->done()) run = std::make_unique<FlightRun>(f);
       state.ResumeTiming();
     }
-    const long before = g_allocations.load(std::memory_order_relaxed);
-    run->step();
-    allocations += g_allocations.load(std::memory_order_relaxed) - before;
-    benchmark::DoNotOptimize(run->state());
+    counted_step(*run, allocations);
   }
-  state.SetItemsProcessed(state.iterations());
   // A manoeuvre's end (its record, the holds) allocates once per manoeuvre,
   // not per step: the counter shows that share.
-  state.counters["allocs_per_step"] =
-      static_cast<double>(allocations) / static_cast<double>(state.iterations());
+  set_allocation_counter(state, allocations);
 }
 BENCHMARK(BM_FlightStepAppendixE)->Unit(benchmark::kMicrosecond);
 
