@@ -35,9 +35,52 @@ json.dump(s, open(sys.argv[2], "w"))
 PY
 }
 
-long_flight() { # a level flight long enough to be interrupted (600 s of simulated time)
+long_flight() { # a level flight of 600 s simulated: run with --realtime, it lasts 600 s of wall time
   patched "$SCENARIOS/table08_throttle_step.json" long.json \
     "s['manoeuvres'][0]['duration_s'] = 600; s['manoeuvres'][0]['hold_s'] = 600"
+}
+
+# A level flight of 1e5 s simulated at 1 Hz output: 6e6 RK4 steps, over a minute
+# unpaced on this machine (~3 us a step at best), for commands without --realtime.
+very_long_flight() {
+  patched "$SCENARIOS/table08_throttle_step.json" long.json \
+    "s['output_rate_hz'] = 1; s['manoeuvres'][0]['duration_s'] = 1e5; s['manoeuvres'][0]['hold_s'] = 1e5"
+}
+
+# The signal tests' synchronisation (issue 25): wait until the flight has written
+# rows (so its signal handlers are installed), then check that it is still
+# running before signalling it. A flight that ended first fails the test with
+# that reason instead of passing or failing by luck.
+# wait_for_rows PID MIN_ROWS FILE-GLOB
+wait_for_rows() {
+  local pid=$1 want=$2 glob=$3
+  for _ in $(seq 600); do
+    kill -0 "$pid" 2> /dev/null || fail "the flight ended before it could be signalled: not synchronised"
+    # shellcheck disable=SC2086
+    [ "$(cat $glob 2> /dev/null | wc -l)" -gt "$want" ] && return 0
+    sleep 0.1
+  done
+  kill -KILL "$pid"
+  fail "no $want rows in $glob within 60 s"
+}
+
+# signal_and_wait PID SIG: signals a flight that is certainly running and waits
+# at most 30 s for it to end; sets `got` to its exit status.
+signal_and_wait() {
+  local pid=$1 sig=$2
+  kill -0 "$pid" 2> /dev/null || fail "the flight ended before SIG$sig: not synchronised"
+  kill -"$sig" "$pid"
+  for _ in $(seq 300); do
+    kill -0 "$pid" 2> /dev/null || break
+    sleep 0.1
+  done
+  if kill -0 "$pid" 2> /dev/null; then
+    kill -KILL "$pid"
+    wait "$pid"
+    fail "still running 30 s after SIG$sig: killed"
+  fi
+  wait "$pid"
+  got=$?
 }
 
 json_field() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
@@ -187,15 +230,10 @@ for i in range(20000): print(i, 250, 0, 1000)" > w.dat
     SIG=INT; WANT=130
     [ $CASE = sigterm_run ] && SIG=TERM && WANT=143
     long_flight
-    "$BIN" run long.json --out o > out.txt 2> err.txt &
+    "$BIN" run long.json --out o --realtime=1 > out.txt 2> err.txt &
     pid=$!
-    for _ in $(seq 600); do
-      [ -s o/all.csv ] && [ "$(wc -l < o/all.csv)" -gt 20 ] && break
-      sleep 0.1
-    done
-    kill -$SIG $pid
-    wait $pid
-    got=$?
+    wait_for_rows $pid 3 o/all.csv
+    signal_and_wait $pid $SIG
     cat err.txt
     [ $got -eq $WANT ] || fail "exit $got after SIG$SIG, wanted $WANT"
     [ "$(json_field o/summary.json "d['status']")" = interrupted ] || fail "summary.json status"
@@ -205,18 +243,13 @@ for i in range(20000): print(i, 250, 0, 1000)" > w.dat
       [ "$(wc -l < o/$f.csv)" -eq "$rows" ] || fail "$f.csv has not the rows of all.csv"
     done ;;
   sigint_batch)  # item 5 in a batch: the index lists every case, exit 130
-    long_flight
+    very_long_flight
     patched long.json m.json \
       "s = {'base': s, 'axes': [{'name': 'mass', 'pointer': '/aircraft/mass_kg', 'values': [28000, 29000, 30000, 31000]}]}"
     "$BIN" batch m.json --out b --jobs 1 > out.txt 2> err.txt &
     pid=$!
-    for _ in $(seq 600); do
-      ls b/*/all.csv > /dev/null 2>&1 && [ "$(cat b/*/all.csv | wc -l)" -gt 20 ] && break
-      sleep 0.1
-    done
-    kill -INT $pid
-    wait $pid
-    got=$?
+    wait_for_rows $pid 3 "b/*/all.csv"
+    signal_and_wait $pid INT
     cat out.txt err.txt | tail -5
     [ $got -eq 130 ] || fail "exit $got after SIGINT, wanted 130"
     [ "$(grep -c interrupted b/index.csv)" -eq 4 ] || fail "index.csv: $(cat b/index.csv)"
