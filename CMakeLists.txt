@@ -31,6 +31,9 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 # Batch runs fly their cases in parallel (src/batch, docs/batch.md).
 find_package(OpenMP REQUIRED)
+# `f111sim tune` searches gains with NLopt's derivative-free optimisers
+# (src/tune, docs/tuning.md).
+find_package(NLopt REQUIRED)
 
 # One component a folder. The lean core (physics, trim, control, manoeuvres,
 # tracks, the flight loop) goes into f111sim::core, whose public headers
@@ -109,7 +112,7 @@ add_library(f111sim::f111sim ALIAS f111sim)
 set_target_properties(f111sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(f111sim PUBLIC f111sim_core nlohmann_json::nlohmann_json)
 # Batch runs fly their cases in parallel (src/batch, docs/batch.md).
-target_link_libraries(f111sim PRIVATE fmt::fmt OpenMP::OpenMP_CXX)
+target_link_libraries(f111sim PRIVATE fmt::fmt OpenMP::OpenMP_CXX NLopt::nlopt)
 f111_set_warnings(f111sim)
 
 if(F111_BUILD_APP)

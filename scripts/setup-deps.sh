@@ -12,6 +12,7 @@ packages=(
   catch2                    # unit tests (v2 on Debian 12)
   libcli11-dev              # command-line parsing for the f111sim app
   libbenchmark-dev          # bench/ (Google Benchmark)
+  libnlopt-dev              # f111sim tune: NLopt's derivative-free optimisers (src/tune)
   python3                   # the CLI contract tests parse JSON output with it
   python3-jsonschema        # tests/scenario: shipped scenarios against docs/scenario.schema.json
   python3-matplotlib        # f111sim-plot: report-style figures of runs and studies (headless Agg)

@@ -21,5 +21,6 @@ void add_validate_command(CLI::App& parent, int* exit_status);
 void add_track_command(CLI::App& parent, int* exit_status);
 void add_batch_command(CLI::App& parent, int* exit_status);
 void add_export_command(CLI::App& parent, int* exit_status);
+void add_tune_command(CLI::App& parent, int* exit_status);
 
 }  // namespace f111::app

@@ -67,11 +67,12 @@ int main(int argc, char** argv) {
   add_track_command(app, &exit_status);
   add_batch_command(app, &exit_status);
   add_export_command(app, &exit_status);
+  add_tune_command(app, &exit_status);
 
   if (argc > 1 && argv[1][0] != '-' && !is_subcommand(app, argv[1])) {
     std::cerr
         << "f111sim: unknown command '" << argv[1]
-        << "'; commands: atmosphere, trim, linearize, run, validate, track, batch, export (see "
+        << "'; commands: atmosphere, trim, linearize, run, validate, track, batch, export, tune (see "
            "f111sim --help)\n";
     return kExitBadInput;
   }

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include "f111/io/flight_recorder.h"
 #include "f111/io/flightgear_fdm.h"
 #include "f111/io/summary_json.h"
+#include "f111/scenario/gain_schedule_file.h"
 #include "f111/scenario/scenario.h"
 #include "f111/scenario/scenario_flight.h"
 #include "f111/sim/pacer.h"
@@ -32,7 +34,35 @@ struct RunOptions {
   std::string acmi;                // Tacview file written from the outputs after the flight
   std::string flightgear;          // HOST:PORT for native-fdm packets
   std::optional<double> realtime;  // simulated seconds per wall second
+  std::string gains;               // "report", "tuned" or a schedule file; empty: the scenario's
 };
+
+// --gains replaces the scenario's "controller_gains"; a file is named from
+// the working directory, where the scenario's own key is relative to it.
+void apply_gains_option(const std::string& gains, Scenario& scenario) {
+  if (gains.empty()) {
+    return;
+  }
+  if (gains == kReportGainSchedule || gains == kTunedGainSchedule) {
+    scenario.controller_gains = gains;
+    return;
+  }
+  const std::filesystem::path file(gains);
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) {
+    throw option_error("--gains", gains, "report, tuned, or the path of a gain schedule file",
+                       "no such file");
+  }
+  scenario.controller_gains = std::filesystem::absolute(file).lexically_normal().string();
+}
+
+void print_gain_schedule(const GainScheduleIdentity& id) {
+  if (id.source.empty()) {
+    fmt::print("Gains: {} (Table 6, built in)\n", id.name);
+  } else {
+    fmt::print("Gains: {} ({}, {})\n", id.name, id.source, id.hash);
+  }
+}
 
 struct HostPort {
   std::string host;
@@ -191,6 +221,7 @@ int run(const RunOptions& options) {
     }
     scenario.simulation_rate_hz = *options.rate_hz;
   }
+  apply_gains_option(options.gains, scenario);
   const std::filesystem::path out_dir = options.out_dir;
   FlightPlan plan = make_flight_plan(scenario, options.data_dir);
   check_acmi_option(options.acmi);
@@ -211,6 +242,7 @@ int run(const RunOptions& options) {
     export_run_acmi(out_dir, options.acmi);
   }
   std::cout << summary.BriefReport();
+  print_gain_schedule(summary.gain_schedule);
   if (pacer) {
     std::cout << pacer->report().BriefReport();
   }
@@ -247,6 +279,10 @@ void add_run_commands(CLI::App& parent, int* exit_status) {
       ->expected(0, 1)
       ->default_str("1")
       ->check(finite_range(kMinRealTimeFactor, kMaxRealTimeFactor));
+  cmd->add_option("--gains", options->gains,
+                  "Controller gain schedule: report (Table 6 as printed), tuned (f111sim tune's\n"
+                  "for the database) or a schedule file; replaces the scenario's "
+                  "controller_gains\n(docs/gain_schedules.md)");
   cmd->add_option("--acmi", options->acmi,
                   "Also write a Tacview ACMI 2.2 file of the run (as f111sim export acmi)");
 }

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "bindings.h"
+#include "f111/common/data_path.h"
+#include "f111/scenario/gain_schedule_file.h"
 #include "columns.h"
 #include "f111/aircraft/state_vector.h"
 #include "f111/common/error.h"
@@ -159,6 +161,20 @@ EnvironmentOptions read_environment_dict(py::handle environment) {
   return read;
 }
 
+// "report" (Table 6, the C++ FlightOptions default), "tuned" (the shipped
+// data folder's schedule for the trim's database) or a schedule file.
+std::shared_ptr<const GainSchedule> flight_gain_schedule(const std::string& gains,
+                                                         const AircraftModel& model) {
+  const GainScheduleField field{"f111sim.Flight", "gains"};
+  if (gains == kReportGainSchedule) {
+    return resolve_gain_schedule(gains, {}, model.database().variant(), {}, field);
+  }
+  const std::filesystem::path data =
+      gains == kTunedGainSchedule ? default_data_dir() : std::filesystem::path{};
+  return resolve_gain_schedule(gains, data, model.database().variant(),
+                               std::filesystem::current_path(), field);
+}
+
 FlightOptions flight_options(double rate_hz, double output_rate_hz, const std::string& unflown_axes,
                              double transfer_time_constant_s, py::handle environment) {
   FlightOptions options;
@@ -218,16 +234,15 @@ void bind_flight(py::module_& module) {
   flight
       .def(py::init([](const TrimmedAircraft& trimmed, double rate_hz, double output_rate_hz,
                        const std::string& unflown_axes, double transfer_time_constant_s,
-                       bool record, py::object environment) {
-             return std::make_unique<PyFlight>(
-                 trimmed,
-                 flight_options(rate_hz, output_rate_hz, unflown_axes, transfer_time_constant_s,
-                                environment),
-                 record);
+                       bool record, py::object environment, const std::string& gains) {
+             FlightOptions options = flight_options(rate_hz, output_rate_hz, unflown_axes,
+                                                    transfer_time_constant_s, environment);
+             options.gain_schedule = flight_gain_schedule(gains, *trimmed.model);
+             return std::make_unique<PyFlight>(trimmed, std::move(options), record);
            }),
            py::arg("trim"), py::kw_only(), py::arg("rate_hz"), py::arg("output_rate_hz"),
            py::arg("unflown_axes"), py::arg("transfer_time_constant_s"), py::arg("record"),
-           py::arg("environment") = py::none())
+           py::arg("environment") = py::none(), py::arg("gains") = "report")
       .def(
           "step",
           [](PyFlight& self, long count, std::optional<double> stick_lon,

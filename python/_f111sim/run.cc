@@ -14,6 +14,7 @@
 #include "f111/common/error.h"
 #include "f111/io/flight_recorder.h"
 #include "f111/io/summary_json.h"
+#include "f111/scenario/gain_schedule_file.h"
 #include "f111/scenario/scenario.h"
 #include "f111/scenario/scenario_flight.h"
 #include "interrupt.h"
@@ -69,7 +70,23 @@ struct RunArguments {
   std::filesystem::path out_dir;
   std::filesystem::path data_dir;
   std::optional<double> rate_hz;
+  std::optional<std::string> gains;  // replaces the scenario's "controller_gains"
 };
+
+// As `f111sim run --gains`: a file is named from the working directory.
+void apply_gains(Scenario& scenario, const std::optional<std::string>& gains) {
+  if (!gains) return;
+  if (*gains == kReportGainSchedule || *gains == kTunedGainSchedule) {
+    scenario.controller_gains = *gains;
+    return;
+  }
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(*gains, error)) {
+    throw_argument_error("run", "gains", *gains,
+                         "\"report\", \"tuned\" or the path of a gain schedule file");
+  }
+  scenario.controller_gains = std::filesystem::absolute(*gains).lexically_normal().string();
+}
 
 struct FlownRun {
   nlohmann::json summary;
@@ -80,6 +97,7 @@ struct FlownRun {
 FlownRun fly_scenario(const RunArguments& arguments, InterruptPoll& poll) {
   Scenario scenario = read_scenario(arguments.scenario);
   apply_rate(scenario, arguments.rate_hz);
+  apply_gains(scenario, arguments.gains);
   FlightPlan plan = make_flight_plan(scenario, arguments.data_dir);
   auto observer = std::make_unique<RunObserver>(arguments.out_dir, poll);
   const FlightSummary summary = fly(plan, *observer);
@@ -89,9 +107,9 @@ FlownRun fly_scenario(const RunArguments& arguments, InterruptPoll& poll) {
 }
 
 py::dict run_scenario(py::handle scenario, py::handle out, py::handle data_dir,
-                      std::optional<double> rate_hz) {
+                      std::optional<double> rate_hz, std::optional<std::string> gains) {
   const RunArguments arguments{read_document_argument(scenario), optional_path(out),
-                               optional_path(data_dir), rate_hz};
+                               optional_path(data_dir), rate_hz, std::move(gains)};
   InterruptPoll poll(on_main_thread());
   FlownRun run;
   {
@@ -135,7 +153,7 @@ py::array owning_array(std::vector<double>&& values) {
 
 void bind_run(py::module_& module) {
   module.def("_run", run_scenario, py::arg("scenario"), py::kw_only(), py::arg("out"),
-             py::arg("data_dir"), py::arg("rate_hz"));
+             py::arg("data_dir"), py::arg("rate_hz"), py::arg("gains") = py::none());
   module.def("_validate", validate_scenario_argument, py::arg("scenario"));
   py::list names;
   for (const Column& column : all_columns()) names.append(py::str(std::string(column.name)));

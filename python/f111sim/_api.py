@@ -21,15 +21,17 @@ def trim(*, mass_kg, sweep_deg, altitude_ft, mach=None, tas_mps=None, database="
     return TrimResult(native)
 
 
-def run(scenario, out=None, *, data_dir=None, rate_hz=None):
+def run(scenario, out=None, *, data_dir=None, rate_hz=None, gains=None):
     """Flies a scenario: a path to a scenario file or a dict of the same
     JSON. With `out` the usual files (all.csv, the subset files,
     summary.json) are written there as `f111sim run --out` writes them.
     `data_dir` overrides the folder holding database/, `rate_hz` the
-    simulation rate. A flight that fails part-way returns normally with
+    simulation rate, `gains` the scenario's "controller_gains" ("report",
+    "tuned" or a schedule file; docs/gain_schedules.md). A flight that fails part-way returns normally with
     status "failed" (the samples up to the failure kept); Ctrl-C raises
     KeyboardInterrupt (with `out`, summary.json says "interrupted")."""
-    native = _f111sim._run(scenario, out=out, data_dir=data_dir, rate_hz=rate_hz)
+    native = _f111sim._run(scenario, out=out, data_dir=data_dir, rate_hz=rate_hz,
+                           gains=None if gains is None else os.fspath(gains))
     return RunResult(native["summary"], native["columns"], _f111sim.ALL_COLUMNS,
                      None if out is None else os.fspath(out))
 

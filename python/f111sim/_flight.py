@@ -1,5 +1,7 @@
 """f111sim.Flight: the steppable C++ f111::Flight (f111/sim/flight.h)."""
 
+import os
+
 from . import _f111sim
 from ._results import Fields, TrimResult, _dataframe
 
@@ -18,16 +20,20 @@ class Flight:
     fail loudly. One Flight per thread; Flights in different threads run in
     parallel. environment is a scenario's "environment" dict (wind, shear,
     gusts, turbulence; docs/scenarios.md); None is the report's still air.
+    gains is the controller gain schedule: "report" (Table 6, the default,
+    as in C++), "tuned" (the shipped schedule for the trim's database) or a
+    schedule file (docs/gain_schedules.md).
     """
 
     def __init__(self, trim, *, rate_hz=60.0, output_rate_hz=10.0, unflown_axes="held_controls",
-                 transfer_time_constant_s=1.0, record=True, environment=None):
+                 transfer_time_constant_s=1.0, record=True, environment=None, gains="report"):
         if not isinstance(trim, TrimResult):
             raise TypeError(f"Flight needs an f111sim.trim(...) result, got {type(trim).__name__}")
         self._native = _f111sim._Flight(trim._native, rate_hz=rate_hz,
                                         output_rate_hz=output_rate_hz, unflown_axes=unflown_axes,
                                         transfer_time_constant_s=transfer_time_constant_s,
-                                        record=record, environment=environment)
+                                        record=record, environment=environment,
+                                        gains=os.fspath(gains))
 
     def step(self, n=1, *, stick_lon=None, stick_lat=None, pedal=None, throttle=None):
         return self._native.step(n, stick_lon=stick_lon, stick_lat=stick_lat, pedal=pedal,

@@ -32,11 +32,22 @@ double AltitudeController::step(const AltitudeControllerInput& input, double dt_
                              gains_.climb_angle_per_deg * rad_to_deg(input.climb_angle_rad);
   double stick = altitude_bank_compensation(input.bank_ref_rad) * preliminary;
   if (gains_.turn_stick_feedforward) {
-    stick += turn_stick_feedforward(input.bank_ref_rad, input.climb_angle_rad, input.tas_mps);
+    stick += turn_stick_feedforward(led_bank_ref_rad(input.bank_ref_rad, dt_s),
+                                    input.climb_angle_rad, input.tas_mps);
   }
   return limit_stick_lon(stick, bounds);
 }
 
-void AltitudeController::reset() { reference_rate_.reset(); }
+double AltitudeController::led_bank_ref_rad(double bank_ref_rad, double dt_s) {
+  const double rate_radps =
+      previous_bank_ref_rad_ ? (bank_ref_rad - *previous_bank_ref_rad_) / dt_s : 0.0;
+  previous_bank_ref_rad_ = bank_ref_rad;
+  return bank_ref_rad + gains_.turn_feedforward_lead_s * rate_radps;
+}
+
+void AltitudeController::reset() {
+  reference_rate_.reset();
+  previous_bank_ref_rad_.reset();
+}
 
 }  // namespace f111

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "f111/common/units.h"
+#include "f111/control/gain_schedule.h"
 
 namespace f111 {
 
@@ -149,6 +150,19 @@ nlohmann::json environment_json(const FlightSummary& summary) {
   return out;
 }
 
+// The gains a manoeuvre flew with, keyed as a schedule file's (§3.3: held
+// for the manoeuvre).
+nlohmann::json gains_json(const ControllerGains& gains) {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t i = 0; i < kScheduledGainCount; ++i) {
+    out[std::string(scheduled_gain_names()[i])] = scheduled_gain(gains, i);
+  }
+  out["altitude_turn_stick_feedforward"] = gains.altitude.turn_stick_feedforward;
+  out["altitude_turn_feedforward_lead_s"] = gains.altitude.turn_feedforward_lead_s;
+  out["bank_integrate_near_reference_only"] = gains.bank.integrate_near_reference_only;
+  return out;
+}
+
 nlohmann::json to_json(const FlightSummary& summary, const nlohmann::json& scenario) {
   nlohmann::json out;
   if (summary.ok()) {
@@ -172,6 +186,13 @@ nlohmann::json to_json(const FlightSummary& summary, const nlohmann::json& scena
     out["failure"] = nullptr;
   }
   out["scenario"] = scenario;
+  // The schedule the gains came from (docs/gain_schedules.md).
+  out["controller_gains"] = {
+      {"name", summary.gain_schedule.name},
+      {"file", summary.gain_schedule.source.empty() ? nlohmann::json(nullptr)
+                                                    : nlohmann::json(summary.gain_schedule.source)},
+      {"hash", summary.gain_schedule.hash.empty() ? nlohmann::json(nullptr)
+                                                  : nlohmann::json(summary.gain_schedule.hash)}};
   out["environment"] = environment_json(summary);
   out["trim"] = to_json(summary.trim);
   out["manoeuvres"] = nlohmann::json::array();
@@ -180,6 +201,7 @@ nlohmann::json to_json(const FlightSummary& summary, const nlohmann::json& scena
                                  {"type", m.type},
                                  {"start_time_s", m.start_time_s},
                                  {"end_time_s", m.end_time_s},
+                                 {"gains", gains_json(m.gains)},
                                  {"end_state", sample_to_json(m.end)}});
   }
   nlohmann::json lookups = nlohmann::json::object();

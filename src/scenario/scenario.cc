@@ -14,6 +14,7 @@
 #include "f111/common/input_file.h"
 #include "f111/common/utc_time.h"
 #include "f111/database/aircraft_database.h"
+#include "f111/scenario/gain_schedule_file.h"
 #include "f111/scenario/manoeuvre_shapes.h"
 #include "f111/scenario/object_shape.h"
 #include "f111/trim/trim.h"
@@ -549,8 +550,13 @@ ObjectShape<Scenario> scenario_shape() {
       .number("simulation_rate_hz", &Scenario::simulation_rate_hz,
               NumberRange::between(S::kMinSimulationRate_hz, S::kMaxSimulationRate_hz), "Hz",
               Presence::kOptional, "integration steps per second (the report's program: 60)")
+      .text("controller_gains", &Scenario::controller_gains, Presence::kOptional,
+            "the controller gain schedule (docs/gain_schedules.md): \"report\" (Table 6 as "
+            "printed), \"tuned\" (made by f111sim tune for the database) or the path of a "
+            "schedule file, relative to the scenario; absent: \"tuned\" where the data folder "
+            "has one for the database, else \"report\"")
       .object("gain_overrides", &Scenario::gain_overrides, gain_overrides_shape(),
-              Presence::kOptional, "Controller gain overrides")
+              Presence::kOptional, "Controller gain overrides, applied over the schedule")
       .object("environment", &Scenario::environment, environment_shape(), Presence::kOptional,
               "The air mass: wind, shear, gusts, turbulence (absent: still air)")
       .field(manoeuvres_field(),
@@ -594,6 +600,28 @@ void check_data_dir(const Scenario& scenario, const std::filesystem::path& sourc
   }
 }
 
+// A "controller_gains" that names a file: the file must be a readable
+// schedule ("report" and "tuned" are resolved against the data folder when
+// the flight is planned, where --data-dir is known).
+void check_gain_schedule_file(const Scenario& scenario, const std::filesystem::path& source,
+                              std::vector<ScenarioProblem>& problems) {
+  const std::string& choice = scenario.controller_gains;
+  if (choice.empty() || choice == kReportGainSchedule || choice == kTunedGainSchedule) {
+    return;
+  }
+  std::filesystem::path file(choice);
+  if (file.is_relative()) {
+    file = (source.parent_path() / file).lexically_normal();
+  }
+  try {
+    (void)load_gain_schedule(file);
+  } catch (const InputError& error) {
+    add_problem(problems, "/controller_gains", error.what(),
+                "\"report\", \"tuned\" or a gain schedule file (docs/gain_schedules.md), "
+                "relative to the scenario");
+  }
+}
+
 bool has_problem_at(const std::vector<ScenarioProblem>& problems, const std::string& prefix) {
   for (const auto& p : problems) {
     if (p.path == prefix || p.path.rfind(prefix + "/", 0) == 0) {
@@ -627,6 +655,9 @@ Scenario read_document(const json& document, const std::filesystem::path* source
   scenario_shape().read(document, "", scenario, problems);
   if (source != nullptr && document.is_object() && !has_problem_at(problems, "/aircraft")) {
     check_data_dir(scenario, *source, problems);
+  }
+  if (source != nullptr && !has_problem_at(problems, "/controller_gains")) {
+    check_gain_schedule_file(scenario, *source, problems);
   }
   if (source != nullptr) {
     load_general_tracks(scenario.manoeuvres, scenario.manoeuvre_pointers, *source, problems);

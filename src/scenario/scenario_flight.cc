@@ -3,21 +3,44 @@
 #include "f111/common/data_path.h"
 #include "f111/common/error.h"
 #include "f111/database/aircraft_database.h"
+#include "f111/scenario/gain_schedule_file.h"
 
 namespace f111 {
 
-FlightPlan make_flight_plan(const Scenario& scenario, const std::filesystem::path& data_dir) {
-  // The command line's folder, else the scenario's, else the shipped data.
-  std::filesystem::path folder = data_dir;
-  if (folder.empty()) {
-    folder = scenario.aircraft.data_dir.empty() ? default_data_dir() : scenario.aircraft.data_dir;
+namespace {
+
+// The command line's folder, else the scenario's, else the shipped data.
+std::filesystem::path data_folder(const Scenario& scenario, const std::filesystem::path& data_dir) {
+  if (!data_dir.empty()) {
+    return data_dir;
   }
-  return make_flight_plan(scenario, std::make_shared<const AircraftDatabase>(AircraftDatabase::load(
-                                        folder / "database", scenario.aircraft.database)));
+  return scenario.aircraft.data_dir.empty() ? default_data_dir() : scenario.aircraft.data_dir;
+}
+
+// The same where a database came loaded: no data folder found is no
+// folder (the gain schedule then resolves without one).
+std::filesystem::path data_folder_if_any(const Scenario& scenario,
+                                         const std::filesystem::path& data_dir) {
+  try {
+    return data_folder(scenario, data_dir);
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
+}  // namespace
+
+FlightPlan make_flight_plan(const Scenario& scenario, const std::filesystem::path& data_dir) {
+  const std::filesystem::path folder = data_folder(scenario, data_dir);
+  return make_flight_plan(scenario,
+                          std::make_shared<const AircraftDatabase>(
+                              AircraftDatabase::load(folder / "database", scenario.aircraft.database)),
+                          folder);
 }
 
 FlightPlan make_flight_plan(const Scenario& scenario,
-                            std::shared_ptr<const AircraftDatabase> database) {
+                            std::shared_ptr<const AircraftDatabase> database,
+                            const std::filesystem::path& data_dir) {
   if (!database) {
     throw InputError({.source = "make_flight_plan",
                       .field = "database",
@@ -34,6 +57,9 @@ FlightPlan make_flight_plan(const Scenario& scenario,
   plan.trim.mach = scenario.trim.mach;
   plan.trim.tas_mps = scenario.trim.tas_mps;
   plan.gain_overrides = scenario.gain_overrides;
+  plan.options.gain_schedule = resolve_gain_schedule(
+      scenario.controller_gains, data_folder_if_any(scenario, data_dir), scenario.aircraft.database,
+      scenario.source.parent_path(), {scenario.source.string(), "/controller_gains"});
   plan.options.simulation_rate_hz = scenario.simulation_rate_hz;
   plan.options.output_rate_hz = scenario.output_rate_hz;
   plan.options.environment = scenario.environment;

@@ -43,6 +43,9 @@ void require_valid(const FlightOptions& options) {
     problem->field = "environment." + problem->field;
     throw InputError(*std::move(problem));
   }
+  if (const auto& schedule = options.gain_schedule; schedule && !schedule->IsValid(&why)) {
+    throw option_error("gain_schedule", schedule->identity.name, "a valid gain schedule", why);
+  }
   if (!options.IsValid(&why)) {
     throw option_error("simulation_rate_hz / output_rate_hz / transfer_time_constant_s",
                        fmt::format("{:g} / {:g} / {:g}", options.simulation_rate_hz,
@@ -54,8 +57,12 @@ void require_valid(const FlightOptions& options) {
   }
 }
 
+// Valid options with the schedule in force: none given is Table 6.
 FlightOptions validated(FlightOptions options) {
   require_valid(options);
+  if (!options.gain_schedule) {
+    options.gain_schedule = std::make_shared<const GainSchedule>(report_gain_schedule());
+  }
   return options;
 }
 
@@ -252,6 +259,9 @@ bool FlightOptions::IsValid(std::string* why) const {
   if (std::string environment_why; !environment.IsValid(&environment_why)) {
     return fail("environment: " + environment_why);
   }
+  if (std::string schedule_why; gain_schedule && !gain_schedule->IsValid(&schedule_why)) {
+    return fail("gain schedule " + gain_schedule->identity.name + ": " + schedule_why);
+  }
   return true;
 }
 
@@ -320,10 +330,12 @@ void Flight::reset(const AircraftState& state, const PilotInputs& inputs,
 
 ControllerGains Flight::gains_here() const {
   const AircraftOutputs& o = p_.derivative().outputs;
-  return apply_gain_overrides(
-      schedule_controller_gains(model_->config().sweep_deg, o.mach,
-                                m_to_ft(p_.state.airframe.altitude_m), o.dynamic_pressure_Pa),
-      options_.gain_overrides);
+  const GainScheduleInputs inputs{
+      GainScheduleCondition{model_->config().sweep_deg, o.mach,
+                            m_to_ft(p_.state.airframe.altitude_m), o.dynamic_pressure_Pa},
+      p_.state.airframe.mass_kg};
+  return apply_gain_overrides(evaluate_gain_schedule(*options_.gain_schedule, inputs),
+                              options_.gain_overrides);
 }
 
 ManoeuvreContext Flight::context() const {
@@ -675,6 +687,8 @@ namespace {
 // The environment part of a summary, known before the flight.
 FlightSummary summary_of_environment(const FlightPlan& plan) {
   FlightSummary summary;
+  summary.gain_schedule = plan.options.gain_schedule ? plan.options.gain_schedule->identity
+                                                     : report_gain_schedule().identity;
   summary.environment = plan.options.environment;
   if (const auto& turbulence = summary.environment.turbulence) {
     summary.turbulence_at_trim = dryden_parameters(*turbulence, ft_to_m(plan.trim.altitude_ft));

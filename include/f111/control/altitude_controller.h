@@ -53,8 +53,13 @@ class AltitudeController {
   const AltitudeGains& gains() const { return gains_; }
 
  private:
+  // φ_ref + t_lead φ̇_ref, φ̇_ref the backward difference (zero on the
+  // first sample after a reset, as the reference rates).
+  double led_bank_ref_rad(double bank_ref_rad, double dt_s);
+
   AltitudeGains gains_;
   ReferenceRate reference_rate_;
+  std::optional<double> previous_bank_ref_rad_;
 };
 
 }  // namespace f111

@@ -38,6 +38,11 @@ struct AltitudeGains {
   // altitude error (docs/controllers.md, "Turn stick feed-forward"). Off
   // in the schedule; a scenario turns it on through gain_overrides.
   bool turn_stick_feedforward = false;
+  // Not the report's: the feed-forward reads the reference bank this far
+  // ahead (φ_ref + t_lead φ̇_ref), so that the stick leads the aircraft's
+  // normal-acceleration lag (§5.2's "typical lag ... 0.6 s") instead of the
+  // PD making up a droop after it. 0 reads φ_ref itself.
+  double turn_feedforward_lead_s = 0.0;
 };
 
 // Climb angle (Fig. 9): PI on the γ error plus γ̇ feedback.

@@ -61,6 +61,9 @@ struct Scenario {
   UnitSystem units = UnitSystem::kSI;
   double output_rate_hz = 10.0;  // samples per second in the output files, <= sim rate
   double simulation_rate_hz = 60.0;
+  // "controller_gains": "report", "tuned", a schedule file, or empty for
+  // the default (scenario/gain_schedule_file.h).
+  std::string controller_gains;
   ControllerGainOverrides gain_overrides;
   // "environment" (docs/scenarios.md): wind, shear, gusts, turbulence; none
   // is still air. Directions are read in degrees and held in radians; a

@@ -12,14 +12,17 @@
 
 namespace f111 {
 
-// `data_dir` holds database/; when empty, the scenario's data_dir, else
-// default_data_dir(). Throws
-// InputError for an unknown database variant or unreadable files.
+// `data_dir` holds database/ (and gains/, for the scenario's
+// "controller_gains"); when empty, the scenario's data_dir, else
+// default_data_dir(). Throws InputError for an unknown database variant,
+// unreadable files or a gain schedule that cannot be read.
 FlightPlan make_flight_plan(const Scenario& scenario, const std::filesystem::path& data_dir = {});
 
 // The same with a database already loaded (shared read-only, e.g. by the
-// flights of a batch); throws InputError for a null database.
+// flights of a batch); `data_dir` is the folder the gain schedule is
+// resolved in, as above. Throws InputError for a null database.
 FlightPlan make_flight_plan(const Scenario& scenario,
-                            std::shared_ptr<const AircraftDatabase> database);
+                            std::shared_ptr<const AircraftDatabase> database,
+                            const std::filesystem::path& data_dir = {});
 
 }  // namespace f111

@@ -27,6 +27,7 @@
 #include "f111/aircraft/aircraft.h"
 #include "f111/common/units.h"
 #include "f111/control/controller_gains.h"
+#include "f111/control/gain_schedule.h"
 #include "f111/database/table.h"
 #include "f111/environment/environment.h"
 #include "f111/io/sample.h"
@@ -73,6 +74,10 @@ struct FlightOptions {
   // stay continuous even where the report's controller has no integrator to
   // preload (the altitude controller is PD). 0 switches it off.
   double transfer_time_constant_s = 1.0;
+  // The gain schedule each manoeuvre's gains come from (§3.3;
+  // docs/gain_schedules.md); null is the report's Table 6. The scenario
+  // layer resolves "report", "tuned" or a file into one.
+  std::shared_ptr<const GainSchedule> gain_schedule;
   ControllerGainOverrides gain_overrides;
   // The air the flight flies through (docs/environment.md); none is the
   // report's still air, flown by exactly the report's equations.
@@ -315,6 +320,8 @@ struct FlightSummary {
   bool ok() const { return !failure.has_value(); }
   std::optional<FlightFailure> failure;
   TrimSummary trim;
+  // The schedule the manoeuvres' gains came from (FlightOptions::gain_schedule).
+  GainScheduleIdentity gain_schedule;
   std::vector<ManoeuvreRecord> manoeuvres;
   std::vector<OutOfRangeCount> out_of_range_lookups;
   long steps = 0;

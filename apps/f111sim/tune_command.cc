@@ -1,0 +1,360 @@
+// f111sim tune: the report's §3.3 tuning on this plant (docs/tuning.md).
+// Writes into --out: tuned_<database>.json (the schedule), conditions.json
+// (every condition's reaction curves, gains and metrics), gains.csv and
+// report.md; with --shard K/N only shard_K_of_N.json, merged by --merge.
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "command_support.h"
+#include "f111/common/data_path.h"
+#include "f111/common/error.h"
+#include "f111/common/input_file.h"
+#include "f111/common/output_file.h"
+#include "f111/database/aircraft_database.h"
+#include "f111/scenario/gain_schedule_file.h"
+#include "f111/tune/tune.h"
+
+namespace f111::app {
+namespace {
+
+using nlohmann::json;
+
+struct TuneCommandOptions {
+  std::string database = "windtunnel";
+  std::string data_dir;
+  std::string out_dir = "tune";
+  std::string grid = "full";
+  std::vector<double> sweeps_deg, machs, altitudes_ft, masses_kg;
+  int evaluations = 60;
+  double activity_limit = 1.5;
+  int jobs = 1;
+  std::string shard;
+  bool merge = false;
+  bool quiet = false;
+};
+
+// The grid the CI test tunes in under two minutes.
+void small_grid(TuneOptions& o) {
+  o.sweeps_deg = {26.0};
+  o.machs = {0.6, 0.8};
+  o.altitudes_ft = {5000.0};
+}
+
+TuneOptions tune_options(const TuneCommandOptions& c) {
+  TuneOptions o;
+  if (c.grid == "small") {
+    small_grid(o);
+  } else if (c.grid != "full") {
+    throw option_error("--grid", c.grid, "full or small");
+  }
+  if (!c.sweeps_deg.empty()) o.sweeps_deg = c.sweeps_deg;
+  if (!c.machs.empty()) o.machs = c.machs;
+  if (!c.altitudes_ft.empty()) o.altitudes_ft = c.altitudes_ft;
+  if (!c.masses_kg.empty()) o.masses_kg = c.masses_kg;
+  o.database = c.database;
+  o.max_evaluations = c.evaluations;
+  o.turbulence_activity_limit = c.activity_limit;
+  o.jobs = c.jobs;
+  if (!c.shard.empty()) {
+    const std::size_t slash = c.shard.find('/');
+    int k = 0, n = 0;
+    const char* text = c.shard.c_str();
+    const bool ok =
+        slash != std::string::npos &&
+        std::from_chars(text, text + slash, k).ptr == text + slash &&
+        std::from_chars(text + slash + 1, text + c.shard.size(), n).ptr == text + c.shard.size() &&
+        n >= 1 && k >= 1 && k <= n;
+    if (!ok) throw option_error("--shard", c.shard, "K/N with 1 <= K <= N, e.g. 2/4");
+    o.shard_index = k - 1;
+    o.shard_count = n;
+  }
+  if (std::string why; !o.IsValid(&why)) {
+    throw option_error("tune options", "", "valid tuning options", why);
+  }
+  return o;
+}
+
+json metrics_json(const LoopMetrics& m) {
+  return {{"cost", m.cost},
+          {"overshoot", m.overshoot},
+          {"tracking_error", m.tracking_error},
+          {"held_std", m.held_std},
+          {"normal_accel_excess_g", m.normal_accel_excess_g},
+          {"turbulence_activity", m.turbulence_activity},
+          {"failed", m.failed}};
+}
+
+LoopMetrics metrics_from(const json& j) {
+  LoopMetrics m;
+  m.cost = j.at("cost");
+  m.overshoot = j.at("overshoot");
+  m.tracking_error = j.at("tracking_error");
+  m.held_std = j.at("held_std");
+  m.normal_accel_excess_g = j.at("normal_accel_excess_g");
+  m.turbulence_activity = j.at("turbulence_activity");
+  m.failed = j.at("failed");
+  return m;
+}
+
+json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+double number_from(const json& j) {
+  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+}
+
+json condition_json(const ConditionResult& r) {
+  json loops = json::array();
+  for (const LoopResult& l : r.loops) {
+    const ReactionCurve& rc = l.reaction;
+    loops.push_back({{"loop", to_string(l.loop)},
+                     {"reaction_curve",
+                      {{"step", rc.step},
+                       {"magnitude", number_or_null(rc.magnitude)},
+                       {"gain", number_or_null(rc.gain)},
+                       {"max_slope_per_s", number_or_null(rc.max_slope_per_s)},
+                       {"lag_s", number_or_null(rc.lag_s)},
+                       {"valid", rc.valid},
+                       {"ziegler_nichols",
+                        {number_or_null(rc.ziegler_nichols[0]),
+                         number_or_null(rc.ziegler_nichols[1]),
+                         number_or_null(rc.ziegler_nichols[2])}}}},
+                     {"table6", l.table6},
+                     {"tuned", l.tuned},
+                     {"before", metrics_json(l.before)},
+                     {"after", metrics_json(l.after)},
+                     {"evaluations", l.evaluations}});
+  }
+  json gains = json::object();
+  for (std::size_t i = 0; i < kScheduledGainCount; ++i) {
+    gains[std::string(scheduled_gain_names()[i])] = r.gains[i];
+  }
+  return {{"sweep_deg", r.condition.sweep_deg},
+          {"mach", r.condition.mach},
+          {"altitude_ft", r.condition.altitude_ft},
+          {"mass_kg", r.condition.mass_kg},
+          {"trimmed", r.trimmed},
+          {"reason", r.reason},
+          {"dynamic_pressure_Pa", r.dynamic_pressure_Pa},
+          {"gains", gains},
+          {"loops", loops}};
+}
+
+ConditionResult condition_from(const json& j) {
+  ConditionResult r;
+  r.condition = {j.at("sweep_deg"), j.at("mach"), j.at("altitude_ft"), j.at("mass_kg")};
+  r.trimmed = j.at("trimmed");
+  r.reason = j.at("reason");
+  r.dynamic_pressure_Pa = j.at("dynamic_pressure_Pa");
+  for (std::size_t i = 0; i < kScheduledGainCount; ++i) {
+    r.gains[i] = j.at("gains").at(std::string(scheduled_gain_names()[i]));
+  }
+  for (const json& l : j.at("loops")) {
+    LoopResult out;
+    const std::string name = l.at("loop");
+    for (const TunedLoop loop : kTunedLoops) {
+      if (name == to_string(loop)) out.loop = loop;
+    }
+    const json& rc = l.at("reaction_curve");
+    out.reaction.step = rc.at("step");
+    out.reaction.magnitude = number_from(rc.at("magnitude"));
+    out.reaction.gain = number_from(rc.at("gain"));
+    out.reaction.max_slope_per_s = number_from(rc.at("max_slope_per_s"));
+    out.reaction.lag_s = number_from(rc.at("lag_s"));
+    out.reaction.valid = rc.at("valid");
+    for (std::size_t k = 0; k < 3; ++k) {
+      out.reaction.ziegler_nichols[k] = number_from(rc.at("ziegler_nichols").at(k));
+      out.table6[k] = l.at("table6").at(k);
+      out.tuned[k] = l.at("tuned").at(k);
+    }
+    out.before = metrics_from(l.at("before"));
+    out.after = metrics_from(l.at("after"));
+    out.evaluations = l.at("evaluations");
+    r.loops.push_back(out);
+  }
+  return r;
+}
+
+json options_json(const TuneOptions& o) {
+  return {{"database", o.database},
+          {"sweeps_deg", o.sweeps_deg},
+          {"machs", o.machs},
+          {"altitudes_ft", o.altitudes_ft},
+          {"masses_kg", o.masses_kg},
+          {"max_evaluations", o.max_evaluations},
+          {"turbulence_activity_limit", o.turbulence_activity_limit},
+          {"smoothing", o.smoothing},
+          {"structure",
+           {{"turn_stick_feedforward", o.structure.turn_stick_feedforward},
+            {"turn_feedforward_lead_s", o.structure.turn_feedforward_lead_s},
+            {"bank_integrate_near_reference_only",
+             o.structure.bank_integrate_near_reference_only}}}};
+}
+
+std::string gains_csv(const std::vector<ConditionResult>& results) {
+  std::string out = "sweep_deg,mach,altitude_ft,mass_kg,trimmed";
+  for (const std::string_view name : scheduled_gain_names()) out += fmt::format(",{}", name);
+  out += "\n";
+  for (const ConditionResult& r : results) {
+    out += fmt::format("{:g},{:g},{:g},{:g},{}", r.condition.sweep_deg, r.condition.mach,
+                       r.condition.altitude_ft, r.condition.mass_kg, r.trimmed ? 1 : 0);
+    for (const double g : r.gains) out += fmt::format(",{:.9g}", g);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string report_markdown(const TuneSummary& summary, const std::string& command) {
+  std::string out = "# f111sim tune report\n\n";
+  out += fmt::format("Command: `{}`\n\n{}\n", command, summary.BriefReport());
+  out += "Each loop at each condition: Table 6's gains and cost, the Ziegler–Nichols estimates of "
+         "the reaction curve (Table 5's method), and the tuned gains and cost (docs/tuning.md).\n\n";
+  out += "| Λ deg | M | h ft | loop | Table 6 gains | cost | Z-N | tuned gains | cost | "
+         "overshoot before → after | error before → after |\n";
+  out += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const ConditionResult& c : summary.conditions) {
+    if (!c.trimmed) {
+      out += fmt::format("| {:g} | {:g} | {:g} | – | {} | | | | | | |\n", c.condition.sweep_deg,
+                         c.condition.mach, c.condition.altitude_ft, c.reason);
+      continue;
+    }
+    for (const LoopResult& l : c.loops) {
+      const auto& zn = l.reaction.ziegler_nichols;
+      out += fmt::format(
+          "| {:g} | {:g} | {:g} | {} | {:.4g}, {:.4g}, {:.4g} | {:.3g} | {:.3g}, {:.3g}, {:.3g} | "
+          "{:.4g}, {:.4g}, {:.4g} | {:.3g} | {:.2f} → {:.2f} | {:.2f} → {:.2f} |\n",
+          c.condition.sweep_deg, c.condition.mach, c.condition.altitude_ft, to_string(l.loop),
+          l.table6[0], l.table6[1], l.table6[2], l.before.cost, zn[0], zn[1], zn[2], l.tuned[0],
+          l.tuned[1], l.tuned[2], l.after.cost, l.before.overshoot, l.after.overshoot,
+          l.before.tracking_error, l.after.tracking_error);
+    }
+  }
+  return out;
+}
+
+void progress_bar(int done, int total, const ConditionResult& r) {
+  constexpr int kWidth = 30;
+  const int filled = total > 0 ? done * kWidth / total : kWidth;
+  std::cerr << fmt::format("\rtune [{}{}] {}/{} conditions (last: sweep {:g}, M {:g}, {:g} ft{})",
+                           std::string(static_cast<std::size_t>(filled), '#'),
+                           std::string(static_cast<std::size_t>(kWidth - filled), '.'), done,
+                           total, r.condition.sweep_deg, r.condition.mach,
+                           r.condition.altitude_ft, r.trimmed ? "" : ", no trim")
+            << (done == total ? "\n" : "") << std::flush;
+}
+
+std::vector<ConditionResult> read_shards(const std::filesystem::path& dir,
+                                         const TuneOptions& options) {
+  std::vector<ConditionResult> all;
+  int shards = 0;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("shard_", 0) != 0 || entry.path().extension() != ".json") continue;
+    const json j = json::parse(read_input_file(entry.path(), "a tune shard file", 64U << 20U));
+    if (j.at("options") != options_json(options)) {
+      throw InputError({entry.path().string(), "options", j.at("options").dump(),
+                        "the options of this merge: " + options_json(options).dump(),
+                        "a shard of another tuning"});
+    }
+    for (const json& c : j.at("conditions")) all.push_back(condition_from(c));
+    ++shards;
+  }
+  if (shards == 0) {
+    throw option_error("--merge", dir.string(), "a folder holding shard_K_of_N.json files");
+  }
+  if (all.size() != options.conditions().size()) {
+    throw InputError({dir.string(), "shards", fmt::format("{} conditions", all.size()),
+                      fmt::format("all {} conditions of the grid", options.conditions().size()),
+                      "a shard is missing"});
+  }
+  return all;
+}
+
+int run_tune(const TuneCommandOptions& c) {
+  const TuneOptions options = tune_options(c);
+  const std::filesystem::path data =
+      c.data_dir.empty() ? default_data_dir() : std::filesystem::path(c.data_dir);
+  const std::filesystem::path out = c.out_dir;
+  const std::string command = fmt::format(
+      "f111sim tune --database {} --grid {} --evaluations {} --activity-limit {:g}", c.database,
+      c.grid, c.evaluations, c.activity_limit);
+  TuneSummary summary;
+  summary.options = options;
+  if (c.merge) {
+    summary.conditions = read_shards(out, options);
+  } else {
+    const auto database = std::make_shared<const AircraftDatabase>(
+        AircraftDatabase::load(data / "database", c.database));
+    check_output_dir("--out", out);
+    summary = tune_gains(database, options, c.quiet ? TuneProgress{} : TuneProgress(progress_bar));
+    if (options.shard_count > 1) {
+      json conditions = json::array();
+      for (const ConditionResult& r : summary.conditions) conditions.push_back(condition_json(r));
+      const std::filesystem::path file =
+          out / fmt::format("shard_{}_of_{}.json", options.shard_index + 1, options.shard_count);
+      write_file_atomically(file,
+                            json{{"options", options_json(options)}, {"conditions", conditions}}
+                                .dump(1));
+      std::cout << summary.BriefReport() << "Shard written to " << file.string() << "\n";
+      return kExitOk;
+    }
+  }
+  const GainSchedule schedule = fit_gain_schedule(options, summary.conditions);
+  json conditions = json::array();
+  for (const ConditionResult& r : summary.conditions) conditions.push_back(condition_json(r));
+  const json tuning = {{"command", command}, {"options", options_json(options)}};
+  const std::filesystem::path schedule_file =
+      out / tuned_gain_schedule_file({}, c.database).filename();
+  write_file_atomically(schedule_file, format_gain_schedule(schedule, tuning));
+  write_file_atomically(out / "conditions.json",
+                        json{{"options", options_json(options)}, {"conditions", conditions}}
+                            .dump(1));
+  write_file_atomically(out / "gains.csv", gains_csv(summary.conditions));
+  write_file_atomically(out / "report.md", report_markdown(summary, command));
+  std::cout << summary.BriefReport();
+  fmt::print("Schedule written to {}\n", schedule_file.string());
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_tune_command(CLI::App& parent, int* exit_status) {
+  const auto [cmd, options] = add_command<TuneCommandOptions>(
+      parent, exit_status, "tune",
+      "Tune the bank, airspeed and altitude controllers on this database by the report's\n"
+      "method (§3.3): reaction curves with Ziegler-Nichols estimates, then gains fitted by\n"
+      "flying manoeuvres at a grid of conditions; writes the tuned schedule\n"
+      "(tuned_<database>.json) and its report into --out (docs/tuning.md).",
+      run_tune);
+  cmd->add_option("--database", options->database, "Database variant (default windtunnel)")
+      ->check(CLI::IsMember({"windtunnel", "flighttest"}));
+  add_data_dir_option(*cmd, options->data_dir);
+  cmd->add_option("--out", options->out_dir, "Output folder (default tune)");
+  cmd->add_option("--grid", options->grid,
+                  "full (Λ 16/26/45/72.5°, M 0.4/0.6/0.8/0.95, 400/10k/20k/30k ft) or small "
+                  "(CI)");
+  cmd->add_option("--sweeps-deg", options->sweeps_deg, "Sweep breakpoints, replacing the grid's");
+  cmd->add_option("--machs", options->machs, "Mach breakpoints");
+  cmd->add_option("--altitudes-ft", options->altitudes_ft, "Altitude breakpoints");
+  cmd->add_option("--masses-kg", options->masses_kg, "Mass breakpoints (default 30000)");
+  cmd->add_option("--evaluations", options->evaluations,
+                  "Flown cost evaluations per loop and condition (default 60)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--activity-limit", options->activity_limit,
+                  "Bound on control activity in moderate turbulence, x Table 6's (default 1.5; "
+                  "0 = off)")
+      ->check(finite_range(0.0, 100.0));
+  cmd->add_option("--jobs", options->jobs, "Conditions tuned in parallel (default 1)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--shard", options->shard, "Tune shard K/N of the grid only");
+  cmd->add_flag("--merge", options->merge, "Merge the shard files in --out into the schedule");
+  cmd->add_flag("--quiet", options->quiet, "No progress bar");
+}
+
+}  // namespace f111::app

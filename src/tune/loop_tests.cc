@@ -1,0 +1,416 @@
+#include "loop_tests.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <numeric>
+#include <vector>
+
+#include "f111/common/units.h"
+
+namespace f111::tune_detail {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kG_mps2 = 9.80665;
+
+// The bank captures (§4.5 level turn by bank angle, held for t_ss).
+constexpr double kBankHold_s = 10.0;
+constexpr double kBankTestDuration_s = 22.0;
+// The speed changes (§4.2, one way): ±5 % over 10 s.
+constexpr double kSpeedChange_pct = 5.0;
+constexpr double kSpeedChangeTime_s = 10.0;
+constexpr double kSpeedTestDuration_s = 35.0;
+constexpr double kTestDelay_s = 1.0;
+// The altitude changes (§4.7, Table 14's limits where the condition allows).
+constexpr double kAltitudeChange_ft = 2000.0;
+constexpr double kAltitudeChangeMaxG = 3.0;
+constexpr double kAltitudeChangeMinG = 0.0;
+constexpr double kAltitudeChangeDuration_s = 60.0;
+// An altitude change's speed error is scored at this fraction of a turn's:
+// the climb asks the engine for far more than a turn's induced drag.
+constexpr double kClimbSpeedErrorScale_mps = 1.5;
+// Its altitude tracking, on a reference that moves 2000 ft in about 30 s.
+constexpr double kClimbAltitudeErrorScale_ft = 60.0;
+// No descent is flown from below this (the ground is 2000 ft down).
+constexpr double kLowestTestAltitude_ft = 1000.0;
+// The window a held bank's limit cycle is measured over.
+constexpr double kHeldWindow_s = 5.0;
+// A test flight that ends early costs more than any flown one.
+constexpr double kFailedTestCost = 1000.0;
+// Cost weights (docs/tuning.md, "Costs"): each term is 1 at the size a
+// flight-control engineer would call just acceptable.
+constexpr double kBankOvershootFree_deg = 0.25;  // overshoot below this is free
+constexpr double kBankOvershootScale_deg = 0.5;
+constexpr double kBankRmsScale_deg = 2.0;
+constexpr double kBankHeldStdScale_deg = 0.2;
+constexpr double kSpeedErrorScale_mps = 0.5;
+constexpr double kSpeedOvershootScale_mps = 0.3;
+constexpr double kLeverTravelScale_per_s = 0.5;
+constexpr double kAltitudeErrorScale_ft = 20.0;
+constexpr double kNormalAccelFree_g = 0.05;
+constexpr double kNormalAccelScale_g = 0.05;
+constexpr double kTurbulencePenaltyWeight = 50.0;
+
+double sq(double x) { return x * x; }
+
+bool finite(double x) { return std::isfinite(x); }
+
+LevelTurnSpec bank_capture(double bank_deg) {
+  LevelTurnSpec s;
+  s.direction = TurnDirection::kRight;
+  s.termination = TurnTermination::kDuration;
+  s.bank_duration_s = kBankHold_s;
+  s.specification = TurnSpecification::kBankAngle;
+  s.bank_deg = bank_deg;
+  s.delay_s = kTestDelay_s;
+  s.duration_s = kBankTestDuration_s;
+  return s;
+}
+
+// A level turn through 90° at n g, with time to roll in, turn and roll out.
+LevelTurnSpec g_turn(double n, double tas_mps) {
+  LevelTurnSpec s;
+  s.direction = TurnDirection::kRight;
+  s.termination = TurnTermination::kHeadingChange;
+  s.heading_change_deg = 90.0;
+  s.specification = TurnSpecification::kNormalAccel;
+  s.normal_accel_g = n;
+  s.delay_s = kTestDelay_s;
+  const double turn_rate_radps = kG_mps2 * std::sqrt(n * n - 1.0) / tas_mps;
+  s.duration_s = std::ceil(0.5 * std::numbers::pi / turn_rate_radps + 14.0);
+  return s;
+}
+
+// §4.7's altitude change at constant speed, ±2000 ft, its pull-up and
+// push-over within what the condition can pull.
+AltitudeChangeSpec altitude_change(double change_ft, double max_g) {
+  AltitudeChangeSpec s;
+  s.altitude_change_ft = change_ft;
+  s.normal_accel_max_g = std::min(kAltitudeChangeMaxG, max_g);
+  s.normal_accel_min_g = kAltitudeChangeMinG;
+  s.throttle.mode = ThrottleMode::kConstantSpeed;
+  s.delay_s = kTestDelay_s;
+  s.duration_s = kAltitudeChangeDuration_s;
+  return s;
+}
+
+AccelDecelSpec speed_change(double pct) {
+  AccelDecelSpec s;
+  s.profile = SpeedChangeProfile::kOneWay;
+  s.change_duration_s = kSpeedChangeTime_s;
+  s.speed_change_pct = pct;
+  s.delay_s = kTestDelay_s;
+  s.duration_s = kSpeedTestDuration_s;
+  return s;
+}
+
+double bank_test_angle(const TestCondition& c, bool steep) {
+  const double n = c.max_turn_g.value_or(1.0);
+  if (!steep) return n >= 1.2 ? 30.0 : 15.0;
+  return n >= 2.0 ? 60.0 : (n >= 1.5 ? 45.0 : 30.0);
+}
+
+double max_abs_error(const std::vector<double>& x, const std::vector<double>& ref, double fallback,
+                     std::size_t from = 0) {
+  double worst = 0.0;
+  for (std::size_t i = from; i < x.size(); ++i) {
+    const double r = finite(ref[i]) ? ref[i] : fallback;
+    worst = std::max(worst, std::abs(x[i] - r));
+  }
+  return worst;
+}
+
+double rms_rate(const std::vector<double>& u, double dt_s) {
+  if (u.size() < 2) return 0.0;
+  double sum = 0.0;
+  for (std::size_t i = 1; i < u.size(); ++i) sum += sq((u[i] - u[i - 1]) / dt_s);
+  return std::sqrt(sum / static_cast<double>(u.size() - 1));
+}
+
+double total_variation(const std::vector<double>& u) {
+  double tv = 0.0;
+  for (std::size_t i = 1; i < u.size(); ++i) tv += std::abs(u[i] - u[i - 1]);
+  return tv;
+}
+
+double std_dev(const std::vector<double>& x, std::size_t from, std::size_t to) {
+  if (to <= from + 1) return 0.0;
+  const double n = static_cast<double>(to - from);
+  const double mean = std::accumulate(x.begin() + from, x.begin() + to, 0.0) / n;
+  double sum = 0.0;
+  for (std::size_t i = from; i < to; ++i) sum += sq(x[i] - mean);
+  return std::sqrt(sum / n);
+}
+
+struct BankScore {
+  double overshoot = 0.0, rms = 0.0, worst = 0.0, held_std = 0.0, rollout = 0.0;
+};
+
+BankScore score_bank_capture(const Trace& t, double bank_deg) {
+  BankScore s;
+  std::size_t hold_begin = 0, hold_end = 0;
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < t.t_s.size(); ++i) {
+    s.overshoot = std::max(s.overshoot, t.phi_deg[i] - bank_deg);
+    if (finite(t.phi_ref_deg[i])) {
+      const double e = t.phi_deg[i] - t.phi_ref_deg[i];
+      sum += e * e;
+      ++n;
+      s.worst = std::max(s.worst, std::abs(e));
+      if (std::abs(t.phi_ref_deg[i] - bank_deg) < 0.01 * bank_deg) {
+        if (hold_end == 0) hold_begin = i;
+        hold_end = i + 1;
+      }
+    }
+  }
+  s.rms = n > 0 ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
+  if (hold_end > hold_begin) {
+    const double dt = t.t_s.size() > 1 ? t.t_s[1] - t.t_s[0] : 1.0 / 60.0;
+    const auto window = static_cast<std::size_t>(kHeldWindow_s / dt);
+    const std::size_t from = hold_end > hold_begin + window ? hold_end - window : hold_begin;
+    s.held_std = std_dev(t.phi_deg, from, hold_end);
+    for (std::size_t i = hold_end; i < t.t_s.size(); ++i) {
+      s.rollout = std::max(s.rollout, -t.phi_deg[i]);
+    }
+  }
+  return s;
+}
+
+double bank_cost(const BankScore& s) {
+  return sq(std::max(0.0, s.overshoot - kBankOvershootFree_deg) / kBankOvershootScale_deg) +
+         sq(s.rms / kBankRmsScale_deg) + sq(s.held_std / kBankHeldStdScale_deg) +
+         sq(s.rollout / kBankOvershootScale_deg);
+}
+
+void score_bank(const TestCondition& c, const std::shared_ptr<const GainSchedule>& gains,
+                LoopMetrics& m) {
+  for (const bool steep : {false, true}) {
+    const double bank = bank_test_angle(c, steep);
+    const TestFlight f = fly_test(c.model, c.trim, bank_capture(bank), gains, false);
+    if (!f.completed) {
+      m.failed = true;
+      m.cost += kFailedTestCost;
+      continue;
+    }
+    const BankScore s = score_bank_capture(f.trace, bank);
+    m.overshoot = std::max(m.overshoot, s.overshoot);
+    m.tracking_error = std::max(m.tracking_error, s.worst);
+    m.held_std = std::max(m.held_std, s.held_std);
+    m.cost += bank_cost(s);
+  }
+}
+
+void score_velocity(const TestCondition& c, const std::shared_ptr<const GainSchedule>& gains,
+                    LoopMetrics& m) {
+  const double v0 = c.trim.state.airframe.tas_mps;
+  for (const double pct : {kSpeedChange_pct, -kSpeedChange_pct}) {
+    const TestFlight f = fly_test(c.model, c.trim, speed_change(pct), gains, false);
+    if (!f.completed) {
+      m.failed = true;
+      m.cost += kFailedTestCost;
+      continue;
+    }
+    const Trace& t = f.trace;
+    const double target = v0 * (1.0 + pct / 100.0);
+    const double error = max_abs_error(t.tas_mps, t.tas_ref_mps, v0);
+    double past = 0.0;
+    for (const double v : t.tas_mps) past = std::max(past, pct > 0 ? v - target : target - v);
+    const double duration_s = t.t_s.back() - t.t_s.front();
+    m.tracking_error = std::max(m.tracking_error, error);
+    m.overshoot = std::max(m.overshoot, past);
+    m.cost += sq(error / kSpeedErrorScale_mps) + sq(past / kSpeedOvershootScale_mps) +
+              sq(total_variation(t.throttle) / duration_s / kLeverTravelScale_per_s);
+  }
+  if (c.max_turn_g) {
+    const double n = std::min(3.0, *c.max_turn_g);
+    const TestFlight f = fly_test(c.model, c.trim, g_turn(n, v0), gains, false);
+    if (!f.completed) {
+      m.failed = true;
+      m.cost += kFailedTestCost;
+      return;
+    }
+    const double error = max_abs_error(f.trace.tas_mps, f.trace.tas_ref_mps, v0);
+    m.tracking_error = std::max(m.tracking_error, error);
+    m.cost += sq(error / kSpeedErrorScale_mps);
+    const TestFlight climb =
+        fly_test(c.model, c.trim, altitude_change(kAltitudeChange_ft, *c.max_turn_g), gains, false);
+    if (!climb.completed) {
+      m.failed = true;
+      m.cost += kFailedTestCost;
+      return;
+    }
+    const double climb_error = max_abs_error(climb.trace.tas_mps, climb.trace.tas_ref_mps, v0);
+    m.cost += sq(climb_error / kClimbSpeedErrorScale_mps);
+  }
+}
+
+void score_altitude(const TestCondition& c, const std::shared_ptr<const GainSchedule>& gains,
+                    LoopMetrics& m) {
+  if (!c.max_turn_g) return;
+  const double v0 = c.trim.state.airframe.tas_mps;
+  const double h0 = m_to_ft(c.trim.state.airframe.altitude_m);
+  std::vector<double> loads = {std::min(2.0, *c.max_turn_g)};
+  if (*c.max_turn_g >= 2.5) loads.push_back(*c.max_turn_g);
+  for (const double n : loads) {
+    const TestFlight f = fly_test(c.model, c.trim, g_turn(n, v0), gains, false);
+    if (!f.completed) {
+      m.failed = true;
+      m.cost += kFailedTestCost;
+      continue;
+    }
+    const Trace& t = f.trace;
+    const double error = max_abs_error(t.h_ft, t.h_ref_ft, h0);
+    // Past the turn's own a_n (Appendix E's 3 g turn peaking at 3.90 g is
+    // 0.90 g of excess): the peak against the reference's steady value.
+    double peak = 0.0;
+    for (const double an : t.an_g) peak = std::max(peak, an);
+    const double excess = peak - n;
+    m.tracking_error = std::max(m.tracking_error, error);
+    m.normal_accel_excess_g = std::max(m.normal_accel_excess_g, excess);
+    m.cost += sq(error / kAltitudeErrorScale_ft) +
+              sq(std::max(0.0, excess - kNormalAccelFree_g) / kNormalAccelScale_g);
+  }
+  for (const double change : {kAltitudeChange_ft, -kAltitudeChange_ft}) {
+    if (change < 0.0 && h0 + change < kLowestTestAltitude_ft) continue;
+    const TestFlight f =
+        fly_test(c.model, c.trim, altitude_change(change, *c.max_turn_g), gains, false);
+    if (!f.completed) {
+      m.failed = true;
+      m.cost += kFailedTestCost;
+      continue;
+    }
+    const double error = max_abs_error(f.trace.h_ft, f.trace.h_ref_ft, h0);
+    m.tracking_error = std::max(m.tracking_error, error);
+    m.cost += sq(error / kClimbAltitudeErrorScale_ft);
+  }
+}
+
+const std::vector<double>& loop_control(const Trace& t, TunedLoop loop) {
+  switch (loop) {
+    case TunedLoop::kBank:
+      return t.stick_lat;
+    case TunedLoop::kVelocity:
+      return t.throttle;
+    case TunedLoop::kAltitude:
+      return t.stick_lon;
+  }
+  return t.stick_lat;
+}
+
+// The response a loop's reaction curve reads.
+const std::vector<double>& loop_response(const Trace& t, TunedLoop loop) {
+  switch (loop) {
+    case TunedLoop::kBank:
+      return t.phi_deg;
+    case TunedLoop::kVelocity:
+      return t.tas_mps;
+    case TunedLoop::kAltitude:
+      return t.h_ft;
+  }
+  return t.phi_deg;
+}
+
+}  // namespace
+
+double turbulence_activity(const TestCondition& c, TunedLoop loop,
+                           const std::array<double, kScheduledGainCount>& gains,
+                           const GainScheduleStructure& structure) {
+  const TestFlight f = fly_test(c.model, c.trim, bank_capture(bank_test_angle(c, false)),
+                                constant_schedule(gains, structure), true);
+  if (f.trace.t_s.size() < 2) return kNaN;
+  const double dt = f.trace.t_s[1] - f.trace.t_s[0];
+  return rms_rate(loop_control(f.trace, loop), dt);
+}
+
+LoopMetrics score_loop(const TestCondition& c, TunedLoop loop,
+                       const std::array<double, kScheduledGainCount>& gains,
+                       const GainScheduleStructure& structure, double table6_activity,
+                       double activity_limit) {
+  LoopMetrics m;
+  const std::shared_ptr<const GainSchedule> schedule = constant_schedule(gains, structure);
+  switch (loop) {
+    case TunedLoop::kBank:
+      score_bank(c, schedule, m);
+      break;
+    case TunedLoop::kVelocity:
+      score_velocity(c, schedule, m);
+      break;
+    case TunedLoop::kAltitude:
+      score_altitude(c, schedule, m);
+      break;
+  }
+  if (activity_limit > 0.0 && table6_activity > 0.0) {
+    m.turbulence_activity = turbulence_activity(c, loop, gains, structure);
+    const double ratio = m.turbulence_activity / table6_activity;
+    if (!finite(ratio)) {
+      m.cost += kFailedTestCost;
+    } else if (ratio > activity_limit) {
+      m.cost += kTurbulencePenaltyWeight * sq(ratio - activity_limit);
+    }
+  }
+  return m;
+}
+
+ReactionCurve reaction_curve(const TestCondition& c, TunedLoop loop) {
+  // The amplitudes the manoeuvres use: a 30° capture's lateral stick, a
+  // speed change's lever move, a 2 g turn's aft stick (docs/tuning.md).
+  ReactionCurve r;
+  StepInput input = StepInput::kStickLat;
+  double duration_s = 4.0;
+  switch (loop) {
+    case TunedLoop::kBank:
+      input = StepInput::kStickLat;
+      r.step = -0.1;
+      break;
+    case TunedLoop::kVelocity:
+      input = StepInput::kThrottle;
+      r.step = 1.0;
+      duration_s = 20.0;
+      break;
+    case TunedLoop::kAltitude:
+      input = StepInput::kStickLon;
+      r.step = -0.02;
+      duration_s = 6.0;
+      break;
+  }
+  const TestFlight f = fly_open_loop_step(c.model, c.trim, input, r.step, duration_s);
+  const Trace& t = f.trace;
+  if (t.t_s.size() < 3) return r;
+  // The response in the loop's gain units: deg, m/s, m.
+  std::vector<double> y = loop_response(t, loop);
+  if (loop == TunedLoop::kAltitude) {
+    for (double& h : y) h = ft_to_m(h);
+  }
+  const double dt = t.t_s[1] - t.t_s[0];
+  const double y0 = y.front();
+  std::size_t steepest = 1;
+  double slope = 0.0;
+  for (std::size_t i = 1; i < y.size(); ++i) {
+    const double s = (y[i] - y[i - 1]) / dt;
+    if (std::abs(s) > std::abs(slope)) {
+      slope = s;
+      steepest = i;
+    }
+  }
+  const double step_time_s = t.t_s.front() + 1.0;
+  const double t_slope = t.t_s[steepest] - 0.5 * dt;
+  const double y_slope = 0.5 * (y[steepest] + y[steepest - 1]);
+  r.magnitude = y.back() - y0;
+  r.gain = loop == TunedLoop::kVelocity ? r.magnitude / r.step : kNaN;
+  r.max_slope_per_s = slope;
+  r.lag_s = std::max(dt, t_slope - (y_slope - y0) / slope - step_time_s);
+  r.valid = f.completed && slope != 0.0 && finite(r.lag_s);
+  if (r.valid) {
+    // Z-N reaction curve (Table 5): R = a*/step per unit control.
+    const double rate = slope / r.step;
+    const double kp = 1.2 / (rate * r.lag_s);
+    r.ziegler_nichols = {kp, kp / (2.0 * r.lag_s), kp * 0.5 * r.lag_s};
+  }
+  return r;
+}
+
+}  // namespace f111::tune_detail
