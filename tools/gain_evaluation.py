@@ -350,20 +350,23 @@ def bank_turn(run):
     std = float(np.std(phi[tail])) if t_end - t[held].min() >= LIMIT_CYCLE_WINDOW_S \
         else float("nan")
     an_ref = run["an_ref_g"] if run.has("an_ref_g") else np.full_like(t, np.nan)
-    excess = run["an_g"] - np.where(np.isfinite(an_ref), an_ref,
+    lagged = run["an_g"] - np.where(np.isfinite(an_ref), an_ref,
                                     1.0 / math.cos(math.radians(bank)))
     return {
         "bank_overshoot": finite_max(phi) - bank,
         "phi_std_held": std,
-        "an_excess": finite_max(excess),
+        # "a_n <= reference + 0.25 g": the peak against the turn's own load factor, as
+        # Appendix E's "a_n <= 3.2 g" for its 3 g turn (docs/gain_evaluation.md).
+        "an_excess": finite_max(run["an_g"]) - 1.0 / math.cos(math.radians(bank)),
+        "an_excess_instant": finite_max(lagged),
     }
 
 
 def g_turn(run):
     g = run.scenario["manoeuvres"][0]["normal_accel_g"]
     an_ref = run["an_ref_g"] if run.has("an_ref_g") else np.full_like(run["an_g"], np.nan)
-    excess = run["an_g"] - np.where(np.isfinite(an_ref), an_ref, g)
-    return {"an_excess": finite_max(excess)}
+    lagged = run["an_g"] - np.where(np.isfinite(an_ref), an_ref, g)
+    return {"an_excess": finite_max(run["an_g"]) - g, "an_excess_instant": finite_max(lagged)}
 
 
 def speed_change(run):
@@ -442,10 +445,12 @@ CASE_TARGETS = {
     "bank60": [
         ("bank_overshoot", "bank overshoot (max phi - 60)", le(2.0, "deg")),
         ("phi_std_held", "phi std, last 8 s of the held bank", le(0.5, "deg")),
-        ("an_excess", "a_n - reference (1/cos phi)", le(0.25, "g")),
+        ("an_excess", "peak a_n - 1/cos phi_ss", le(0.25, "g")),
+        ("an_excess_instant", "(info) max of a_n - a_n,ref(t)", None),
     ],
     "gturn": [
-        ("an_excess", "a_n - reference", le(0.25, "g")),
+        ("an_excess", "peak a_n - the turn's a_n", le(0.25, "g")),
+        ("an_excess_instant", "(info) max of a_n - a_n,ref(t)", None),
     ],
     "speed": [
         ("speed_error", "max |V - V_ref|", SPEED_REL),

@@ -127,6 +127,7 @@ json condition_json(const ConditionResult& r) {
                      {"table6", l.table6},
                      {"tuned", l.tuned},
                      {"before", metrics_json(l.before)},
+                     {"start", metrics_json(l.start)},
                      {"after", metrics_json(l.after)},
                      {"evaluations", l.evaluations}});
   }
@@ -173,6 +174,7 @@ ConditionResult condition_from(const json& j) {
       out.tuned[k] = l.at("tuned").at(k);
     }
     out.before = metrics_from(l.at("before"));
+    out.start = metrics_from(l.at("start"));
     out.after = metrics_from(l.at("after"));
     out.evaluations = l.at("evaluations");
     r.loops.push_back(out);
@@ -192,6 +194,8 @@ json options_json(const TuneOptions& o) {
           {"structure",
            {{"turn_stick_feedforward", o.structure.turn_stick_feedforward},
             {"turn_feedforward_lead_s", o.structure.turn_feedforward_lead_s},
+            {"turn_normal_accel_margin_g", o.structure.turn_normal_accel_margin_g},
+            {"climb_feedforward", o.structure.climb_feedforward},
             {"bank_integrate_near_reference_only",
              o.structure.bank_integrate_near_reference_only}}}};
 }

@@ -31,11 +31,28 @@ double AltitudeController::step(const AltitudeControllerInput& input, double dt_
                              gains_.derivative_per_mps * error_rate_mps +
                              gains_.climb_angle_per_deg * rad_to_deg(input.climb_angle_rad);
   double stick = altitude_bank_compensation(input.bank_ref_rad) * preliminary;
+  if (gains_.climb_feedforward) {
+    stick += climb_stick_feedforward(climb_rate_ref_mps, input, dt_s);
+  }
   if (gains_.turn_stick_feedforward) {
     stick += turn_stick_feedforward(led_bank_ref_rad(input.bank_ref_rad, dt_s),
                                     input.climb_angle_rad, input.tas_mps);
   }
   return limit_stick_lon(stick, bounds);
+}
+
+double AltitudeController::climb_stick_feedforward(double climb_rate_ref_mps,
+                                                   const AltitudeControllerInput& input,
+                                                   double dt_s) {
+  const double accel_mps2 =
+      previous_climb_rate_ref_mps_ ? (climb_rate_ref_mps - *previous_climb_rate_ref_mps_) / dt_s
+                                   : 0.0;
+  previous_climb_rate_ref_mps_ = climb_rate_ref_mps;
+  // Eq. 20 is linear in a_n: the stick for cos γ cos φ + Δn less the
+  // stick for cos γ cos φ (which is zero) is the increment for Δn.
+  const double level_g = std::cos(input.climb_angle_rad) * std::cos(input.bank_ref_rad);
+  return steady_state_stick_lon(level_g + accel_mps2 / kGravity_mps2,
+                                input.climb_angle_rad, input.bank_ref_rad, input.tas_mps);
 }
 
 double AltitudeController::led_bank_ref_rad(double bank_ref_rad, double dt_s) {
@@ -48,6 +65,7 @@ double AltitudeController::led_bank_ref_rad(double bank_ref_rad, double dt_s) {
 void AltitudeController::reset() {
   reference_rate_.reset();
   previous_bank_ref_rad_.reset();
+  previous_climb_rate_ref_mps_.reset();
 }
 
 }  // namespace f111

@@ -36,6 +36,8 @@ std::array<double*, kScheduledGainCount> gain_members(ControllerGains& g) {
 void apply_structure(const GainScheduleStructure& s, ControllerGains& g) {
   g.altitude.turn_stick_feedforward = s.turn_stick_feedforward;
   g.altitude.turn_feedforward_lead_s = s.turn_feedforward_lead_s;
+  g.altitude.turn_normal_accel_margin_g = s.turn_normal_accel_margin_g;
+  g.altitude.climb_feedforward = s.climb_feedforward;
   g.bank.integrate_near_reference_only = s.bank_integrate_near_reference_only;
 }
 
@@ -107,6 +109,11 @@ bool GainSchedule::IsValid(std::string* why) const {
         structure.turn_feedforward_lead_s <= kMaxTurnFeedforwardLead_s)) {
     return fail("structure.turn_feedforward_lead_s = " +
                 std::to_string(structure.turn_feedforward_lead_s) + ": 0 to 5 s");
+  }
+  if (!(structure.turn_normal_accel_margin_g >= 0.0 &&
+        structure.turn_normal_accel_margin_g <= kMaxTurnNormalAccelMargin_g)) {
+    return fail("structure.turn_normal_accel_margin_g = " +
+                std::to_string(structure.turn_normal_accel_margin_g) + ": 0 to 2 g");
   }
   if (form == GainScheduleForm::kTable6) {
     return gains.empty() ? true : fail("a table6 schedule has no gain tables");

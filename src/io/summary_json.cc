@@ -159,6 +159,8 @@ nlohmann::json gains_json(const ControllerGains& gains) {
   }
   out["altitude_turn_stick_feedforward"] = gains.altitude.turn_stick_feedforward;
   out["altitude_turn_feedforward_lead_s"] = gains.altitude.turn_feedforward_lead_s;
+  out["altitude_turn_normal_accel_margin_g"] = gains.altitude.turn_normal_accel_margin_g;
+  out["altitude_climb_feedforward"] = gains.altitude.climb_feedforward;
   out["bank_integrate_near_reference_only"] = gains.bank.integrate_near_reference_only;
   return out;
 }

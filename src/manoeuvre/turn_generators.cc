@@ -10,6 +10,7 @@
 #include "channels.h"
 #include "f111/common/error.h"
 #include "f111/common/units.h"
+#include "f111/control/normal_accel_control.h"
 #include "f111/manoeuvre/generators.h"
 #include "f111/manoeuvre/manoeuvre_design.h"
 #include "f111/manoeuvre/reference_filters.h"
@@ -46,8 +47,9 @@ class HeldAltitudeTurn : public GeneratorBase {
                        std::optional<double> bank_rate_radps) {
     const Measured& m0 = start_measured();
     ManoeuvreCommand command{start_inputs(), {}};
-    command.inputs.stick_lon = altitude_->step(
-        manoeuvre_detail::altitude_input(m0.altitude_m, 0.0, bank_ref_rad, m), c.dt_s);
+    command.inputs.stick_lon =
+        altitude_->step(manoeuvre_detail::altitude_input(m0.altitude_m, 0.0, bank_ref_rad, m),
+                        c.dt_s, turn_stick_bounds(bank_ref_rad, m));
     command.inputs.stick_lat =
         bank_->step(manoeuvre_detail::bank_input(bank_ref_rad, bank_rate_radps, m), c.dt_s);
     command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m);
@@ -63,6 +65,15 @@ class HeldAltitudeTurn : public GeneratorBase {
   }
 
  private:
+  // AltitudeGains::turn_normal_accel_margin_g: eq. 67's bound at the
+  // reference bank's level-turn load factor plus the margin; none when 0.
+  StickLonBounds turn_stick_bounds(double bank_ref_rad, const Measured& m) const {
+    const double margin_g = altitude_->gains().turn_normal_accel_margin_g;
+    if (!(margin_g > 0.0)) return {};
+    return normal_accel_upper_limit_bounds(altitude_bank_compensation(bank_ref_rad) + margin_g,
+                                           m.gamma_rad, m.bank_rad, m.tas_mps);
+  }
+
   std::optional<AltitudeController> altitude_;
   std::optional<BankController> bank_;
   std::optional<ThrottleChannel> throttle_;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <utility>
@@ -32,12 +33,28 @@ struct StructureKey {
   std::string_view key;
   bool GainScheduleStructure::*member;
 };
-constexpr std::array<StructureKey, 2> kStructureKeys = {
+constexpr std::array<StructureKey, 3> kStructureKeys = {
     {{"turn_stick_feedforward", &GainScheduleStructure::turn_stick_feedforward},
+     {"climb_feedforward", &GainScheduleStructure::climb_feedforward},
      {"bank_integrate_near_reference_only",
       &GainScheduleStructure::bank_integrate_near_reference_only}}};
 
-constexpr std::string_view kLeadKey = "turn_feedforward_lead_s";
+struct NumberKey {
+  std::string_view key;
+  double GainScheduleStructure::*member;
+  double max;
+  std::string_view allowed;
+};
+constexpr std::array<NumberKey, 2> kNumberKeys = {
+    {{"turn_feedforward_lead_s", &GainScheduleStructure::turn_feedforward_lead_s,
+      kMaxTurnFeedforwardLead_s, "a time in seconds, 0 to 5"},
+     {"turn_normal_accel_margin_g", &GainScheduleStructure::turn_normal_accel_margin_g,
+      kMaxTurnNormalAccelMargin_g, "a load factor margin in g, 0 to 2"}}};
+
+bool is_number_key(std::string_view key) {
+  return std::any_of(kNumberKeys.begin(), kNumberKeys.end(),
+                     [&](const NumberKey& k) { return k.key == key; });
+}
 
 [[noreturn]] void fail(const std::string& source, std::string field, std::string value,
                        std::string allowed, std::string problem = {}) {
@@ -69,26 +86,28 @@ GainScheduleStructure read_structure(const json& metadata, const std::string& so
     fail(source, "metadata.structure", it->dump(), "an object of true/false switches");
   }
   for (const auto& [key, value] : it->items()) {
-    if (key == kLeadKey) continue;
+    if (is_number_key(key)) continue;
     const auto* known = std::find_if(kStructureKeys.begin(), kStructureKeys.end(),
                                      [&](const StructureKey& k) { return k.key == key; });
     if (known == kStructureKeys.end()) {
       fail(source, "metadata.structure." + key, value.dump(),
-           "turn_stick_feedforward, turn_feedforward_lead_s, "
-           "bank_integrate_near_reference_only");
+           "turn_stick_feedforward, turn_feedforward_lead_s, turn_normal_accel_margin_g, "
+           "climb_feedforward, bank_integrate_near_reference_only");
     }
     if (!value.is_boolean()) {
       fail(source, "metadata.structure." + key, value.dump(), "true or false");
     }
     s.*(known->member) = value.get<bool>();
   }
-  if (const auto lead = it->find(kLeadKey); lead != it->end()) {
-    if (!lead->is_number() || !(lead->get<double>() >= 0.0) ||
-        !(lead->get<double>() <= kMaxTurnFeedforwardLead_s)) {
-      fail(source, "metadata.structure." + std::string(kLeadKey), lead->dump(),
-           "a time in seconds, 0 to 5");
+  for (const NumberKey& key : kNumberKeys) {
+    const auto value = it->find(key.key);
+    if (value == it->end()) continue;
+    if (!value->is_number() || !(value->get<double>() >= 0.0) ||
+        !(value->get<double>() <= key.max)) {
+      fail(source, "metadata.structure." + std::string(key.key), value->dump(),
+           std::string(key.allowed));
     }
-    s.turn_feedforward_lead_s = lead->get<double>();
+    s.*(key.member) = value->get<double>();
   }
   return s;
 }
@@ -205,7 +224,9 @@ TableSet gain_schedule_tables(const GainSchedule& schedule, const json& tuning) 
   for (const StructureKey& key : kStructureKeys) {
     metadata["structure"][std::string(key.key)] = schedule.structure.*(key.member);
   }
-  metadata["structure"][std::string(kLeadKey)] = schedule.structure.turn_feedforward_lead_s;
+  for (const NumberKey& key : kNumberKeys) {
+    metadata["structure"][std::string(key.key)] = schedule.structure.*(key.member);
+  }
   if (!tuning.empty()) {
     metadata["tuning"] = tuning;
   }

@@ -283,12 +283,12 @@ ConditionResult tune_condition(std::shared_ptr<const AircraftDatabase> database,
     r.after = tune_detail::score_loop(c, loop, candidate, options.structure, activity,
                                       options.turbulence_activity_limit);
     // Never worse than the gains it started from (Table 6's for this loop).
-    const LoopMetrics start = tune_detail::score_loop(c, loop, gains, options.structure, activity,
-                                                      options.turbulence_activity_limit);
-    if (r.after.cost <= start.cost) {
+    r.start = tune_detail::score_loop(c, loop, gains, options.structure, activity,
+                                      options.turbulence_activity_limit);
+    if (r.after.cost <= r.start.cost) {
       gains = candidate;
     } else {
-      r.after = start;
+      r.after = r.start;
     }
     for (std::size_t k = 0; k < 3; ++k) r.tuned[k] = gains[indices[k]];
     result.loops.push_back(r);

@@ -93,8 +93,9 @@ TEST_CASE("tuning the Appendix E condition removes Table 6's bank overshoot", "[
   CHECK(bank.after.overshoot < 0.75);
   CHECK(bank.after.cost < 0.5 * bank.before.cost);
   CHECK_FALSE(bank.after.failed);
+  // Each loop is never left costlier than the gains it started from.
   for (const LoopResult& l : r.loops) {
-    CHECK(l.after.cost <= l.before.cost + 1e-12);
+    CHECK(l.after.cost <= l.start.cost);
     CHECK(l.evaluations > 0);
     CHECK(l.evaluations <= o.max_evaluations);
   }

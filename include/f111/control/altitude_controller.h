@@ -56,10 +56,15 @@ class AltitudeController {
   // φ_ref + t_lead φ̇_ref, φ̇_ref the backward difference (zero on the
   // first sample after a reset, as the reference rates).
   double led_bank_ref_rad(double bank_ref_rad, double dt_s);
+  // AltitudeGains::climb_feedforward: eq. 20's stick for ḧ_ref / g, ḧ_ref
+  // the backward difference of ḣ_ref (zero on the first sample).
+  double climb_stick_feedforward(double climb_rate_ref_mps, const AltitudeControllerInput& input,
+                                 double dt_s);
 
   AltitudeGains gains_;
   ReferenceRate reference_rate_;
   std::optional<double> previous_bank_ref_rad_;
+  std::optional<double> previous_climb_rate_ref_mps_;
 };
 
 }  // namespace f111

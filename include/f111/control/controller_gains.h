@@ -43,6 +43,16 @@ struct AltitudeGains {
   // normal-acceleration lag (§5.2's "typical lag ... 0.6 s") instead of the
   // PD making up a droop after it. 0 reads φ_ref itself.
   double turn_feedforward_lead_s = 0.0;
+  // Not the report's: in the altitude-holding turns (§4.5 level turn,
+  // §4.10 hook turn) the stick is bounded by eq. 67 at the reference bank's
+  // level-turn load factor plus this margin, so that the altitude loop does
+  // not over-pull the turn while it recovers the roll-in droop. 0 is off.
+  double turn_normal_accel_margin_g = 0.0;
+  // Not the report's: add eq. 20's stick for the normal acceleration the
+  // altitude reference's own acceleration asks for (ḧ_ref / g, from the
+  // generator's ḣ_ref), so that a climb's pull-up starts with the
+  // reference instead of after an altitude error has built up.
+  bool climb_feedforward = false;
 };
 
 // Climb angle (Fig. 9): PI on the γ error plus γ̇ feedback.

@@ -58,6 +58,10 @@ struct GainScheduleStructure {
   bool turn_stick_feedforward = false;
   // AltitudeGains::turn_feedforward_lead_s (with the feed-forward on).
   double turn_feedforward_lead_s = 0.0;
+  // AltitudeGains::turn_normal_accel_margin_g.
+  double turn_normal_accel_margin_g = 0.0;
+  // AltitudeGains::climb_feedforward.
+  bool climb_feedforward = false;
   // BankGains::integrate_near_reference_only.
   bool bank_integrate_near_reference_only = false;
 };
@@ -65,6 +69,8 @@ struct GainScheduleStructure {
 // The longest lead a feed-forward may take (several times the aircraft's
 // 0.6 s normal-acceleration lag, §5.2).
 inline constexpr double kMaxTurnFeedforwardLead_s = 5.0;
+// The widest a_n margin a turn's stick bound may take.
+inline constexpr double kMaxTurnNormalAccelMargin_g = 2.0;
 
 // Where a schedule came from, recorded in summary.json.
 struct GainScheduleIdentity {

@@ -53,6 +53,9 @@ std::array<std::size_t, 3> tuned_gain_indices(TunedLoop loop);
 // The tuned schedule's feed-forward lead: the report's "typical lag of the
 // aircraft's normal-acceleration response" (§5.2, 0.6 s).
 inline constexpr double kTunedTurnFeedforwardLead_s = 0.6;
+// The tuned schedule's turn a_n margin: under half of the 0.25 g a level
+// turn may exceed its load factor by (docs/tuning.md).
+inline constexpr double kTunedTurnNormalAccelMargin_g = 0.1;
 
 struct TuneOptions {
   // The grid: every combination is a condition (a mass list of one value
@@ -74,6 +77,8 @@ struct TuneOptions {
   // (docs/tuning.md says which and why).
   GainScheduleStructure structure{.turn_stick_feedforward = true,
                                   .turn_feedforward_lead_s = kTunedTurnFeedforwardLead_s,
+                                  .turn_normal_accel_margin_g = kTunedTurnNormalAccelMargin_g,
+                                  .climb_feedforward = true,
                                   .bank_integrate_near_reference_only = false};
   // Neighbour smoothing of the schedule across the grid, in the logarithm
   // of each gain's magnitude: 0 keeps each node's optimum, 1 replaces it by
@@ -123,8 +128,9 @@ struct LoopResult {
   ReactionCurve reaction;
   std::array<double, 3> table6{};  // the loop's gains, Table 6 at the condition
   std::array<double, 3> tuned{};
-  LoopMetrics before;  // Table 6's gains
-  LoopMetrics after;   // the tuned gains
+  LoopMetrics before;  // Table 6's gains for every loop
+  LoopMetrics start;   // Table 6's for this loop, the loops tuned before it as tuned
+  LoopMetrics after;   // the tuned gains (never costlier than start)
   int evaluations = 0;
 };
 
