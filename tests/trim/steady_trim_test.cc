@@ -1,4 +1,5 @@
 // The general trim: turns, pull-ups, climbs and sideslips (docs/trim.md).
+#include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -33,27 +34,107 @@ void require_steady(const TrimSummary& s) {
   CHECK(s.max_residual() < 1e-8);
 }
 
-TEST_CASE("steady turn at 3 g: bank arccos(1/3), load factor 3, kinematics of a level turn") {
+// The body angular velocity (p, q, r) expressed in earth axes through the
+// attitude's rotation, built here from its three elementary rotations
+// (ψ about z, θ about y, φ about x): a steady turn rotates about the vertical
+// only, at ψ̇. Independent of the Euler-rate form the trim writes.
+Eigen::Vector3d earth_angular_velocity(const AirframeState& a) {
+  const Eigen::Matrix3d earth_from_body =
+      (Eigen::AngleAxisd(a.psi_rad, Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(a.theta_rad, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(a.phi_rad, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
+  return earth_from_body * Eigen::Vector3d(a.p_radps, a.q_radps, a.r_radps);
+}
+
+// A steady turn at load factor n normal to the path and climb angle γ:
+// lift balances weight across the path, n cos μ = cos γ, and its
+// horizontal part turns the path, n g sin μ = V ψ̇ cos γ, so that
+// ψ̇ = g √(n² − cos² γ) / (V cos γ) (Stevens & Lewis §2.6).
+// ISA troposphere density over its sea-level value: T = T0 − L h and
+// ρ/ρ0 = (T/T0)^(g/(R L) − 1).
+double isa_density_ratio(double altitude_m) {
+  const double t0 = 288.15, lapse = 0.0065, r_air = 287.05287;
+  const double ratio = (t0 - lapse * altitude_m) / t0;
+  return std::pow(ratio, kGravity_mps2 / (r_air * lapse) - 1.0);
+}
+
+double turn_rate_oracle(double n, double gamma_rad, double v) {
+  const double c = std::cos(gamma_rad);
+  return kGravity_mps2 * std::sqrt(n * n - c * c) / (v * c);
+}
+
+TEST_CASE(
+    "steady turn at 3 g: air-path bank arccos(1/n), load factor 3, rotation about the vertical") {
   const AircraftModel model = make_model("windtunnel", 26.0);
   TrimCondition c = condition_at(0.7, 10000.0);
   c.turn_load_factor = 3.0;
   const TrimSummary s = trimmed(model, c);
   require_steady(s);
   const AirframeState& a = s.state.airframe;
-  const double v = a.tas_mps;
-  CHECK(rad_to_deg(a.phi_rad) == Approx(rad_to_deg(std::acos(1.0 / 3.0))).margin(0.5));
-  CHECK(s.load_factor_g == Approx(3.0).margin(1e-6));
-  CHECK(s.turn_rate_radps == Approx(kGravity_mps2 * std::sqrt(8.0) / v).epsilon(1e-12));
-  // Stevens & Lewis: p = −ψ̇ sin θ, q = ψ̇ sin φ cos θ, r = ψ̇ cos φ cos θ.
-  const double w = s.turn_rate_radps;
-  CHECK(a.p_radps == Approx(-w * std::sin(a.theta_rad)).margin(1e-12));
-  CHECK(a.q_radps == Approx(w * std::sin(a.phi_rad) * std::cos(a.theta_rad)).margin(1e-12));
-  CHECK(a.r_radps == Approx(w * std::cos(a.phi_rad) * std::cos(a.theta_rad)).margin(1e-12));
+  // Level: n cos μ = 1 exactly (the path load factor includes thrust).
+  CHECK(a.phiw_rad == Approx(std::acos(1.0 / 3.0)).margin(1e-9));
+  CHECK(path_load_factor_g(s.outputs) == Approx(3.0).margin(1e-9));
+  CHECK(s.turn_rate_radps == Approx(turn_rate_oracle(3.0, 0.0, a.tas_mps)).epsilon(1e-9));
+  const Eigen::Vector3d w = earth_angular_velocity(a);
+  CHECK(std::abs(w.x()) < 1e-12);
+  CHECK(std::abs(w.y()) < 1e-12);
+  CHECK(w.z() == Approx(s.turn_rate_radps).epsilon(1e-12));
   // Coordinated: no side force; level: the air path horizontal.
   CHECK(std::abs(s.outputs.airframe.aero_forces.side_N) < 1e-6);
   CHECK(std::abs(a.gammaw_rad) < 1e-12);
   // The pilot pulls (aft stick) to hold the composite pitch-rate demand.
   CHECK(s.inputs.stick_lon < -0.05);
+}
+
+TEST_CASE(
+    "climbing and descending 3 g turns at ±10 deg: ψ̇ = g√(n² − cos²γ)/(V cos γ), flown open-loop") {
+  // Mass frozen: burning fuel would slowly unbalance any trim.
+  const AircraftModel model = make_model("windtunnel", 26.0, 0.0, /*burn_fuel=*/false);
+  for (double gamma_deg : {10.0, -10.0}) {
+    INFO("gamma " << gamma_deg << " deg");
+    TrimCondition c = condition_at(0.7, 10000.0);
+    c.turn_load_factor = 3.0;
+    c.gamma_rad = deg_to_rad(gamma_deg);
+    const TrimSummary s = trimmed(model, c);
+    require_steady(s);
+    const AirframeState& a = s.state.airframe;
+    const double gamma = deg_to_rad(gamma_deg);
+    const double oracle = turn_rate_oracle(3.0, gamma, a.tas_mps);
+    AircraftScratch scratch;
+    const AircraftState rate = derivatives(model, s.state, s.inputs, scratch);
+    AircraftDerivative derivative;
+    evaluate(model, s.state, s.inputs, scratch, derivative);
+    CHECK(a.gammaw_rad == Approx(gamma).margin(1e-12));
+    CHECK(path_load_factor_g(derivative.outputs) == Approx(3.0).margin(1e-9));
+    CHECK(rate.airframe.psiw_rad == Approx(oracle).epsilon(1e-9));
+    CHECK(rate.airframe.altitude_m == Approx(a.tas_mps * std::sin(gamma)).epsilon(1e-9));
+    const Eigen::Vector3d w = earth_angular_velocity(a);
+    CHECK(std::abs(w.x()) + std::abs(w.y()) < 1e-12);
+    CHECK(w.z() == Approx(oracle).epsilon(1e-9));
+    // One second open-loop. The path climbs (or descends) V sin γ ≈ 38 m
+    // through air whose density changes by Δρ/ρ ≈ 0.4 %; at fixed α the lift,
+    // hence n, follows the density (the FCS only opposes it), and ψ̇ moves by
+    // n²/(n² − cos²γ) ≈ 1.12 times n's relative change. A level-turn ψ̇
+    // (g√(n² − 1)/V) would be 1.7 % off from the start, n 0.046 g.
+    AircraftState x = s.state;
+    constexpr double kDt = 1.0 / 60.0;
+    double worst_n = 0.0;
+    for (int step = 0; step < 60; ++step) {
+      x = rk4_step(model, x, s.inputs, kDt, scratch);
+      evaluate(model, x, s.inputs, scratch, derivative);
+      worst_n = std::max(worst_n, std::abs(path_load_factor_g(derivative.outputs) - 3.0));
+    }
+    const double density_change =
+        std::abs(isa_density_ratio(x.airframe.altitude_m) / isa_density_ratio(a.altitude_m) - 1.0);
+    const double flown_rate = x.airframe.psiw_rad - a.psiw_rad;  // over 1 s
+    INFO("flown psi rate " << flown_rate << " rad/s vs " << oracle << "; worst n error " << worst_n
+                           << " g; density change " << density_change);
+    CHECK(std::abs(flown_rate / oracle - 1.0) < 1.2 * density_change);
+    CHECK(worst_n < 3.0 * density_change);
+    CHECK((x.airframe.altitude_m - a.altitude_m) / 1.0 ==
+          Approx(a.tas_mps * std::sin(gamma)).epsilon(2e-3));
+  }
 }
 
 TEST_CASE("a turn by bank and by rate agree with the turn by load factor") {
