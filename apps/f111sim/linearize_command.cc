@@ -8,6 +8,7 @@
 
 #include "command_support.h"
 #include "f111/aircraft/linearize.h"
+#include "f111/common/data_path.h"
 #include "f111/io/summary_json.h"
 #include "f111/trim/trim.h"
 #include "trim_condition_cli.h"
@@ -178,8 +179,12 @@ int run_linearize(const LinearizeOptionsCli& cli) {
   const auto alpha_column = static_cast<Eigen::Index>(
       std::find(full.state_names.begin(), full.state_names.end(), "alpha_rad") -
       full.state_names.begin());
-  const FlyingQualities qualities = assess_flying_qualities(identify_modes(bare_airframe(full)),
-                                                            full.c(0, alpha_column), cli.category);
+  const std::filesystem::path data_dir = cli.condition.data_dir.empty()
+                                             ? default_data_dir()
+                                             : std::filesystem::path(cli.condition.data_dir);
+  const FlyingQualities qualities = assess_flying_qualities(
+      identify_modes(bare_airframe(full)), full.c(0, alpha_column), cli.category,
+      load_flying_quality_limits(flying_quality_limits_file(data_dir)));
   if (cli.json) {
     nlohmann::json out = {{"states_set", to_string(cli.states)},
                           {"states", named(printed.state_names)},

@@ -11,6 +11,7 @@
 #include "f111/aircraft/state_vector.h"
 #include "f111/common/error.h"
 #include "f111/common/units.h"
+#include "f111/database/table_io.h"
 #include "f111/fcs/fcs_dynamics.h"
 
 namespace f111 {
@@ -115,6 +116,23 @@ Mode best(const Eigen_& e, const std::vector<std::string>& names,
     }
   }
   return mode;
+}
+
+// |φ/β| in the eigenvector of the mode (0 without both states or the mode).
+double roll_to_sideslip_ratio(const Eigen_& e, const std::vector<std::string>& names,
+                              const Mode& mode) {
+  const auto phi = std::find(names.begin(), names.end(), "phi_rad");
+  const auto beta = std::find(names.begin(), names.end(), "beta_rad");
+  if (!mode.found || phi == names.end() || beta == names.end()) {
+    return 0.0;
+  }
+  for (Eigen::Index i = 0; i < e.values.size(); ++i) {
+    if (e.values[i] == mode.eigenvalue) {
+      const double b = std::abs(e.right(beta - names.begin(), i));
+      return b > 0.0 ? std::abs(e.right(phi - names.begin(), i)) / b : 0.0;
+    }
+  }
+  return 0.0;
 }
 
 }  // namespace
@@ -246,6 +264,7 @@ AircraftModes identify_modes(const LinearModel& linear) {
   const auto& n = linear.state_names;
   modes.short_period = best(e, n, {"alpha_rad", "q_radps"}, true);
   modes.dutch_roll = best(e, n, {"beta_rad", "r_radps"}, true);
+  modes.dutch_roll.roll_to_sideslip_ratio = roll_to_sideslip_ratio(e, n, modes.dutch_roll);
   modes.roll = best(e, n, {"p_radps"}, false);
   // The phugoid is the slow speed–attitude oscillation, well below the
   // short period; an overdamped phugoid is not reported.
@@ -367,35 +386,32 @@ ModeSummary summarize(std::string name, const Mode& mode) {
   return m;
 }
 
-// Level of a value against Level 1..3 bounds [lo, hi] (lower first);
-// 4 when outside Level 3.
-struct Band {
-  double lo;
-  double hi;
-};
-int level_in(double value, const Band (&levels)[3]) {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string band_text(const LevelBand& b, const char* unit) {
+  if (b.max == kInf) {
+    return fmt::format(">= {:g} {}", b.min, unit);
+  }
+  if (b.min == -kInf) {
+    return fmt::format("<= {:g} {}", b.max, unit);
+  }
+  return fmt::format("{:g} to {:g} {}", b.min, b.max, unit);
+}
+
+// Level of a value against the Level 1..3 bands; 4 when outside Level 3.
+int level_in(double value, const std::array<LevelBand, 3>& levels) {
   for (int i = 0; i < 3; ++i) {
-    if (value >= levels[i].lo && value <= levels[i].hi) {
+    if (value >= levels[static_cast<std::size_t>(i)].min &&
+        value <= levels[static_cast<std::size_t>(i)].max) {
       return i + 1;
     }
   }
   return 4;
 }
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string band_text(const Band& b, const char* unit) {
-  if (b.hi == kInf) {
-    return fmt::format(">= {:g} {}", b.lo, unit);
-  }
-  if (b.lo == -kInf) {
-    return fmt::format("<= {:g} {}", b.hi, unit);
-  }
-  return fmt::format("{:g} to {:g} {}", b.lo, b.hi, unit);
-}
-
 FlyingQualityCheck check(std::string criterion, double value, std::string unit,
-                         const Band (&levels)[3], std::string source, bool found = true) {
+                         const std::array<LevelBand, 3>& levels, std::string source,
+                         bool found = true) {
   FlyingQualityCheck c;
   c.criterion = std::move(criterion);
   c.value = value;
@@ -406,53 +422,118 @@ FlyingQualityCheck check(std::string criterion, double value, std::string unit,
   return c;
 }
 
-int category_index(FlightPhaseCategory c) { return static_cast<int>(c); }
-
-// MIL-F-8785C §3.2.2.1.1, Figures 1 (A), 2 (B), 3 (C): CAP bounds, g⁻¹ s⁻².
-constexpr Band kCap[3][3] = {{{0.28, 3.6}, {0.16, 10.0}, {0.16, kInf}},
-                             {{0.085, 3.6}, {0.038, 10.0}, {0.038, kInf}},
-                             {{0.16, 3.6}, {0.096, 10.0}, {0.096, kInf}}};
-// The same figures' minimum ωsp, rad/s (Class IV).
-constexpr Band kShortPeriodFrequency[3][3] = {{{1.0, kInf}, {0.6, kInf}, {0.0, kInf}},
-                                              {{0.0, kInf}, {0.0, kInf}, {0.0, kInf}},
-                                              {{0.87, kInf}, {0.6, kInf}, {0.0, kInf}}};
-// Table IV (§3.2.2.1.2): short-period damping ratio.
-constexpr Band kShortPeriodDamping[3][3] = {{{0.35, 1.30}, {0.25, 2.00}, {0.15, kInf}},
-                                            {{0.30, 2.00}, {0.20, 2.00}, {0.15, kInf}},
-                                            {{0.35, 1.30}, {0.25, 2.00}, {0.15, kInf}}};
-// §3.2.1.2: phugoid damping (Level 3 is a time to double >= 55 s, checked
-// apart).
-constexpr Band kPhugoidDamping[3] = {{0.04, kInf}, {0.0, kInf}, {-kInf, kInf}};
-// Table VI (§3.3.1.1), Class IV: minimum ζd, ζd ωnd (rad/s), ωnd (rad/s).
-struct DutchRollMinima {
-  double zeta, zeta_omega, omega;
-};
-constexpr DutchRollMinima kDutchRoll[3][3] = {
-    {{0.19, 0.35, 1.0}, {0.02, 0.05, 0.4}, {0.02, -kInf, 0.4}},
-    {{0.08, 0.15, 0.4}, {0.02, 0.05, 0.4}, {0.02, -kInf, 0.4}},
-    {{0.08, 0.15, 1.0}, {0.02, 0.05, 0.4}, {0.02, -kInf, 0.4}}};
-// Table IX (§3.3.1.2), Class IV: maximum roll-mode time constant, s.
-constexpr Band kRollTimeConstant[3][3] = {{{0.0, 1.0}, {0.0, 1.4}, {0.0, 10.0}},
-                                          {{0.0, 1.4}, {0.0, 3.0}, {0.0, 10.0}},
-                                          {{0.0, 1.0}, {0.0, 1.4}, {0.0, 10.0}}};
-// Table VIII (§3.3.1.3), Class IV: minimum time to double of an unstable
-// spiral, s (a stable spiral meets every level).
-constexpr Band kSpiralDoubling[3][3] = {{{12.0, kInf}, {8.0, kInf}, {4.0, kInf}},
-                                        {{20.0, kInf}, {8.0, kInf}, {4.0, kInf}},
-                                        {{20.0, kInf}, {8.0, kInf}, {4.0, kInf}}};
-
-int dutch_roll_level(const Mode& m, const DutchRollMinima (&levels)[3]) {
+// The Dutch roll meets a level when ζ, ζωn and ωn all reach its minima; the
+// ζωn minimum rises with ωn²|φ/β| above the threshold (3.3.1.1).
+int dutch_roll_level(const Mode& m, const FlyingQualityLimits& l, std::size_t k) {
   const double zeta = m.damping_ratio;
   const double wn = m.natural_frequency_radps;
-  for (int i = 0; i < 3; ++i) {
-    if (zeta >= levels[i].zeta && zeta * wn >= levels[i].zeta_omega && wn >= levels[i].omega) {
-      return i + 1;
+  const double excess =
+      std::max(0.0, wn * wn * m.roll_to_sideslip_ratio - l.dutch_roll_phi_beta_threshold);
+  for (std::size_t i = 0; i < 3; ++i) {
+    // Level 3 lists no ζωn minimum: the increase then counts from zero.
+    const double listed = l.dutch_roll_zeta_omega[k][i].min;
+    const double zeta_omega_min =
+        excess > 0.0 ? std::max(listed, 0.0) + l.dutch_roll_phi_beta_slope[i] * excess : listed;
+    if (zeta >= l.dutch_roll_damping[k][i].min && zeta * wn >= zeta_omega_min &&
+        wn >= l.dutch_roll_frequency[k][i].min) {
+      return static_cast<int>(i) + 1;
     }
   }
   return 4;
 }
 
+// The tables a limits file may hold, each naming the cell it fills.
+struct LimitCell {
+  std::string name;
+  double* value;
+};
+
+std::vector<LimitCell> limit_cells(FlyingQualityLimits& l) {
+  std::vector<LimitCell> cells;
+  const char categories[] = {'A', 'B', 'C'};
+  auto table = [&](std::string_view criterion, LevelTable& t, bool with_max) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      for (std::size_t i = 0; i < 3; ++i) {
+        cells.push_back(
+            {fmt::format("{}_min_cat{}_level{}", criterion, categories[k], i + 1), &t[k][i].min});
+        if (with_max) {
+          cells.push_back(
+              {fmt::format("{}_max_cat{}_level{}", criterion, categories[k], i + 1), &t[k][i].max});
+        }
+      }
+    }
+  };
+  table("cap", l.cap, true);
+  table("short_period_frequency", l.short_period_frequency, false);
+  table("short_period_damping", l.short_period_damping, true);
+  table("dutch_roll_damping", l.dutch_roll_damping, false);
+  table("dutch_roll_zeta_omega", l.dutch_roll_zeta_omega, false);
+  table("dutch_roll_frequency", l.dutch_roll_frequency, false);
+  table("roll_time_constant", l.roll_time_constant, true);
+  table("spiral_time_to_double", l.spiral_time_to_double, false);
+  return cells;
+}
+
+// Scalars every limits file must give.
+std::vector<LimitCell> limit_scalars(FlyingQualityLimits& l) {
+  return {{"phugoid_damping_min_level1", &l.phugoid_damping_min[0]},
+          {"phugoid_damping_min_level2", &l.phugoid_damping_min[1]},
+          {"phugoid_time_to_double_min_level3", &l.phugoid_time_to_double_min_s},
+          {"dutch_roll_phi_beta_threshold", &l.dutch_roll_phi_beta_threshold},
+          {"dutch_roll_phi_beta_slope_level1", &l.dutch_roll_phi_beta_slope[0]},
+          {"dutch_roll_phi_beta_slope_level2", &l.dutch_roll_phi_beta_slope[1]},
+          {"dutch_roll_phi_beta_slope_level3", &l.dutch_roll_phi_beta_slope[2]}};
+}
+
+double scalar_of(const TableSet& set, const std::string& name, const std::filesystem::path& file) {
+  const Table& t = set.at(name);
+  if (t.dimensions() != 0) {
+    throw InputError({.source = file.string(),
+                      .field = "tables." + name + ".axes",
+                      .value = fmt::format("{} axes", t.dimensions()),
+                      .allowed = "[] (one limit per table)",
+                      .problem = "a flying-quality limit is a single number"});
+  }
+  return t.data()[0];
+}
+
 }  // namespace
+
+std::filesystem::path flying_quality_limits_file(const std::filesystem::path& data_dir) {
+  return data_dir / "handling" / "mil_f_8785c_class_iv.json";
+}
+
+FlyingQualityLimits load_flying_quality_limits(const std::filesystem::path& file) {
+  const TableSet set = load_table_set(file);
+  FlyingQualityLimits limits;
+  std::vector<LimitCell> cells = limit_cells(limits);
+  const std::vector<LimitCell> scalars = limit_scalars(limits);
+  for (const LimitCell& s : scalars) {
+    if (!set.contains(s.name)) {
+      throw InputError({.source = file.string(),
+                        .field = "tables." + s.name,
+                        .value = "missing",
+                        .allowed = "a 0-D table",
+                        .problem = "every flying-quality limits file gives this limit"});
+    }
+  }
+  cells.insert(cells.end(), scalars.begin(), scalars.end());
+  for (const std::string& name : set.names()) {
+    const auto it = std::find_if(cells.begin(), cells.end(),
+                                 [&](const LimitCell& c) { return c.name == name; });
+    if (it == cells.end()) {
+      throw InputError({.source = file.string(),
+                        .field = "tables." + name,
+                        .value = name,
+                        .allowed =
+                            "<criterion>_<min|max>_cat<A|B|C>_level<1|2|3> or a named scalar "
+                            "(docs/flying_qualities.md)",
+                        .problem = "not a flying-quality limit"});
+    }
+    *it->value = scalar_of(set, name, file);
+  }
+  return limits;
+}
 
 std::vector<ModeSummary> summarize_modes(const AircraftModes& modes) {
   return {summarize("short_period", modes.short_period), summarize("phugoid", modes.phugoid),
@@ -461,8 +542,10 @@ std::vector<ModeSummary> summarize_modes(const AircraftModes& modes) {
 }
 
 FlyingQualities assess_flying_qualities(const AircraftModes& modes, double n_alpha_g_per_rad,
-                                        FlightPhaseCategory category) {
-  const int k = category_index(category);
+                                        FlightPhaseCategory category,
+                                        const FlyingQualityLimits& limits) {
+  const auto k = static_cast<std::size_t>(category);
+  const FlyingQualityLimits& l = limits;
   FlyingQualities q;
   q.category = category;
   q.n_alpha_g_per_rad = n_alpha_g_per_rad;
@@ -471,41 +554,44 @@ FlyingQualities assess_flying_qualities(const AircraftModes& modes, double n_alp
                        ? sp.natural_frequency_radps * sp.natural_frequency_radps / n_alpha_g_per_rad
                        : 0.0;
   const char* figure = k == 0 ? "Figure 1" : (k == 1 ? "Figure 2" : "Figure 3");
-  q.checks.push_back(check("control_anticipation_parameter", q.cap_per_g_s2, "1/(g s^2)", kCap[k],
+  q.checks.push_back(check("control_anticipation_parameter", q.cap_per_g_s2, "1/(g s^2)", l.cap[k],
                            fmt::format("MIL-F-8785C 3.2.2.1.1, {}", figure),
                            sp.found && n_alpha_g_per_rad > 0.0));
   q.checks.push_back(check("short_period_frequency", sp.natural_frequency_radps, "rad/s",
-                           kShortPeriodFrequency[k],
+                           l.short_period_frequency[k],
                            fmt::format("MIL-F-8785C 3.2.2.1.1, {}", figure), sp.found));
-  q.checks.push_back(check("short_period_damping", sp.damping_ratio, "", kShortPeriodDamping[k],
+  q.checks.push_back(check("short_period_damping", sp.damping_ratio, "", l.short_period_damping[k],
                            "MIL-F-8785C 3.2.2.1.2, Table IV", sp.found));
   const Mode& ph = modes.phugoid;
-  FlyingQualityCheck phugoid = check("phugoid_damping", ph.damping_ratio, "", kPhugoidDamping,
+  const std::array<LevelBand, 3> phugoid_bands = {LevelBand{l.phugoid_damping_min[0], kInf},
+                                                  LevelBand{l.phugoid_damping_min[1], kInf},
+                                                  LevelBand{-kInf, kInf}};
+  FlyingQualityCheck phugoid = check("phugoid_damping", ph.damping_ratio, "", phugoid_bands,
                                      "MIL-F-8785C 3.2.1.2", ph.found);
-  constexpr double kPhugoidLevel3Doubling_s = 55.0;
   if (ph.found && ph.damping_ratio < 0.0 &&
-      std::log(2.0) / ph.eigenvalue.real() < kPhugoidLevel3Doubling_s) {
+      std::log(2.0) / ph.eigenvalue.real() < l.phugoid_time_to_double_min_s) {
     phugoid.level = 4;
   }
   q.checks.push_back(phugoid);
   const Mode& dr = modes.dutch_roll;
-  FlyingQualityCheck dutch = check("dutch_roll_damping", dr.damping_ratio, "", kPhugoidDamping,
-                                   "MIL-F-8785C 3.3.1.1, Table VI (Class IV)", dr.found);
-  dutch.level = dr.found ? dutch_roll_level(dr, kDutchRoll[k]) : 0;
-  dutch.level1_limits =
-      fmt::format("zeta >= {:g}, zeta wn >= {:g} rad/s, wn >= {:g} rad/s", kDutchRoll[k][0].zeta,
-                  kDutchRoll[k][0].zeta_omega, kDutchRoll[k][0].omega);
+  FlyingQualityCheck dutch =
+      check("dutch_roll_damping", dr.damping_ratio, "", l.dutch_roll_damping[k],
+            "MIL-F-8785C 3.3.1.1, Table VI (Class IV)", dr.found);
+  dutch.level = dr.found ? dutch_roll_level(dr, l, k) : 0;
+  dutch.level1_limits = fmt::format(
+      "zeta >= {:g}, zeta wn >= {:g} rad/s, wn >= {:g} rad/s", l.dutch_roll_damping[k][0].min,
+      l.dutch_roll_zeta_omega[k][0].min, l.dutch_roll_frequency[k][0].min);
   q.checks.push_back(dutch);
   const Mode& roll = modes.roll;
   const double tau_r =
       roll.found && roll.eigenvalue.real() < 0.0 ? -1.0 / roll.eigenvalue.real() : kInf;
-  q.checks.push_back(check("roll_time_constant", tau_r, "s", kRollTimeConstant[k],
-                           "MIL-F-8785C 3.3.1.2, Table IX (Class IV)", roll.found));
+  q.checks.push_back(check("roll_time_constant", tau_r, "s", l.roll_time_constant[k],
+                           "MIL-F-8785C 3.3.1.2 (Class IV)", roll.found));
   const Mode& spiral = modes.spiral;
   const double doubling = spiral.found && spiral.eigenvalue.real() > 0.0
                               ? std::log(2.0) / spiral.eigenvalue.real()
                               : kInf;
-  q.checks.push_back(check("spiral_time_to_double", doubling, "s", kSpiralDoubling[k],
+  q.checks.push_back(check("spiral_time_to_double", doubling, "s", l.spiral_time_to_double[k],
                            "MIL-F-8785C 3.3.1.3, Table VIII (Class IV)", spiral.found));
   return q;
 }

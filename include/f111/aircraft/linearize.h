@@ -5,7 +5,10 @@
 // state that is not an equilibrium rather than return a meaningless model.
 
 #include <Eigen/Core>
+#include <array>
 #include <complex>
+#include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -72,6 +75,9 @@ struct Mode {
   double natural_frequency_radps = 0.0;
   double damping_ratio = 0.0;  // 1 for a stable real root, negative if unstable
   bool found = false;
+  // |φ/β| of the mode's eigenvector (set for the Dutch roll when the model
+  // has both states): MIL-F-8785C 3.3.1.1 raises the ζω minimum with it.
+  double roll_to_sideslip_ratio = 0.0;
 };
 
 // The classical modes of a linear model, picked out by modal participation
@@ -124,11 +130,50 @@ struct FlyingQualities {
   std::vector<FlyingQualityCheck> checks;
 };
 
+// A level's interval of one criterion; a side the specification leaves
+// open is infinite.
+struct LevelBand {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+};
+// [category A, B, C][level 1, 2, 3].
+using LevelTable = std::array<std::array<LevelBand, 3>, 3>;
+
+// The MIL-F-8785C limits the assessment applies, as data
+// (data/handling/mil_f_8785c_class_iv.json cites each cell's source;
+// docs/flying_qualities.md). The Dutch roll's bands hold ζ, ζω and ωn minima.
+struct FlyingQualityLimits {
+  LevelTable cap;
+  LevelTable short_period_frequency;
+  LevelTable short_period_damping;
+  std::array<double, 2> phugoid_damping_min{};  // Levels 1 and 2
+  double phugoid_time_to_double_min_s = 0.0;    // Level 3
+  LevelTable dutch_roll_damping;
+  LevelTable dutch_roll_zeta_omega;
+  LevelTable dutch_roll_frequency;
+  // Above ωn²|φ/β| = threshold the ζω minimum of level L rises by
+  // slope[L] (ωn²|φ/β| − threshold) (MIL-F-8785C 3.3.1.1).
+  double dutch_roll_phi_beta_threshold = 0.0;
+  std::array<double, 3> dutch_roll_phi_beta_slope{};
+  LevelTable roll_time_constant;
+  LevelTable spiral_time_to_double;
+};
+
+// Reads the limits from a f111sim-tables/1 file of 0-D tables, one per cell,
+// named <criterion>_<min|max>_cat<A|B|C>_level<1|2|3> (a cell without a
+// table is open). Throws InputError naming the file and table for an
+// unknown table, a table with axes, or a missing scalar.
+FlyingQualityLimits load_flying_quality_limits(const std::filesystem::path& file);
+
+// data_dir / "handling" / "mil_f_8785c_class_iv.json".
+std::filesystem::path flying_quality_limits_file(const std::filesystem::path& data_dir);
+
 // The Class IV levels of the short period (CAP and ωsp, §3.2.2.1.1 with
-// Figures 1–3; damping, Table IV), phugoid (§3.2.1.2), Dutch roll (Table VI),
-// roll time constant (Table IX) and spiral (Table VIII).
+// Figures 1–3; damping, Table IV), phugoid (§3.2.1.2), Dutch roll (Table VI,
+// with the ωn²|φ/β| rule), roll time constant and spiral (Table VIII).
 FlyingQualities assess_flying_qualities(const AircraftModes& modes, double n_alpha_g_per_rad,
-                                        FlightPhaseCategory category);
+                                        FlightPhaseCategory category,
+                                        const FlyingQualityLimits& limits);
 
 // The bare airframe: the rigid-body block of the model with every FCS and
 // engine state frozen (surfaces held), and without the air-path attitude
