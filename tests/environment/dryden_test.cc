@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <tuple>
 #include <vector>
 
 #include "f111/common/units.h"
@@ -125,6 +126,32 @@ Eigen::Matrix3d numeric_lyapunov(const DrydenFilter& f) {
 
 double output_variance(const Eigen::RowVector3d& c, const Eigen::Matrix3d& p) {
   return c * p * c.transpose();
+}
+
+// The same-time cross-covariances of the gust rates with the velocities
+// they derive from, written from the physics and the spec, not the filters:
+// in a frozen field flown at V, ∂/∂x = (1/V) d/dt, and Etkin's definitions
+// q_g = −∂w_g/∂x, r_g = +∂v_g/∂x, lagged by the spec's (1 + 4b s/πV) and
+// (1 + 3b s/πV), give q_g = H_q w_g with H_q(jω) = −(jω/V)/(1 + jωc_q) and
+// r_g = H_r v_g with H_r(jω) = +(jω/V)/(1 + jωc_r). For y = H x,
+// E[x y] = ∫₀^∞ Φ_x(ω) Re H(jω) dω, and Re(jω/(1 + jωc)) = cω²/(1 + c²ω²):
+// w and q correlate negatively, v and r positively.
+struct CrossCovariance {
+  double wq, vr;
+};
+
+CrossCovariance cross_covariance_oracle(const DrydenParameters& p, TurbulenceSpec spec, double v,
+                                        double b) {
+  const double k = spec == TurbulenceSpec::kMilHdbk1797 ? 2.0 : 1.0;
+  const SpecSpectra s{p, k * p.length_v_m, k * p.length_w_m, v, b};
+  const double cq = 4.0 * b / (kPi * v);
+  const double cr = 3.0 * b / (kPi * v);
+  const double w0 = v / 60.0;
+  const double wq = integrate_spectrum(
+      [&](double w) { return -s.ww(w) * cq * w * w / (v * (1.0 + cq * cq * w * w)); }, w0);
+  const double vr = integrate_spectrum(
+      [&](double w) { return s.vv(w) * cr * w * w / (v * (1.0 + cr * cr * w * w)); }, w0);
+  return {wq, vr};
 }
 
 TEST_CASE("Dryden parameters: the low-altitude model below 1000 ft") {
@@ -290,6 +317,39 @@ TEST_CASE("discrete stationary variance equals σ² to 1e-12, whatever the step"
   }
 }
 
+TEST_CASE(
+    "w–q and v–r cross-covariances with sign: filters and discretisation against the spectra") {
+  for (TurbulenceSpec spec : {TurbulenceSpec::kMilF8785c, TurbulenceSpec::kMilHdbk1797}) {
+    for (double altitude_ft : {300.0, 20000.0}) {
+      const auto t = spec_turbulence(spec, TurbulenceIntensity::kSevere, 1);
+      const DrydenParameters p = dryden_parameters(t, ft_to_m(altitude_ft));
+      for (double tas : {100.0, 250.0}) {
+        INFO("spec " << static_cast<int>(spec) << ", " << altitude_ft << " ft, " << tas << " m/s");
+        const CrossCovariance oracle = cross_covariance_oracle(p, spec, tas, kSpan_m);
+        const DrydenRateRms rms = dryden_rate_rms(p, spec, kSpan_m);
+        // Not small: a sign slip is a change of order one in the correlation.
+        CHECK(oracle.wq / (p.sigma_w_mps * rms.sigma_q_radps) < -0.2);
+        CHECK(oracle.vr / (p.sigma_v_mps * rms.sigma_r_radps) > 0.2);
+        const DrydenFilterBank bank = dryden_filter_bank(p, spec, tas, kSpan_m);
+        auto cross = [](const DrydenFilter& f, const Eigen::Matrix3d& cov) {
+          return double(f.velocity_output * cov * f.rate_output.transpose());
+        };
+        // The continuous filter's covariance (the Kronecker Lyapunov solve
+        // above, not the closed form) and the discrete filter's (P = Φ P Φᵀ
+        // + Q by doubling): the exact discretisation keeps it at any step.
+        CHECK(cross(bank.w_q, numeric_lyapunov(bank.w_q)) == Approx(oracle.wq).epsilon(1e-8));
+        CHECK(cross(bank.v_r, numeric_lyapunov(bank.v_r)) == Approx(oracle.vr).epsilon(1e-8));
+        for (double dt : {1.0 / 60.0, 0.1}) {
+          CHECK(cross(bank.w_q, discrete_stationary_covariance(discretise(bank.w_q, dt))) ==
+                Approx(oracle.wq).epsilon(1e-8));
+          CHECK(cross(bank.v_r, discrete_stationary_covariance(discretise(bank.v_r, dt))) ==
+                Approx(oracle.vr).epsilon(1e-8));
+        }
+      }
+    }
+  }
+}
+
 // A long series at a fixed condition: every step's start values.
 struct Series {
   std::vector<std::array<double, 6>> samples;  // u, v, w, p, q, r
@@ -374,6 +434,18 @@ void check_statistics(const TurbulenceOptions& t, double tas, double altitude_m)
     INFO("channels " << names[i] << ", " << names[j]);
     const double rho = m.covariance(i, j) / std::sqrt(m.covariance(i, i) * m.covariance(j, j));
     CHECK(std::abs(rho) < 0.04);
+  }
+  // The dependent pairs, with their sign: w with q and v with r against the
+  // spectra's cross-covariance (same four-standard-error bound).
+  const DrydenParameters p = dryden_parameters(t, altitude_m);
+  const CrossCovariance oracle = cross_covariance_oracle(p, t.spec, tas, kSpan_m);
+  const std::tuple<int, int, double> dependent[] = {{2, 4, oracle.wq}, {1, 5, oracle.vr}};
+  for (const auto& [i, j, expected] : dependent) {
+    INFO("channels " << names[i] << ", " << names[j]);
+    const double rho = m.covariance(i, j) / std::sqrt(m.covariance(i, i) * m.covariance(j, j));
+    const double rho_expected =
+        expected / (rms[static_cast<std::size_t>(i)] * rms[static_cast<std::size_t>(j)]);
+    CHECK(rho == Approx(rho_expected).margin(0.04));
   }
 }
 

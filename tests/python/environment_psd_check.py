@@ -234,3 +234,28 @@ def test_variance(series):
     for channel, sigma in zip(CHANNELS[:3], SIGMA):
         sampled = float(np.std(data[channel].to_numpy()))
         assert sampled == pytest.approx(sigma, rel=0.03), f"{spec} {channel}: σ {sampled:.4f}"
+
+
+def rate_response(spec, channel, omega):
+    """H(jω) of a gust rate on its velocity, from the physics: in a frozen
+    field ∂/∂x = (1/V) d/dt, and Etkin's q_g = −∂w_g/∂x, r_g = +∂v_g/∂x,
+    lagged by the spec's (1 + 4b s/πV) and (1 + 3b s/πV)."""
+    if channel == "q_radps":
+        return -1j * omega / TAS / (1.0 + 1j * omega * 4.0 * SPAN / (math.pi * TAS))
+    return 1j * omega / TAS / (1.0 + 1j * omega * 3.0 * SPAN / (math.pi * TAS))
+
+
+@pytest.mark.parametrize("velocity,rate", [("w_mps", "q_radps"), ("v_mps", "r_radps")])
+def test_cross_spectrum_phase(series, velocity, rate):
+    """The phase of the velocity–rate cross-spectrum (SciPy's csd(x, y) is
+    E[conj X · Y], so its phase is arg H) against arg H(jω): −90° − atan(ωc)
+    for q on w, +90° − atan(ωc) for r on v. A sign slip is 180° off; the
+    band stops at 3 Hz, a tenth of Nyquist, where aliasing is negligible."""
+    spec, data = series
+    f, pxy = signal.csd(data[velocity].to_numpy(), data[rate].to_numpy(), fs=FS, window="hann",
+                        nperseg=NPERSEG, detrend="constant")
+    band = (f >= 0.1) & (f <= 3.0)
+    expected = np.angle(rate_response(spec, rate, 2.0 * math.pi * f[band]))
+    error = np.degrees(np.angle(np.exp(1j * (np.angle(pxy[band]) - expected))))
+    worst = float(np.max(np.abs(error)))
+    assert worst < 2.0, f"{spec} {velocity}-{rate}: phase off by up to {worst:.2f} deg"
