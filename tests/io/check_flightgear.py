@@ -88,6 +88,24 @@ class Listener:
         self.sock.close()
 
 
+def isa_calibrated_airspeed_kn(altitude_ft, mach):
+    """Calibrated airspeed written from the physics, not from src/io: the
+    impact pressure of subsonic isentropic flow, qc = p ((1 + 0.2 M²)^3.5 − 1),
+    and the airspeed that gives the same qc at sea level,
+    CAS = a0 √(5 ((qc/p0 + 1)^(2/7) − 1)). The atmosphere is the one the
+    aircraft flies in, the report's standard (Appendix B): the static pressure
+    of eq. B1 below 16 400 ft, p = p0 exp(−3.832e-5 h[ft]) (0.45 % under the
+    ISA's at 2400 ft), and a0 of its sea level, √(1.4 · 286.7 · 288.16)
+    (0.06 % under the ISA's 340.29 m/s), so that CAS = TAS at sea level."""
+    p0 = 101325.0
+    a0 = math.sqrt(1.4 * 286.7 * 288.16)
+    assert altitude_ft < 16400.0, "eq. B1's layer only"
+    pressure = p0 * math.exp(-3.832e-5 * altitude_ft)
+    impact = pressure * ((1.0 + 0.2 * mach ** 2) ** 3.5 - 1.0)
+    cas_mps = a0 * math.sqrt(5.0 * ((impact / p0 + 1.0) ** (2.0 / 7.0) - 1.0))
+    return cas_mps * 3600.0 / 1852.0
+
+
 def fly(scenario, out, *extra):
     listener = Listener()
     result = subprocess.run([APP, "run", scenario, "--out", out, "--flightgear",
@@ -123,11 +141,15 @@ def check_packets(packets, table, reference_time_s):
         check(p["num_engines"] == 2 and p["eng_state0"] == 2, "engines")
         check(p["cur_time"] == math.floor(reference_time_s + row.t_s), f"cur_time {p['cur_time']}")
         check(abs(p["a_z"] + row.an_g * 9.807 / FT) < 0.01, f"A_Z_pilot {p['a_z']} at {row.t_s}")
-        check(0.0 < p["vcas"] * 1852 / 3600 < row.tas_mps * 1.01, f"vcas {p['vcas']} kn")
+        cas = isa_calibrated_airspeed_kn(row.h_ft, row.mach)
+        worst["vcas_rel"] = max(worst.get("vcas_rel", 0.0), abs(p["vcas"] / cas - 1))
     print("worst differences from all.csv:", worst)
     check(worst["position_m"] < 1e-3, f"position off by {worst['position_m']} m")
     check(worst["altitude_m"] < 1e-3, f"altitude off by {worst['altitude_m']} m")
     check(worst["angle_rad"] < 2e-6, f"angles off by {worst['angle_rad']} rad (float precision)")
+    # vcas is a float (6e-8) computed from the Mach number all.csv prints to
+    # ten digits.
+    check(worst["vcas_rel"] < 1e-6, f"vcas off the ISA calibrated airspeed by {worst['vcas_rel']}")
     # The still air of these runs: the ground speed is the airspeed.
     check(worst["speed_rel"] < 1e-4, f"body velocity off TAS by {worst['speed_rel']}")
 
