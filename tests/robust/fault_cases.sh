@@ -210,7 +210,8 @@ for i in range(20000): print(i, 250, 0, 1000)" > w.dat
     tail -3 err.txt
     [ $got -eq 1 ] || fail "run on a full disk: exit $got"
     grep -Eq "cannot write|No space left" err.txt || fail "no message about the full disk"
-    grep -q "Flight completed" out.txt && [ $got -eq 0 ] && fail "a full disk reported as success"
+    # The exit status is 1 above; the console must not claim success either.
+    if grep -q "Flight completed" out.txt; then fail "a full disk reported as success"; fi
     [ ! -s disk/o/summary.json ] || json_field disk/o/summary.json "d['status']" > /dev/null ||
       fail "summary.json is cut"
     rm -rf disk/o

@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """A black-box mutation campaign against the f111sim app (docs/robustness.md): mutated copies
 of the shipped scenarios and tracks through `validate` and `track --check`, every result
-classified by the exit contract. Not part of CTest (it is a campaign, seconds to minutes);
+classified by the exit contract. A campaign (seconds to minutes);
 reproducible from --seed.
 
 usage: mutation_campaign.py F111SIM SOURCE_DIR WORK_DIR [--cases N] [--seed S]
+
+CTest runs 400 cases of it ("robust: black-box input mutation campaign"); source-code
+mutants are tools/mutate.py's (DEVELOPERS.md).
 
 A case is a finding when the exit status is not 0 or 2, when an exit 2 message does not name
 the file, or when the message is a library's raw text ("json.exception", "basic_filebuf",

@@ -14,3 +14,13 @@ if(TARGET f111sim_app)
     set_tests_properties("robust: ${fault}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
 endif()
+# The black-box input mutation campaign (mutation_campaign.py, docs/robustness.md): 400 mutated
+# scenarios and tracks through validate and track --check, every exit by the contract. Seconds;
+# the full campaign (--cases 1000 or more) stays an on-demand run.
+if(TARGET f111sim_app)
+  add_test(NAME "robust: black-box input mutation campaign, 400 cases"
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/mutation_campaign.py
+      $<TARGET_FILE:f111sim_app> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/robust/mutation_campaign
+      --cases 400 --seed 30)
+  set_tests_properties("robust: black-box input mutation campaign, 400 cases" PROPERTIES TIMEOUT 300)
+endif()
