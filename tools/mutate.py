@@ -149,7 +149,8 @@ def main():
         try:
             ok, log = build(tree, m["targets"], args.jobs, env)
             if not ok:
-                verdict, detail = "does not compile", log.strip().splitlines()[-1:]
+                errors = [line for line in log.splitlines() if "error:" in line]
+                verdict, detail = "does not compile", (errors or log.strip().splitlines())[-1:]
             else:
                 ran, failed, names = run_tests(tree, m["tests"], args.timeout, env)
                 if not ran:
