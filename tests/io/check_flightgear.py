@@ -141,6 +141,13 @@ def check_packets(packets, table, reference_time_s):
         check(p["num_engines"] == 2 and p["eng_state0"] == 2, "engines")
         check(p["cur_time"] == math.floor(reference_time_s + row.t_s), f"cur_time {p['cur_time']}")
         check(abs(p["a_z"] + row.an_g * 9.807 / FT) < 0.01, f"A_Z_pilot {p['a_z']} at {row.t_s}")
+        # The climb rate is up, NED's down velocity its negative, in the local
+        # frame at the aircraft (tilted from the origin's by the distance over
+        # the Earth's radius, so not V sin γ of the origin's frame); still air:
+        # the NED speed is the airspeed.
+        worst["climb_fps"] = max(worst.get("climb_fps", 0.0), abs(p["climb_rate"] + p["v_down"]))
+        ned_speed = math.sqrt(p["v_north"] ** 2 + p["v_east"] ** 2 + p["v_down"] ** 2) * FT
+        worst["speed_rel"] = max(worst["speed_rel"], abs(ned_speed / row.tas_mps - 1))
         cas = isa_calibrated_airspeed_kn(row.h_ft, row.mach)
         worst["vcas_rel"] = max(worst.get("vcas_rel", 0.0), abs(p["vcas"] / cas - 1))
     print("worst differences from all.csv:", worst)
@@ -150,6 +157,7 @@ def check_packets(packets, table, reference_time_s):
     # vcas is a float (6e-8) computed from the Mach number all.csv prints to
     # ten digits.
     check(worst["vcas_rel"] < 1e-6, f"vcas off the ISA calibrated airspeed by {worst['vcas_rel']}")
+    check(worst["climb_fps"] < 1e-3, f"climb rate off -v_down by {worst['climb_fps']} ft/s")
     # The still air of these runs: the ground speed is the airspeed.
     check(worst["speed_rel"] < 1e-4, f"body velocity off TAS by {worst['speed_rel']}")
 
