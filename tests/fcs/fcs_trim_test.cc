@@ -2,8 +2,11 @@
 
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
 
 #include "f111/fcs/gain_schedule.h"
+#include "f111/fcs/gearing.h"
 #include "fcs/fcs_test_support.h"
 
 namespace f111 {
@@ -119,6 +122,36 @@ TEST_CASE("derivatives from precomputed signals equal fcs_derivatives", "[fcs]")
   const FcsState split = fcs_derivatives_from_signals(x, fcs_signals(x, u, s, config), s, config);
   CHECK(test::to_vector(direct) == test::to_vector(split));
   CHECK(test::to_vector(direct).cwiseAbs().minCoeff() > 0.0);
+}
+
+TEST_CASE("fcs_steady_state rests the lateral and yaw channels in a steady rolling turn",
+          "[fcs][trim]") {
+  // A steady motion with every lateral input and rate non-zero (a turn's p
+  // and r, a bank, lateral stick inside the detent and pedal): the roll and
+  // yaw filters and actuators must be at rest. The pitch loop rests only
+  // when the trim has zeroed pitch_error_degps, so it is left out.
+  FcsSensors s = busy_sensors();
+  s.alpha_dot_radps = s.beta_dot_radps = 0.0;
+  s.p_dot_radps2 = s.q_dot_radps2 = s.r_dot_radps2 = 0.0;
+  const FcsConfig config = schedule_gains(FcsConfig{}, 0.65, 1500.0);
+  const PilotInputs u{4.0, -0.05, 0.2, 0.15};
+  const FcsSteadyState steady = fcs_steady_state(gearing(u, config), s, config, -0.03, 4.0);
+  const FcsState rate = fcs_derivatives(steady.state, u, s, config);
+  const FcsState& x = steady.state;
+  // Not a trivial rest: the roll damper and both lateral actuators hold
+  // something.
+  CHECK(std::abs(x.x35) > 1e-6);
+  CHECK(std::abs(x.x36) > 1e-6);
+  CHECK(std::abs(x.x49) > 1e-6);
+  for (std::size_t i = 0; i < kFcsStateCount; ++i) {
+    const std::string_view name = kFcsStateFields[i].name;
+    const int number = std::stoi(std::string(name.substr(1)));
+    if (number < 25 || number > 51) {
+      continue;  // the pitch channel, x15-x24
+    }
+    INFO(name);
+    CHECK(rate.*kFcsStateFields[i].member == Approx(0.0).margin(1e-9));
+  }
 }
 
 }  // namespace f111
