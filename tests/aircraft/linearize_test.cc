@@ -255,6 +255,45 @@ TEST_CASE("the named modes are eigenvalues of the printed A, and match identify_
   CHECK_FALSE(lat.short_period.found);
 }
 
+TEST_CASE(
+    "identify_modes names the Dutch roll by sideslip and yaw rate, not a roll–spiral oscillation") {
+  // A lateral model with two oscillations: a Dutch roll in (β, r) coupled to
+  // a yaw-damper lag x48, which takes a third of its participation from β,
+  // and a coupled roll–spiral oscillation in (p, φ), half of it in p.
+  LinearModel m;
+  m.state_names = {"beta_rad", "p_radps", "r_radps", "phi_rad", "x48"};
+  m.a = Eigen::MatrixXd::Zero(5, 5);
+  enum { kBeta, kP, kR, kPhi, kLag };
+  m.a(kBeta, kBeta) = -0.2;
+  m.a(kBeta, kR) = -1.0;
+  m.a(kR, kBeta) = 4.0;
+  m.a(kR, kR) = -0.3;
+  m.a(kR, kLag) = -1.0;
+  m.a(kLag, kR) = 3.0;
+  m.a(kLag, kLag) = -2.0;
+  m.a(kP, kP) = -0.5;
+  m.a(kP, kPhi) = -2.0;
+  m.a(kPhi, kP) = 1.0;
+  // Independent: the oscillatory root of the (β, r, x48) block alone.
+  Eigen::Matrix3d yaw_block;
+  yaw_block << m.a(kBeta, kBeta), m.a(kBeta, kR), m.a(kBeta, kLag), m.a(kR, kBeta), m.a(kR, kR),
+      m.a(kR, kLag), m.a(kLag, kBeta), m.a(kLag, kR), m.a(kLag, kLag);
+  std::complex<double> dutch_roll;
+  const Eigen::EigenSolver<Eigen::Matrix3d> yaw(yaw_block, false);
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    if (yaw.eigenvalues()[i].imag() > 0.0) {
+      dutch_roll = yaw.eigenvalues()[i];
+    }
+  }
+  REQUIRE(dutch_roll.imag() > 1.0);
+  const AircraftModes modes = identify_modes(m);
+  REQUIRE(modes.dutch_roll.found);
+  CHECK(std::abs(modes.dutch_roll.eigenvalue - dutch_roll) < 1e-9);
+  // The roll–spiral pair (−0.25 ± 1.39j) is not the Dutch roll; with |φ/β|
+  // zero in the Dutch roll's eigenvector.
+  CHECK(modes.dutch_roll.roll_to_sideslip_ratio < 1e-9);
+}
+
 TEST_CASE("bare-airframe inputs are the actuator columns of the full A, per radian") {
   const AircraftModel model = make_model("windtunnel", 26.0);
   const TrimSummary trim = trimmed(model, 30000.0, 0.7, 10000.0);
