@@ -102,8 +102,8 @@ def run_tests(tree, regex, timeout, env):
                              "--timeout", str(timeout), "--stop-on-failure"], env=env,
                             capture_output=True, text=True)
     ran = "No tests were found" not in result.stdout + result.stderr
-    failed = [line.strip() for line in result.stdout.splitlines() if "***Failed" in line
-              or "(Failed)" in line or "***Timeout" in line or "Exception" in line]
+    failed = [line.strip() for line in result.stdout.splitlines()
+              if "***" in line or "(Failed)" in line or "Not Run" in line]
     return ran, result.returncode != 0, failed
 
 
