@@ -102,8 +102,12 @@ def run_tests(tree, regex, timeout, env):
                              "--timeout", str(timeout), "--stop-on-failure"], env=env,
                             capture_output=True, text=True)
     ran = "No tests were found" not in result.stdout + result.stderr
+    not_run = [line.strip() for line in result.stdout.splitlines() if "Not Run" in line]
+    if not_run:  # a test whose executable the mutant's targets did not build: not a kill
+        sys.exit(f"tests not runnable (add their executables to the mutant's targets): "
+                 f"{not_run[0]}")
     failed = [line.strip() for line in result.stdout.splitlines()
-              if "***" in line or "(Failed)" in line or "Not Run" in line]
+              if "***" in line or "(Failed)" in line]
     return ran, result.returncode != 0, failed
 
 
