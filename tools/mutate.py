@@ -163,10 +163,13 @@ def main():
                 detail = names[:1] if failed else [m.get("equivalent", "")]
         finally:
             path.write_text(original)
+        # Rebuilt as HEAD at once: a later mutant's tests may call an executable this one built.
+        restored, log = build(tree, m["targets"], args.jobs, env)
+        if not restored:
+            sys.exit(f"the copy does not rebuild after mutant {m['id']}:\n{log}")
         results.append((m, verdict, detail))
         print(f"[{i}/{len(mutants)}] {m['id']:34} {verdict:16} {time.monotonic() - start:6.0f} s  "
               f"{detail[0] if detail else ''}", flush=True)
-    ok, _ = build(tree, targets, args.jobs, env)  # leave the copy built as HEAD
     scored = [r for r in results if r[1] != "does not compile"]
     killed = sum(1 for r in scored if r[1] == "killed")
     equivalent = [r for r in scored if r[1] == "equivalent"]
