@@ -215,6 +215,9 @@ TEST_CASE("locate finds the cell and fraction and clamps at both edges", "[table
   check(0.25, 0, 0.25, false, false);
   check(0.0, 0, 0.0, false, false);  // first breakpoint: inside
   check(1.0, 1, 0.0, false, false);  // interior breakpoint: start of the upper cell
+  // The same two cells above a hint of 0: the hinted search's second try
+  // must not take the breakpoint as the end of the cell below.
+  check(3.0, 2, 0.0, false, false);
   check(6.0, 2, 1.0, false, false);  // last breakpoint: inside, end of the last cell
   check(-0.5, 0, 0.0, true, false);
   check(-kInf, 0, 0.0, true, false);
