@@ -6,9 +6,10 @@ when they all pass. Prints the score and the survivors. Run on demand, never in 
 campaign rebuilds one source file and relinks a test binary per mutant (minutes each on two
 cores).
 
-usage: tools/mutate.py [--workspace DIR] [--only ID[,ID...]] [--list] [--jobs N]
+usage: tools/mutate.py [--workspace DIR] [--only ID[,ID...]] [--list] [--jobs N] [--rev REV]
 
-The copy is the commit at HEAD (git archive), kept in WORKSPACE/tree with its own build folder
+The copy is the commit at HEAD (git archive; --rev another, e.g. to show that a mutant survived
+the suite before the test that kills it), kept in WORKSPACE/tree with its own build folder
 WORKSPACE/tree/build, configured once like a developer's (Release, -Werror, ccache) and reused,
 so a second run rebuilds only what changed. CCACHE_BASEDIR is the copy's root, so the compiler
 cache made by a build of the real tree serves the copy's first build too.
@@ -46,10 +47,10 @@ def load_mutants(path):
     return mutants
 
 
-def sync_tree(tree):
+def sync_tree(tree, rev):
     """Writes HEAD's files into the copy, touching only those that differ, so that the build
     folder's timestamps stay meaningful."""
-    archive = subprocess.run(["git", "-C", str(ROOT), "archive", "--format=tar", "HEAD"],
+    archive = subprocess.run(["git", "-C", str(ROOT), "archive", "--format=tar", rev],
                              check=True, capture_output=True).stdout
     tree.mkdir(parents=True, exist_ok=True)
     wanted = set()
@@ -119,6 +120,7 @@ def main():
     parser.add_argument("--list", action="store_true", help="list the mutants and stop")
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--timeout", type=int, default=600, help="per test, seconds")
+    parser.add_argument("--rev", default="HEAD", help="the commit to mutate (default HEAD)")
     args = parser.parse_args()
     mutants = load_mutants(args.mutants)
     if args.only:
@@ -132,7 +134,7 @@ def main():
             print(f"{m['id']:34} {m['file']:40} {m['tests']}")
         return 0
     tree = args.workspace / "tree"
-    print(f"copy of HEAD in {tree}: {sync_tree(tree)} files written", flush=True)
+    print(f"copy of {args.rev} in {tree}: {sync_tree(tree, args.rev)} files written", flush=True)
     env = environment(tree)
     configure(tree, env)
     for m in mutants:  # stale entries stop the run before any rebuild
