@@ -45,11 +45,13 @@ constexpr double kFailedTestCost = 1000.0;
 constexpr double kBankOvershootFree_deg = 0.25;  // overshoot below this is free
 constexpr double kBankOvershootScale_deg = 0.5;
 constexpr double kBankRmsScale_deg = 2.0;
-constexpr double kBankHeldStdScale_deg = 0.2;
+constexpr double kBankHeldStdScale_deg = 0.1;
 constexpr double kSpeedErrorScale_mps = 0.5;
 constexpr double kSpeedOvershootScale_mps = 0.3;
-constexpr double kLeverTravelScale_per_s = 0.5;
+constexpr double kLeverTravelScale_per_s = 0.3;
 constexpr double kAltitudeErrorScale_ft = 20.0;
+// ... and in level flight through a speed change (Table 6 holds about 1 ft).
+constexpr double kLevelAltitudeErrorScale_ft = 5.0;
 constexpr double kNormalAccelFree_g = 0.05;
 constexpr double kNormalAccelScale_g = 0.05;
 constexpr double kTurbulencePenaltyWeight = 50.0;
@@ -273,6 +275,20 @@ void score_altitude(const TestCondition& c, const std::shared_ptr<const GainSche
     m.normal_accel_excess_g = std::max(m.normal_accel_excess_g, excess);
     m.cost += sq(error / kAltitudeErrorScale_ft) +
               sq(std::max(0.0, excess - kNormalAccelFree_g) / kNormalAccelScale_g);
+  }
+  // The altitude held through the speed changes: a stiff altitude loop
+  // that tracks climbs well can go unstable in pitch as the speed moves
+  // (issue 26: α diverging at idle), so the loop is scored on them too.
+  for (const double pct : {kSpeedChange_pct, -kSpeedChange_pct}) {
+    const TestFlight f = fly_test(c.model, c.trim, speed_change(pct), gains, false);
+    if (!f.completed) {
+      m.failed = true;
+      m.cost += kFailedTestCost;
+      continue;
+    }
+    const double error = max_abs_error(f.trace.h_ft, f.trace.h_ref_ft, h0);
+    m.tracking_error = std::max(m.tracking_error, error);
+    m.cost += sq(error / kLevelAltitudeErrorScale_ft);
   }
   for (const double change : {kAltitudeChange_ft, -kAltitudeChange_ft}) {
     if (change < 0.0 && h0 + change < kLowestTestAltitude_ft) continue;

@@ -37,11 +37,11 @@ constexpr std::array<GainBox, 9> kGainBoxes = {{
     {"bank_proportional_per_deg", -0.10, -0.004},
     {"bank_integral_per_deg_s", -0.02, 0.0},
     {"bank_derivative_per_degps", -0.06, 0.0},
-    {"velocity_proportional_per_mps", 0.1, 8.0},
+    {"velocity_proportional_per_mps", 0.1, 5.0},
     {"velocity_integral_per_m", 0.0, 2.0},
     {"velocity_derivative_per_mps2", 0.0, 10.0},
-    {"altitude_proportional_per_m", -0.03, -0.0005},
-    {"altitude_derivative_per_mps", -0.08, -0.002},
+    {"altitude_proportional_per_m", -0.015, -0.0005},
+    {"altitude_derivative_per_mps", -0.04, -0.002},
     {"altitude_climb_angle_per_deg", 0.0, 0.06},
 }};
 

@@ -344,6 +344,89 @@ def appendix_e_trim():
     return f111sim.trim(mass_kg=30000, sweep_deg=26, mach=0.7, altitude_ft=400)
 
 
+def constant_schedule_file(folder, name, replaced):
+    """A grid schedule of constant gains: Table 6's at the Appendix E condition (summary.json's
+    manoeuvre gains under "report"), with `replaced` put in their place."""
+    report = f111sim.run(APPENDIX_E).summary["manoeuvres"][0]["gains"]
+    units = {"alpha_proportional_per_deg": "stick/deg", "alpha_integral_per_deg_s": "stick/(deg s)",
+             "alpha_alpha_rate_per_degps": "stick/(deg/s)", "altitude_proportional_per_m": "stick/m",
+             "altitude_derivative_per_mps": "stick/(m/s)",
+             "altitude_climb_angle_per_deg": "stick/deg",
+             "climb_angle_proportional_per_deg": "stick/deg",
+             "climb_angle_integral_per_deg_s": "stick/(deg s)",
+             "climb_angle_climb_rate_per_degps": "stick/(deg/s)",
+             "bank_proportional_per_deg": "stick/deg", "bank_integral_per_deg_s": "stick/(deg s)",
+             "bank_derivative_per_degps": "stick/(deg/s)",
+             "velocity_proportional_per_mps": "lever/(m/s)", "velocity_integral_per_m": "lever/m",
+             "velocity_derivative_per_mps2": "lever/(m/s^2)"}
+    tables = {gain: {"units": unit, "axes": [], "data": [replaced.get(gain, report[gain])]}
+              for gain, unit in units.items()}
+    document = {"format": "f111sim-tables/1", "variant": name,
+                "metadata": {"gain_schedule": 1, "form": "grid"}, "tables": tables}
+    path = os.path.join(folder, name + ".json")
+    with open(path, "w") as file:
+        json.dump(document, file)
+    return path
+
+
+class GainScheduleTest(unittest.TestCase):
+    """Issue 26: the gains= argument of run() and Flight() (docs/gain_schedules.md)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.folder = tempfile.mkdtemp(prefix="f111sim-gains-")
+        cls.stiff = constant_schedule_file(cls.folder, "stiff",
+                                           {"bank_proportional_per_deg": -0.05,
+                                            "velocity_proportional_per_mps": 3.0})
+
+    def test_report_is_the_scenarios_own_choice_bit_for_bit(self):
+        default = f111sim.run(APPENDIX_E)
+        report = f111sim.run(APPENDIX_E, gains="report")
+        self.assertEqual(report.summary["controller_gains"]["name"], "report")
+        for name in ("phi_deg", "an_g", "tas_mps", "stick_lat", "throttle"):
+            self.assertTrue(numpy.array_equal(default.columns[name], report.columns[name]), name)
+
+    def test_a_schedule_file_is_flown_recorded_and_equal_to_the_cli(self):
+        result = f111sim.run(APPENDIX_E, gains=self.stiff)
+        recorded = result.summary["controller_gains"]
+        self.assertEqual(recorded["name"], "stiff")
+        self.assertEqual(recorded["file"], os.path.abspath(self.stiff))
+        self.assertTrue(recorded["hash"].startswith("fnv1a64:"))
+        gains = result.summary["manoeuvres"][0]["gains"]
+        self.assertEqual(gains["bank_proportional_per_deg"], -0.05)
+        self.assertEqual(gains["velocity_proportional_per_mps"], 3.0)
+        with tempfile.TemporaryDirectory() as out:
+            cli("run", str(APPENDIX_E), "--gains", self.stiff, "--out", out)
+            expected = load(os.path.join(out, "summary.json"))
+        self.assertEqual(expected["controller_gains"], recorded)
+        for want, got in zip(expected["manoeuvres"], result.summary["manoeuvres"]):
+            assert_close_mapping(self, want["end_state"], got["end_state"], "end state")
+        # Another schedule flies another flight: the stiffer bank loop overshoots less.
+        report = f111sim.run(APPENDIX_E, gains="report")
+        self.assertLess(max(result.columns["phi_deg"]), max(report.columns["phi_deg"]) - 1.0)
+
+    def test_flight_takes_a_schedule(self):
+        histories = {}
+        for gains in ("report", self.stiff):
+            flight = f111sim.Flight(appendix_e_trim(), gains=gains)
+            flight.command(LEVEL_TURN)
+            flight.advance_to(12.0)
+            histories[gains] = flight.sample["phi_deg"]
+        self.assertNotEqual(histories["report"], histories[self.stiff])
+
+    def test_bad_choices_raise_input_error(self):
+        with self.assertRaises(f111sim.InputError):
+            f111sim.run(APPENDIX_E, gains=os.path.join(self.folder, "missing.json"))
+        with self.assertRaises(f111sim.InputError):
+            f111sim.Flight(appendix_e_trim(), gains=os.path.join(self.folder, "missing.json"))
+        broken = os.path.join(self.folder, "broken.json")
+        with open(broken, "w") as file:
+            file.write('{"format": "f111sim-tables/1", "metadata": {"gain_schedule": 7}, '
+                       '"tables": {}}')
+        with self.assertRaises(f111sim.InputError):
+            f111sim.run(APPENDIX_E, gains=broken)
+
+
 class FlightTest(unittest.TestCase):
     def test_steps_from_a_trim_stay_trimmed(self):
         trimmed = appendix_e_trim()

@@ -139,3 +139,53 @@ TEST_CASE("the fitted schedule fills untrimmed nodes and smooths across the grid
 }
 
 }  // namespace f111
+
+namespace f111 {
+
+namespace {
+
+// The shipped wind-tunnel database with the roll power of the ailerons and
+// spoilers (Clδa, Dlδs) cut by 40 %: a plant Table 6 was never tuned on.
+std::shared_ptr<const AircraftDatabase> weak_roll_database() {
+  const AircraftDatabase& shipped = *test::shipped_database("windtunnel");
+  TableSet aero(shipped.aerodynamics().source());
+  aero.set_variant("windtunnel_weak_roll");
+  aero.set_description(shipped.aerodynamics().description());
+  aero.set_provenance(shipped.aerodynamics().provenance());
+  aero.set_metadata_json(shipped.aerodynamics().metadata_json());
+  for (const auto& [name, table] : shipped.aerodynamics().tables()) {
+    if (name == "Cldeltaa" || name == "Dldeltas") {
+      std::vector<double> data(table.data().begin(), table.data().end());
+      for (double& x : data) x *= 0.6;
+      aero.add(Table(name, table.units(), table.axes(), std::move(data), table.description()));
+    } else {
+      aero.add(table);
+    }
+  }
+  return std::make_shared<const AircraftDatabase>(std::move(aero), shipped.propulsion(),
+                                                  shipped.mass_properties());
+}
+
+}  // namespace
+
+TEST_CASE("tuning a plant with 40 % less roll power meets the bank targets Table 6 misses",
+          "[tune]") {
+  // Λ 45°, M 0.6, 10 000 ft: a mid-envelope condition of the held-out kind.
+  TuneOptions o = one_condition(45.0, 0.6, 10000.0);
+  o.max_evaluations = 30;
+  const ConditionResult r = tune_condition(weak_roll_database(), o, o.conditions().front());
+  REQUIRE(r.trimmed);
+  const LoopResult& bank = loop_of(r, TunedLoop::kBank);
+  INFO("Table 6 overshoot " << bank.before.overshoot << " deg, tuned " << bank.after.overshoot
+                            << " deg; held std " << bank.after.held_std << " deg");
+  CHECK(bank.before.overshoot > 2.0);  // issue 26's bank target, missed by Table 6
+  CHECK(bank.after.overshoot <= 2.0);
+  CHECK(bank.after.held_std <= 0.5);  // no limit cycle in the held bank
+  CHECK_FALSE(bank.after.failed);
+  // The weaker plant needs more gain than the shipped one at the same condition.
+  const ConditionResult shipped =
+      tune_condition(test::shipped_database("windtunnel"), o, o.conditions().front());
+  CHECK(std::abs(bank.tuned[0]) > std::abs(loop_of(shipped, TunedLoop::kBank).tuned[0]));
+}
+
+}  // namespace f111

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Regenerates the shipped tuned gain schedules (docs/tuning.md): f111sim tune
+# on each shipped database with the default grid and options, then the
+# schedule copied into data/gains/. Deterministic: the same build and data
+# give the same files. About five minutes per database on two cores.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="${F111_JOBS:-$(nproc)}"
+app=build/bin/f111sim
+[ -x "$app" ] || { echo "regenerate-tuned-gains: build first (bash scripts/quickstart.sh)" >&2; exit 2; }
+for database in windtunnel flighttest; do
+  "$app" tune --database "$database" --jobs "$jobs" --out "build/tune_$database"
+  cp "build/tune_$database/tuned_$database.json" data/gains/
+done
+git --no-pager diff --stat -- data/gains || true
