@@ -42,6 +42,9 @@ find_package(OpenMP REQUIRED)
 set(F111_CORE_COMPONENTS atmosphere environment common geo database fcs airframe aircraft trim control manoeuvre
   track sim)
 set(F111_CORE_EXTRA_SOURCES ${PROJECT_SOURCE_DIR}/src/io/sample.cc)
+# Components that are libraries of their own on top of the full one, not
+# part of it: the C API (cmake/c_api.cmake) and the FMU (cmake/fmu.cmake).
+set(F111_SEPARATE_COMPONENTS c_api fmu)
 # F111_COMPONENTS (a list of folder names, empty = all) narrows the build to
 # some components, for working on one while another is half-written.
 set(F111_COMPONENTS "" CACHE STRING "Components to build (empty = all)")
@@ -54,6 +57,9 @@ foreach(component ${F111_ALL_COMPONENT_DIRS})
     continue()
   endif()
   if(F111_COMPONENTS AND NOT component IN_LIST F111_COMPONENTS)
+    continue()
+  endif()
+  if(component IN_LIST F111_SEPARATE_COMPONENTS)
     continue()
   endif()
   file(GLOB component_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${component}/*.cc)
@@ -135,6 +141,12 @@ foreach(tool_source ${F111_TOOL_SOURCES})
   f111_set_warnings(${tool_name})
 endforeach()
 
+# The C API (f111sim::c, include/f111sim.h) and the FMI 2.0 co-simulation
+# FMU written on it (docs/c_api.md, docs/fmu.md).
+if(NOT F111_COMPONENTS)
+  include(cmake/c_api.cmake)
+endif()
+
 add_subdirectory(python)  # the Python package f111sim (python/CMakeLists.txt, docs/python.md)
 
 if(F111_BUILD_TESTS)
@@ -152,11 +164,14 @@ if(F111_BUILD_BENCHMARKS)
 endif()
 
 # Installation and the find_package(f111sim) config.
-install(TARGETS f111sim_core f111sim EXPORT f111simTargets
+install(TARGETS f111sim_core f111sim ${F111_C_API_TARGETS} EXPORT f111simTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/f111 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(F111_C_API_TARGETS)
+  install(FILES include/f111sim.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endif()
 install(FILES ${PROJECT_BINARY_DIR}/include/f111/version.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/f111)
 install(DIRECTORY data/ DESTINATION ${F111_INSTALL_DATADIR})
