@@ -141,8 +141,9 @@ F111SIM_API int f111sim_abi_version(void);
 
 /* The last error on this thread, "" after a call that succeeded. */
 F111SIM_API const char* f111sim_last_error(void);
-/* Names ("ok", "invalid_argument", ...; "flying", "ground_contact", ...;
- * "converged", "lift_limit", ...); "unknown" for a value not listed. */
+/* Names: "ok", "invalid_argument", ...; the library's own for flight and
+ * trim statuses ("flying", "ground_contact", ...; "converged", "lift
+ * limit", ...); "unknown" for a value not listed. */
 F111SIM_API const char* f111sim_result_name(int result);
 F111SIM_API const char* f111sim_flight_status_name(int status);
 F111SIM_API const char* f111sim_trim_status_name(int status);
@@ -235,8 +236,9 @@ F111SIM_API int f111sim_flight_columns(const f111sim_flight* flight, double* val
 /* Snapshots of the whole flight (time, aircraft, controls, the active
  * manoeuvre with every controller state, the scenario's position):
  * restoring one and stepping reproduces the flight bit for bit. A snapshot
- * belongs to the flight's model and rate; setting it on another flight of
- * the same database, configuration and rate is allowed. */
+ * belongs to the flight's model and rate: it can be set on the flight it
+ * was taken from or another flight started from the same trim result (at
+ * the same rate); anything else is F111SIM_ERROR_INPUT. */
 F111SIM_API int f111sim_flight_get_snapshot(const f111sim_flight* flight, f111sim_snapshot** out);
 F111SIM_API int f111sim_flight_set_snapshot(f111sim_flight* flight,
                                             const f111sim_snapshot* snapshot);

@@ -20,6 +20,9 @@ if [ -z "$CXX_BIN" ]; then
   echo "sanitize.sh: clang++-14 not found (apt-get install clang-14 libclang-rt-14-dev)" >&2
   exit 2
 fi
+# The C API's C programs (tests/c_api, examples/c_trim_and_fly) with the
+# matching C compiler.
+CC_BIN=$(command -v clang-14 || command -v clang || echo cc)
 SANITIZE="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 LAUNCHER=()
 if command -v ccache > /dev/null; then LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
@@ -30,6 +33,7 @@ if command -v ccache > /dev/null; then LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=c
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$CXX_BIN" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$SANITIZE -fsanitize=fuzzer-no-link" \
+  -DCMAKE_C_COMPILER="$CC_BIN" -DCMAKE_C_FLAGS="$SANITIZE" \
   -DCMAKE_EXE_LINKER_FLAGS="$SANITIZE" -DCMAKE_SHARED_LINKER_FLAGS="$SANITIZE" \
   -DF111_FUZZ=ON -DF111_BUILD_BENCHMARKS=OFF "${LAUNCHER[@]}"
 cmake --build "$BUILD_DIR" -j"$JOBS" ${TARGETS:+--target $TARGETS}
@@ -40,10 +44,11 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # library: with the same compiler and flags (CMake and run_installed.sh read
 # these).
 export CXX="$CXX_BIN" CXXFLAGS="$SANITIZE -fsanitize=fuzzer-no-link" LDFLAGS="$SANITIZE"
-# The Python tests load the instrumented extension into an uninstrumented
-# interpreter, which needs the ASan runtime preloaded and reports CPython's
+export CC="$CC_BIN" CFLAGS="$SANITIZE"
+# The Python tests (and the FMU's, whose importer is Python) load the
+# instrumented extension into an uninstrumented interpreter, which needs the ASan runtime preloaded and reports CPython's
 # own allocations as leaks; they are left to the ordinary build
 # (scripts/test.sh) unless F111_SANITIZE_PYTHON=1.
 exclude=()
-if [ "${F111_SANITIZE_PYTHON:-0}" != 1 ]; then exclude=(-E '^python: '); fi
+if [ "${F111_SANITIZE_PYTHON:-0}" != 1 ]; then exclude=(-E '^(python|fmu): '); fi
 ctest --test-dir "$BUILD_DIR" -j"$JOBS" --output-on-failure "${exclude[@]}" "$@"

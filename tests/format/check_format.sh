@@ -10,7 +10,7 @@ if [ -z "$FORMAT" ]; then
   echo "SKIPPED: clang-format not installed (apt-get install clang-format): format not checked"
   exit 77
 fi
-git ls-files -co --exclude-standard -- 'include/*.h' 'src/*.cc' 'apps/*.cc' 'apps/*.h' 'tests/*.cc' \
-  'tests/*.h' 'tools/*.cc' 'tools/*.h' 'bench/*.cc' 'examples/*.cc' 'python/*.cc' 'python/*.h' |
+git ls-files -co --exclude-standard -- 'include/*.h' 'src/*.cc' 'src/*.h' 'apps/*.cc' 'apps/*.h' 'tests/*.cc' \
+  'tests/*.h' 'tools/*.cc' 'tools/*.h' 'bench/*.cc' 'examples/*.cc' 'examples/*.c' 'python/*.cc' 'python/*.h' |
   xargs "$FORMAT" --dry-run --Werror
 echo "format ok"

@@ -115,4 +115,14 @@ run "$work/pkgconfig_consumer" || fail "the pkg-config consumer exited with stat
   -DF111SIM_DATA_DIR="\"$(pkg-config --variable=datadir f111sim-core)\"" \
   "$rpath" $(pkg-config --cflags --libs f111sim-core) ${LDFLAGS:-}
 run "$work/trim_core_pc" || fail "trim_and_print built with f111sim-core.pc exited with status $?"
+# The C API through f111sim-c.pc: the C example as strict C99 with the C
+# compiler alone (no C++ flags or libraries on its line).
+cc="${CC:-cc}"
+# shellcheck disable=SC2046,SC2086
+"$cc" -std=c99 -Wall -Wextra -pedantic -Werror -O1 ${CFLAGS:-} \
+  "$work/examples/c_trim_and_fly/c_trim_and_fly.c" -o "$work/c_trim_and_fly_pc" \
+  -DF111SIM_DATA_DIR="\"$(pkg-config --variable=datadir f111sim-c)\"" \
+  "-Wl,-rpath,$(pkg-config --variable=libdir f111sim-c)" $(pkg-config --cflags --libs f111sim-c) -lm \
+  ${LDFLAGS:-}
+run "$work/c_trim_and_fly_pc" || fail "c_trim_and_fly built with f111sim-c.pc exited with status $?"
 echo "all $examples examples and the pkg-config consumers ran against the moved prefix"
