@@ -145,6 +145,7 @@ endforeach()
 # FMU written on it (docs/c_api.md, docs/fmu.md).
 if(NOT F111_COMPONENTS)
   include(cmake/c_api.cmake)
+  include(cmake/fmu.cmake)
 endif()
 
 add_subdirectory(python)  # the Python package f111sim (python/CMakeLists.txt, docs/python.md)
