@@ -170,21 +170,47 @@ def start(fmu, condition=CONDITION, inputs=None, name="f111"):
     return instance
 
 
-def hold_altitude(fmu):
-    instance = start(fmu)
+def hold_altitude(fmu, set_inputs):
+    """20 s with the inputs at their start values: left to the FMU (it gives
+    them the trim's controls) or set by the importer from the XML, as many
+    tools do."""
     md = fmu.description
     starts = {n: float(md.by_name[n].start) for n in INPUTS}
+    how = "set by the importer" if set_inputs else "left unset"
+    instance = start(fmu, inputs=starts if set_inputs else None, name=how)
     values = dict(zip(INPUTS, instance.get_reals(INPUTS)))
-    check(values == starts, f"the inputs at the default condition equal their start values "
-          f"{starts}")
+    check(values == starts, f"inputs {how}: at the default condition they equal their start "
+          f"values {starts}")
     worst = 0.0
     for _ in range(round(20.0 / STEP_S)):
         instance.do_step(STEP_S)
         worst = max(worst, abs(instance.get_real("h_ft") - 400.0))
-    check(abs(instance.time - 20.0) < 1e-9, "flew 20 s")
-    check(worst < 2.0, f"altitude held within 2 ft for 20 s at the start values "
-          f"(largest deviation {worst:.4f} ft)")
+    check(abs(instance.time - 20.0) < 1e-9 and instance.get_integer("flight_status") == 0,
+          "flew 20 s, flight_status 0")
+    check(worst < 2.0, f"inputs {how}: the altitude holds within 2 ft for 20 s at M0.7 / 400 ft /"
+          f" 30 000 kg / 26 deg (largest deviation {worst:.4f} ft)")
     instance.terminate()
+    instance.free()
+    return worst
+
+
+def logging(fmu):
+    instance = fmu.instantiate("logging", logging_on=True)
+    names = (fmi.ctypes.c_char_p * 1)(b"logEvents")
+    check(instance.call("fmi2SetDebugLogging", 1, 1, names) == fmi.OK,
+          "fmi2SetDebugLogging to logEvents")
+    del instance.messages[:]  # (the call itself was logged under logCalls, on until then)
+    instance.set_reals(CONDITION)
+    instance.setup(0.0)
+    instance.enter_initialization()
+    instance.exit_initialization()
+    categories = {category for _, category, _ in instance.messages}
+    check(categories == {"logEvents"} and any("Trim:" in t for _, _, t in instance.messages),
+          f"only the chosen category is logged, with the trim's report block: {categories}")
+    unknown = (fmi.ctypes.c_char_p * 1)(b"logEverything")
+    expect_error(instance, lambda: instance.call("fmi2SetDebugLogging", 1, 1, unknown,
+                                                 expect=None),
+                 "an unknown log category", r"logEverything")
     instance.free()
 
 
@@ -392,7 +418,9 @@ def main():
     check(fmu.lib.fmi2GetVersion() == b"2.0" and fmu.lib.fmi2GetTypesPlatform() == b"default",
           "fmi2GetVersion 2.0, fmi2GetTypesPlatform default")
     check_model_description(fmu)
-    hold_altitude(fmu)
+    hold_altitude(fmu, set_inputs=False)
+    hold_altitude(fmu, set_inputs=True)
+    logging(fmu)
     roll_and_compare(fmu)
     fmu_state(fmu)
     error_paths(fmu)
