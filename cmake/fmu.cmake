@@ -36,7 +36,9 @@ set_target_properties(f111sim_fmu PROPERTIES
   OUTPUT_NAME f111sim PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY ${F111_FMU_BINARY_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-  BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN"
+  # The archive is packed from the build tree's binary: its RUNPATH must
+  # be $ORIGIN alone, never a build folder.
+  BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH "$ORIGIN"
   LINK_DEPENDS ${F111_FMU_VERSION_SCRIPT})
 target_link_options(f111sim_fmu PRIVATE "LINKER:--version-script=${F111_FMU_VERSION_SCRIPT}"
   "LINKER:--no-undefined" "LINKER:--as-needed")

@@ -38,6 +38,8 @@ for library in $needed; do
       { echo "FAILED: f111sim.so needs $library, which is neither the C/C++ runtime nor in the FMU"; exit 1; } ;;
   esac
 done
+runpath="$(readelf -d "$binary" | sed -n 's/.*(RUNPATH).*\[\(.*\)\]/\1/p')"
+[ "$runpath" = '$ORIGIN' ] || { echo "FAILED: f111sim.so's RUNPATH is '$runpath', not \$ORIGIN alone"; exit 1; }
 exported="$(nm -D --defined-only "$binary" | awk '{print $3}' | grep -v '^fmi2' || true)"
 [ -z "$exported" ] || { echo "FAILED: f111sim.so exports more than fmi2*: $exported"; exit 1; }
 echo "f111sim.so is self-contained and exports only the fmi2 functions"
