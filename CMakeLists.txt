@@ -31,8 +31,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 # Batch runs fly their cases in parallel (src/batch, docs/batch.md).
 find_package(OpenMP REQUIRED)
-# `f111sim tune` searches gains with NLopt's derivative-free optimisers
-# (src/tune, docs/tuning.md).
+# f111sim::tune (src/tune, docs/tuning.md) searches gains with NLopt's
+# derivative-free optimisers; only it links NLopt.
 find_package(NLopt REQUIRED)
 
 # One component a folder. The lean core (physics, trim, control, manoeuvres,
@@ -47,7 +47,7 @@ set(F111_CORE_COMPONENTS atmosphere environment common geo database fcs airframe
 set(F111_CORE_EXTRA_SOURCES ${PROJECT_SOURCE_DIR}/src/io/sample.cc)
 # Components that are libraries of their own on top of the full one, not
 # part of it: the C API (cmake/c_api.cmake) and the FMU (cmake/fmu.cmake).
-set(F111_SEPARATE_COMPONENTS c_api fmu)
+set(F111_SEPARATE_COMPONENTS c_api fmu tune)
 # F111_COMPONENTS (a list of folder names, empty = all) narrows the build to
 # some components, for working on one while another is half-written.
 set(F111_COMPONENTS "" CACHE STRING "Components to build (empty = all)")
@@ -118,15 +118,21 @@ add_library(f111sim::f111sim ALIAS f111sim)
 set_target_properties(f111sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(f111sim PUBLIC f111sim_core nlohmann_json::nlohmann_json)
 # Batch runs fly their cases in parallel (src/batch, docs/batch.md).
-target_link_libraries(f111sim PRIVATE fmt::fmt OpenMP::OpenMP_CXX NLopt::nlopt)
+target_link_libraries(f111sim PRIVATE fmt::fmt OpenMP::OpenMP_CXX)
 f111_set_warnings(f111sim)
+
+# The report's controller tuning (§3.3) on any plant: f111sim::tune, its own
+# library so that only a program that tunes links NLopt.
+if(NOT F111_COMPONENTS)
+  include(cmake/tune.cmake)
+endif()
 
 if(F111_BUILD_APP)
   find_package(CLI11 REQUIRED)
   file(GLOB F111_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/f111sim/*.cc)
   add_executable(f111sim_app ${F111_APP_SOURCES})
   set_target_properties(f111sim_app PROPERTIES OUTPUT_NAME f111sim)
-  target_link_libraries(f111sim_app PRIVATE f111sim fmt::fmt CLI11::CLI11)
+  target_link_libraries(f111sim_app PRIVATE f111sim f111sim_tune fmt::fmt CLI11::CLI11)
   # A shared build's installed app finds the libraries beside it, wherever the
   # prefix is moved.
   file(RELATIVE_PATH f111_libdir_from_bindir /prefix/${CMAKE_INSTALL_BINDIR}
@@ -168,7 +174,7 @@ if(F111_BUILD_BENCHMARKS)
 endif()
 
 # Installation and the find_package(f111sim) config.
-install(TARGETS f111sim_core f111sim ${F111_C_API_TARGETS} EXPORT f111simTargets
+install(TARGETS f111sim_core f111sim f111sim_tune ${F111_C_API_TARGETS} EXPORT f111simTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

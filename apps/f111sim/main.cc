@@ -70,10 +70,10 @@ int main(int argc, char** argv) {
   add_tune_command(app, &exit_status);
 
   if (argc > 1 && argv[1][0] != '-' && !is_subcommand(app, argv[1])) {
-    std::cerr
-        << "f111sim: unknown command '" << argv[1]
-        << "'; commands: atmosphere, trim, linearize, run, validate, track, batch, export, tune (see "
-           "f111sim --help)\n";
+    std::cerr << "f111sim: unknown command '" << argv[1]
+              << "'; commands: atmosphere, trim, linearize, run, validate, track, batch, export, "
+                 "tune (see "
+                 "f111sim --help)\n";
     return kExitBadInput;
   }
   return checked_stdout(parse_and_run(app, argc, argv, exit_status));

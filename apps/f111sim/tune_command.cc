@@ -32,7 +32,7 @@ struct TuneCommandOptions {
   std::string out_dir = "tune";
   std::string grid = "full";
   std::vector<double> sweeps_deg, machs, altitudes_ft, masses_kg;
-  int evaluations = 60;
+  int evaluations = 40;
   double activity_limit = 1.5;
   int jobs = 1;
   std::string shard;
@@ -67,8 +67,7 @@ TuneOptions tune_options(const TuneCommandOptions& c) {
     int k = 0, n = 0;
     const char* text = c.shard.c_str();
     const bool ok =
-        slash != std::string::npos &&
-        std::from_chars(text, text + slash, k).ptr == text + slash &&
+        slash != std::string::npos && std::from_chars(text, text + slash, k).ptr == text + slash &&
         std::from_chars(text + slash + 1, text + c.shard.size(), n).ptr == text + c.shard.size() &&
         n >= 1 && k >= 1 && k <= n;
     if (!ok) throw option_error("--shard", c.shard, "K/N with 1 <= K <= N, e.g. 2/4");
@@ -112,24 +111,24 @@ json condition_json(const ConditionResult& r) {
   json loops = json::array();
   for (const LoopResult& l : r.loops) {
     const ReactionCurve& rc = l.reaction;
-    loops.push_back({{"loop", to_string(l.loop)},
-                     {"reaction_curve",
-                      {{"step", rc.step},
-                       {"magnitude", number_or_null(rc.magnitude)},
-                       {"gain", number_or_null(rc.gain)},
-                       {"max_slope_per_s", number_or_null(rc.max_slope_per_s)},
-                       {"lag_s", number_or_null(rc.lag_s)},
-                       {"valid", rc.valid},
-                       {"ziegler_nichols",
-                        {number_or_null(rc.ziegler_nichols[0]),
-                         number_or_null(rc.ziegler_nichols[1]),
-                         number_or_null(rc.ziegler_nichols[2])}}}},
-                     {"table6", l.table6},
-                     {"tuned", l.tuned},
-                     {"before", metrics_json(l.before)},
-                     {"start", metrics_json(l.start)},
-                     {"after", metrics_json(l.after)},
-                     {"evaluations", l.evaluations}});
+    loops.push_back(
+        {{"loop", to_string(l.loop)},
+         {"reaction_curve",
+          {{"step", rc.step},
+           {"magnitude", number_or_null(rc.magnitude)},
+           {"gain", number_or_null(rc.gain)},
+           {"max_slope_per_s", number_or_null(rc.max_slope_per_s)},
+           {"lag_s", number_or_null(rc.lag_s)},
+           {"valid", rc.valid},
+           {"ziegler_nichols",
+            {number_or_null(rc.ziegler_nichols[0]), number_or_null(rc.ziegler_nichols[1]),
+             number_or_null(rc.ziegler_nichols[2])}}}},
+         {"table6", l.table6},
+         {"tuned", l.tuned},
+         {"before", metrics_json(l.before)},
+         {"start", metrics_json(l.start)},
+         {"after", metrics_json(l.after)},
+         {"evaluations", l.evaluations}});
   }
   json gains = json::object();
   for (std::size_t i = 0; i < kScheduledGainCount; ++i) {
@@ -183,21 +182,21 @@ ConditionResult condition_from(const json& j) {
 }
 
 json options_json(const TuneOptions& o) {
-  return {{"database", o.database},
-          {"sweeps_deg", o.sweeps_deg},
-          {"machs", o.machs},
-          {"altitudes_ft", o.altitudes_ft},
-          {"masses_kg", o.masses_kg},
-          {"max_evaluations", o.max_evaluations},
-          {"turbulence_activity_limit", o.turbulence_activity_limit},
-          {"smoothing", o.smoothing},
-          {"structure",
-           {{"turn_stick_feedforward", o.structure.turn_stick_feedforward},
-            {"turn_feedforward_lead_s", o.structure.turn_feedforward_lead_s},
-            {"turn_normal_accel_margin_g", o.structure.turn_normal_accel_margin_g},
-            {"climb_feedforward", o.structure.climb_feedforward},
-            {"bank_integrate_near_reference_only",
-             o.structure.bank_integrate_near_reference_only}}}};
+  return {
+      {"database", o.database},
+      {"sweeps_deg", o.sweeps_deg},
+      {"machs", o.machs},
+      {"altitudes_ft", o.altitudes_ft},
+      {"masses_kg", o.masses_kg},
+      {"max_evaluations", o.max_evaluations},
+      {"turbulence_activity_limit", o.turbulence_activity_limit},
+      {"smoothing", o.smoothing},
+      {"structure",
+       {{"turn_stick_feedforward", o.structure.turn_stick_feedforward},
+        {"turn_feedforward_lead_s", o.structure.turn_feedforward_lead_s},
+        {"turn_normal_accel_margin_g", o.structure.turn_normal_accel_margin_g},
+        {"climb_feedforward", o.structure.climb_feedforward},
+        {"bank_integrate_near_reference_only", o.structure.bank_integrate_near_reference_only}}}};
 }
 
 std::string gains_csv(const std::vector<ConditionResult>& results) {
@@ -216,10 +215,12 @@ std::string gains_csv(const std::vector<ConditionResult>& results) {
 std::string report_markdown(const TuneSummary& summary, const std::string& command) {
   std::string out = "# f111sim tune report\n\n";
   out += fmt::format("Command: `{}`\n\n{}\n", command, summary.BriefReport());
-  out += "Each loop at each condition: Table 6's gains and cost, the Ziegler–Nichols estimates of "
-         "the reaction curve (Table 5's method), and the tuned gains and cost (docs/tuning.md).\n\n";
-  out += "| Λ deg | M | h ft | loop | Table 6 gains | cost | Z-N | tuned gains | cost | "
-         "overshoot before → after | error before → after |\n";
+  out +=
+      "Each loop at each condition: Table 6's gains and cost, the Ziegler–Nichols estimates of "
+      "the reaction curve (Table 5's method), and the tuned gains and cost (docs/tuning.md).\n\n";
+  out +=
+      "| Λ deg | M | h ft | loop | Table 6 gains | cost | Z-N | tuned gains | cost | "
+      "overshoot before → after | error before → after |\n";
   out += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ConditionResult& c : summary.conditions) {
     if (!c.trimmed) {
@@ -246,9 +247,9 @@ void progress_bar(int done, int total, const ConditionResult& r) {
   const int filled = total > 0 ? done * kWidth / total : kWidth;
   std::cerr << fmt::format("\rtune [{}{}] {}/{} conditions (last: sweep {:g}, M {:g}, {:g} ft{})",
                            std::string(static_cast<std::size_t>(filled), '#'),
-                           std::string(static_cast<std::size_t>(kWidth - filled), '.'), done,
-                           total, r.condition.sweep_deg, r.condition.mach,
-                           r.condition.altitude_ft, r.trimmed ? "" : ", no trim")
+                           std::string(static_cast<std::size_t>(kWidth - filled), '.'), done, total,
+                           r.condition.sweep_deg, r.condition.mach, r.condition.altitude_ft,
+                           r.trimmed ? "" : ", no trim")
             << (done == total ? "\n" : "") << std::flush;
 }
 
@@ -285,9 +286,9 @@ int run_tune(const TuneCommandOptions& c) {
   const std::filesystem::path data =
       c.data_dir.empty() ? default_data_dir() : std::filesystem::path(c.data_dir);
   const std::filesystem::path out = c.out_dir;
-  const std::string command = fmt::format(
-      "f111sim tune --database {} --grid {} --evaluations {} --activity-limit {:g}", c.database,
-      c.grid, c.evaluations, c.activity_limit);
+  const std::string command =
+      fmt::format("f111sim tune --database {} --grid {} --evaluations {} --activity-limit {:g}",
+                  c.database, c.grid, c.evaluations, c.activity_limit);
   TuneSummary summary;
   summary.options = options;
   if (c.merge) {
@@ -302,9 +303,8 @@ int run_tune(const TuneCommandOptions& c) {
       for (const ConditionResult& r : summary.conditions) conditions.push_back(condition_json(r));
       const std::filesystem::path file =
           out / fmt::format("shard_{}_of_{}.json", options.shard_index + 1, options.shard_count);
-      write_file_atomically(file,
-                            json{{"options", options_json(options)}, {"conditions", conditions}}
-                                .dump(1));
+      write_file_atomically(
+          file, json{{"options", options_json(options)}, {"conditions", conditions}}.dump(1));
       std::cout << summary.BriefReport() << "Shard written to " << file.string() << "\n";
       return kExitOk;
     }
@@ -316,9 +316,9 @@ int run_tune(const TuneCommandOptions& c) {
   const std::filesystem::path schedule_file =
       out / tuned_gain_schedule_file({}, c.database).filename();
   write_file_atomically(schedule_file, format_gain_schedule(schedule, tuning));
-  write_file_atomically(out / "conditions.json",
-                        json{{"options", options_json(options)}, {"conditions", conditions}}
-                            .dump(1));
+  write_file_atomically(
+      out / "conditions.json",
+      json{{"options", options_json(options)}, {"conditions", conditions}}.dump(1));
   write_file_atomically(out / "gains.csv", gains_csv(summary.conditions));
   write_file_atomically(out / "report.md", report_markdown(summary, command));
   std::cout << summary.BriefReport();
@@ -341,14 +341,14 @@ void add_tune_command(CLI::App& parent, int* exit_status) {
   add_data_dir_option(*cmd, options->data_dir);
   cmd->add_option("--out", options->out_dir, "Output folder (default tune)");
   cmd->add_option("--grid", options->grid,
-                  "full (Λ 16/26/45/72.5°, M 0.4/0.6/0.8/0.95, 400/10k/20k/30k ft) or small "
-                  "(CI)");
+                  "full (Λ 16/26/35/45/55/65/72.5°, M 0.4/0.6/0.8/0.95, 400/10k/20k/30k ft) or "
+                  "small (CI)");
   cmd->add_option("--sweeps-deg", options->sweeps_deg, "Sweep breakpoints, replacing the grid's");
   cmd->add_option("--machs", options->machs, "Mach breakpoints");
   cmd->add_option("--altitudes-ft", options->altitudes_ft, "Altitude breakpoints");
   cmd->add_option("--masses-kg", options->masses_kg, "Mass breakpoints (default 30000)");
   cmd->add_option("--evaluations", options->evaluations,
-                  "Flown cost evaluations per loop and condition (default 60)")
+                  "Flown cost evaluations per loop and condition (default 40)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--activity-limit", options->activity_limit,
                   "Bound on control activity in moderate turbulence, x Table 6's (default 1.5; "

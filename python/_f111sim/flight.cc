@@ -8,12 +8,12 @@
 #include <vector>
 
 #include "bindings.h"
-#include "f111/common/data_path.h"
-#include "f111/scenario/gain_schedule_file.h"
 #include "columns.h"
 #include "f111/aircraft/state_vector.h"
+#include "f111/common/data_path.h"
 #include "f111/common/error.h"
 #include "f111/io/summary_json.h"
+#include "f111/scenario/gain_schedule_file.h"
 #include "f111/scenario/manoeuvre_shapes.h"
 #include "f111/scenario/scenario.h"
 #include "interrupt.h"

@@ -44,15 +44,15 @@ double AltitudeController::step(const AltitudeControllerInput& input, double dt_
 double AltitudeController::climb_stick_feedforward(double climb_rate_ref_mps,
                                                    const AltitudeControllerInput& input,
                                                    double dt_s) {
-  const double accel_mps2 =
-      previous_climb_rate_ref_mps_ ? (climb_rate_ref_mps - *previous_climb_rate_ref_mps_) / dt_s
-                                   : 0.0;
+  const double accel_mps2 = previous_climb_rate_ref_mps_
+                                ? (climb_rate_ref_mps - *previous_climb_rate_ref_mps_) / dt_s
+                                : 0.0;
   previous_climb_rate_ref_mps_ = climb_rate_ref_mps;
   // Eq. 20 is linear in a_n: the stick for cos γ cos φ + Δn less the
   // stick for cos γ cos φ (which is zero) is the increment for Δn.
   const double level_g = std::cos(input.climb_angle_rad) * std::cos(input.bank_ref_rad);
-  return steady_state_stick_lon(level_g + accel_mps2 / kGravity_mps2,
-                                input.climb_angle_rad, input.bank_ref_rad, input.tas_mps);
+  return steady_state_stick_lon(level_g + accel_mps2 / kGravity_mps2, input.climb_angle_rad,
+                                input.bank_ref_rad, input.tas_mps);
 }
 
 double AltitudeController::led_bank_ref_rad(double bank_ref_rad, double dt_s) {

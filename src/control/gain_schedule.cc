@@ -12,13 +12,13 @@ namespace f111 {
 namespace {
 
 constexpr std::array<std::string_view, kScheduledGainCount> kGainNames = {
-    "alpha_proportional_per_deg",      "alpha_integral_per_deg_s",
-    "alpha_alpha_rate_per_degps",      "altitude_proportional_per_m",
-    "altitude_derivative_per_mps",     "altitude_climb_angle_per_deg",
+    "alpha_proportional_per_deg",       "alpha_integral_per_deg_s",
+    "alpha_alpha_rate_per_degps",       "altitude_proportional_per_m",
+    "altitude_derivative_per_mps",      "altitude_climb_angle_per_deg",
     "climb_angle_proportional_per_deg", "climb_angle_integral_per_deg_s",
     "climb_angle_climb_rate_per_degps", "bank_proportional_per_deg",
-    "bank_integral_per_deg_s",         "bank_derivative_per_degps",
-    "velocity_proportional_per_mps",   "velocity_integral_per_m",
+    "bank_integral_per_deg_s",          "bank_derivative_per_degps",
+    "velocity_proportional_per_mps",    "velocity_integral_per_m",
     "velocity_derivative_per_mps2"};
 
 // The members of ControllerGains in kGainNames order.
@@ -72,9 +72,7 @@ ControllerGains evaluate_grid(const GainSchedule& schedule, const GainScheduleIn
 
 }  // namespace
 
-std::span<const std::string_view, kScheduledGainCount> scheduled_gain_names() {
-  return kGainNames;
-}
+std::span<const std::string_view, kScheduledGainCount> scheduled_gain_names() { return kGainNames; }
 
 std::optional<std::size_t> scheduled_gain_index(std::string_view name) {
   const auto* it = std::find(kGainNames.begin(), kGainNames.end(), name);
@@ -150,8 +148,8 @@ ControllerGains evaluate_gain_schedule(const GainSchedule& schedule,
                                        const GainScheduleInputs& inputs) {
   std::string why;
   if (!schedule.IsValid(&why)) {
-    throw InputError({"gain schedule", "schedule", schedule.identity.name,
-                      "a valid gain schedule", why});
+    throw InputError(
+        {"gain schedule", "schedule", schedule.identity.name, "a valid gain schedule", why});
   }
   ControllerGains g = schedule.form == GainScheduleForm::kTable6
                           ? schedule_controller_gains(inputs.condition)

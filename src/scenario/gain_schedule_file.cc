@@ -25,9 +25,9 @@ constexpr std::string_view kGridForm = "grid";
 // The unit of each scheduled gain, in scheduled_gain_names() order: what a
 // grid file's tables must state (docs/gain_schedules.md).
 constexpr std::array<std::string_view, kScheduledGainCount> kGainUnits = {
-    "stick/deg",    "stick/(deg s)", "stick/(deg/s)", "stick/m",       "stick/(m/s)",
-    "stick/deg",    "stick/deg",     "stick/(deg s)", "stick/(deg/s)", "stick/deg",
-    "stick/(deg s)", "stick/(deg/s)", "lever/(m/s)",  "lever/m",       "lever/(m/s^2)"};
+    "stick/deg",     "stick/(deg s)", "stick/(deg/s)", "stick/m",       "stick/(m/s)",
+    "stick/deg",     "stick/deg",     "stick/(deg s)", "stick/(deg/s)", "stick/deg",
+    "stick/(deg s)", "stick/(deg/s)", "lever/(m/s)",   "lever/m",       "lever/(m/s^2)"};
 
 struct StructureKey {
   std::string_view key;
@@ -58,8 +58,8 @@ bool is_number_key(std::string_view key) {
 
 [[noreturn]] void fail(const std::string& source, std::string field, std::string value,
                        std::string allowed, std::string problem = {}) {
-  throw InputError({source, std::move(field), std::move(value), std::move(allowed),
-                    std::move(problem)});
+  throw InputError(
+      {source, std::move(field), std::move(value), std::move(allowed), std::move(problem)});
 }
 
 const json& require_key(const json& object, std::string_view key, const std::string& source,
@@ -131,7 +131,8 @@ std::vector<Table> read_grid_gains(const TableSet& set, const std::string& sourc
   std::vector<Table> gains;
   for (const std::string& name : set.names()) {
     if (!scheduled_gain_index(name)) {
-      fail(source, "tables." + name, "(a table)", "one table per scheduled gain, named as "
+      fail(source, "tables." + name, "(a table)",
+           "one table per scheduled gain, named as "
            "alpha_proportional_per_deg ... velocity_derivative_per_mps2 (docs/gain_schedules.md)");
     }
   }
@@ -233,9 +234,8 @@ TableSet gain_schedule_tables(const GainSchedule& schedule, const json& tuning) 
   set_table_metadata(set, metadata);
   for (std::size_t i = 0; i < schedule.gains.size(); ++i) {
     const Table& g = schedule.gains[i];
-    set.add(Table(std::string(scheduled_gain_names()[i]), std::string(kGainUnits.at(i)),
-                  g.axes(), std::vector<double>(g.data().begin(), g.data().end()),
-                  g.description()));
+    set.add(Table(std::string(scheduled_gain_names()[i]), std::string(kGainUnits.at(i)), g.axes(),
+                  std::vector<double>(g.data().begin(), g.data().end()), g.description()));
   }
   return set;
 }

@@ -33,8 +33,8 @@ std::filesystem::path data_folder_if_any(const Scenario& scenario,
 FlightPlan make_flight_plan(const Scenario& scenario, const std::filesystem::path& data_dir) {
   const std::filesystem::path folder = data_folder(scenario, data_dir);
   return make_flight_plan(scenario,
-                          std::make_shared<const AircraftDatabase>(
-                              AircraftDatabase::load(folder / "database", scenario.aircraft.database)),
+                          std::make_shared<const AircraftDatabase>(AircraftDatabase::load(
+                              folder / "database", scenario.aircraft.database)),
                           folder);
 }
 

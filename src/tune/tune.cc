@@ -119,8 +119,8 @@ Gains optimise_loop(Search& search) {
 }
 
 Gains table6_gains(const TuneCondition& c, double dynamic_pressure_Pa) {
-  const ControllerGains g = schedule_controller_gains(c.sweep_deg, c.mach, c.altitude_ft,
-                                                      dynamic_pressure_Pa);
+  const ControllerGains g =
+      schedule_controller_gains(c.sweep_deg, c.mach, c.altitude_ft, dynamic_pressure_Pa);
   Gains out{};
   for (std::size_t i = 0; i < kScheduledGainCount; ++i) out[i] = scheduled_gain(g, i);
   return out;
@@ -297,8 +297,8 @@ ConditionResult tune_condition(std::shared_ptr<const AircraftDatabase> database,
   return result;
 }
 
-TuneSummary tune_gains(std::shared_ptr<const AircraftDatabase> database,
-                       const TuneOptions& options, const TuneProgress& progress) {
+TuneSummary tune_gains(std::shared_ptr<const AircraftDatabase> database, const TuneOptions& options,
+                       const TuneProgress& progress) {
   if (std::string why; !options.IsValid(&why)) {
     throw InputError({"tune options", "options", "", "valid tuning options", why});
   }
@@ -329,7 +329,8 @@ TuneSummary tune_gains(std::shared_ptr<const AircraftDatabase> database,
     }
   };
   std::vector<std::jthread> threads;
-  const int jobs = std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(1, mine.size())));
+  const int jobs =
+      std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(1, mine.size())));
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   threads.clear();
@@ -460,9 +461,9 @@ GainSchedule fit_gain_schedule(const TuneOptions& options,
   schedule.plant = options.database;
   schedule.form = GainScheduleForm::kGrid;
   schedule.structure = options.structure;
-  schedule.description = fmt::format(
-      "Tuned by f111sim tune for the {} database over {} conditions (docs/tuning.md)",
-      options.database, nodes.size());
+  schedule.description =
+      fmt::format("Tuned by f111sim tune for the {} database over {} conditions (docs/tuning.md)",
+                  options.database, nodes.size());
   std::vector<TableAxis> table_axes;
   for (const GridAxis& a : axes) table_axes.push_back({a.kind, a.values});
   for (std::size_t i = 0; i < kScheduledGainCount; ++i) {

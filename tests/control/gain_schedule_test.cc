@@ -64,10 +64,10 @@ TEST_CASE("the report schedule is Table 6 bit for bit", "[control][gain_schedule
   const GainSchedule report = report_gain_schedule();
   REQUIRE(report.IsValid(nullptr));
   CHECK(report.identity.name == "report");
-  for (const GainScheduleCondition c :
-       {GainScheduleCondition{26.0, 0.7, 400.0, 34225.8}, GainScheduleCondition{16.0, 0.9, 0.0, 5e4},
-        GainScheduleCondition{72.5, 0.95, 30000.0, 1.3e4},
-        GainScheduleCondition{45.0, 0.4, 20000.0, 5000.0}}) {
+  for (const GainScheduleCondition c : {GainScheduleCondition{26.0, 0.7, 400.0, 34225.8},
+                                        GainScheduleCondition{16.0, 0.9, 0.0, 5e4},
+                                        GainScheduleCondition{72.5, 0.95, 30000.0, 1.3e4},
+                                        GainScheduleCondition{45.0, 0.4, 20000.0, 5000.0}}) {
     const ControllerGains table6 = schedule_controller_gains(c);
     const ControllerGains scheduled = evaluate_gain_schedule(report, {c, 31000.0});
     CHECK(same_gains(table6, scheduled));
@@ -133,8 +133,8 @@ TEST_CASE("invalid schedules are refused with the reason", "[control][gain_sched
   CHECK(why.find("alpha_integral_per_deg_s") != std::string::npos);
 
   s = constant_grid();
-  s.gains[3] = Table("altitude_proportional_per_m", "", {{AxisKind::kAlphaDeg, {0.0, 10.0}}},
-                     {1.0, 2.0});
+  s.gains[3] =
+      Table("altitude_proportional_per_m", "", {{AxisKind::kAlphaDeg, {0.0, 10.0}}}, {1.0, 2.0});
   CHECK_FALSE(s.IsValid(&why));
   CHECK(why.find("alpha_deg") != std::string::npos);
   CHECK_THROWS_AS(evaluate_gain_schedule(s, {{26.0, 0.7, 400.0, 3e4}, 30000.0}), InputError);

@@ -127,16 +127,18 @@ TEST_CASE("a malformed schedule file is refused naming the field", "[scenario][g
              Catch::Contains("metadata.colour"));
   CHECK_THAT(error_of(edited([](json& j) { j["metadata"]["structure"]["lead_lag"] = true; })),
              Catch::Contains("metadata.structure.lead_lag"));
-  CHECK_THAT(error_of(edited([](json& j) {
-               j["metadata"]["structure"]["turn_stick_feedforward"] = 1;
-             })),
-             Catch::Contains("true or false"));
+  CHECK_THAT(
+      error_of(edited([](json& j) { j["metadata"]["structure"]["turn_stick_feedforward"] = 1; })),
+      Catch::Contains("true or false"));
   CHECK_THAT(error_of(edited([](json& j) { j["tables"].erase("bank_integral_per_deg_s"); })),
              Catch::Contains("tables.bank_integral_per_deg_s = (missing)"));
-  CHECK_THAT(error_of(edited([](json& j) { j["tables"]["bank_gain"] = j["tables"]["bank_integral_per_deg_s"]; })),
+  CHECK_THAT(error_of(edited([](json& j) {
+               j["tables"]["bank_gain"] = j["tables"]["bank_integral_per_deg_s"];
+             })),
              Catch::Contains("tables.bank_gain"));
-  CHECK_THAT(error_of(edited([](json& j) { j["tables"]["velocity_integral_per_m"]["units"] = "1"; })),
-             Catch::Contains("velocity_integral_per_m.units") && Catch::Contains("lever/m"));
+  CHECK_THAT(
+      error_of(edited([](json& j) { j["tables"]["velocity_integral_per_m"]["units"] = "1"; })),
+      Catch::Contains("velocity_integral_per_m.units") && Catch::Contains("lever/m"));
   CHECK_THAT(error_of(edited([](json& j) {
                j["tables"]["bank_proportional_per_deg"]["axes"][0]["name"] = "alpha_deg";
                j["tables"]["bank_proportional_per_deg"]["axes"][0]["units"] = "deg";

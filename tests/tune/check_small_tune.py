@@ -74,6 +74,12 @@ def main(app, work):
     print(result.stdout)
     check(result.returncode == 0, f"f111sim tune --grid small succeeds ({result.stderr[-300:]})")
     schedule = os.path.join(tune_dir, "tuned_windtunnel.json")
+    # Deterministic: one thread gives the same file as two.
+    again = os.path.join(work, "tune_one_job")
+    subprocess.run([app, "tune", "--grid", "small", "--evaluations", "25", "--out", again,
+                    "--jobs", "1", "--quiet"], capture_output=True, text=True)
+    with open(schedule, "rb") as a, open(os.path.join(again, "tuned_windtunnel.json"), "rb") as b:
+        check(a.read() == b.read(), "the schedule does not depend on --jobs (deterministic)")
     for name in ("tuned_windtunnel.json", "conditions.json", "gains.csv", "report.md"):
         check(os.path.exists(os.path.join(tune_dir, name)), f"tune wrote {name}")
     with open(schedule) as f:
@@ -113,9 +119,9 @@ def main(app, work):
         check(peak <= 2.25, f"{tag} 2 g turn: peak a_n {peak:.3f} <= 2.25 g")
         rows, _ = fly(app, work, f"speed5_{tag}", scenario(sweep, mach, altitude, SPEED5),
                       schedule)
-        v0 = rows[0]["tas_mps"]
-        error = max(abs(r["tas_mps"] - (r["tas_ref_mps"] if not math.isnan(r["tas_ref_mps"])
-                                        else v0)) for r in rows)
+        # The last row is the end state, whose references are nan (check_example.py).
+        error = max(abs(r["tas_mps"] - r["tas_ref_mps"]) for r in rows
+                    if not math.isnan(r["tas_ref_mps"]))
         check(error <= 1.5, f"{tag} +5 % speed change: max |V - V_ref| {error:.3f} <= 1.5 m/s")
     print(f"{len(FAILURES)} failed" if FAILURES else "all checks passed")
     return 1 if FAILURES else 0

@@ -1,3 +1,6 @@
+# The tuner's unit tests (tune_test.cc, in test_tune) link its library.
+target_link_libraries(test_tune PRIVATE f111sim_tune)
+
 # Issue 26: f111sim tune on a small grid, its schedule checked against the issue's targets at
 # the conditions it tuned (about a minute on two cores).
 if(TARGET f111sim_app)

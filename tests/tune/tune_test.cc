@@ -39,7 +39,7 @@ TEST_CASE("tune options are checked with the reason", "[tune]") {
   std::string why;
   TuneOptions o;
   REQUIRE(o.IsValid(&why));
-  CHECK(o.conditions().size() == 64);
+  CHECK(o.conditions().size() == 112);
   o.machs = {0.8, 0.6};
   CHECK_FALSE(o.IsValid(&why));
   CHECK(why.find("machs[1] = 0.6") != std::string::npos);
@@ -171,8 +171,7 @@ std::shared_ptr<const AircraftDatabase> weak_roll_database() {
 TEST_CASE("tuning a plant with 40 % less roll power meets the bank targets Table 6 misses",
           "[tune]") {
   // Λ 45°, M 0.6, 10 000 ft: a mid-envelope condition of the held-out kind.
-  TuneOptions o = one_condition(45.0, 0.6, 10000.0);
-  o.max_evaluations = 30;
+  TuneOptions o = one_condition(45.0, 0.6, 10000.0);  // the default 40 evaluations a loop
   const ConditionResult r = tune_condition(weak_roll_database(), o, o.conditions().front());
   REQUIRE(r.trimmed);
   const LoopResult& bank = loop_of(r, TunedLoop::kBank);

@@ -70,8 +70,10 @@ struct GainScheduleField {
 // database, else "report" (docs/gain_schedules.md says why). With no data
 // folder (empty), "report" is Table 6 built in and "tuned" an error.
 // Throws InputError naming `field`.
-std::shared_ptr<const GainSchedule> resolve_gain_schedule(
-    const std::string& choice, const std::filesystem::path& data_dir, const std::string& database,
-    const std::filesystem::path& relative_to, const GainScheduleField& field);
+std::shared_ptr<const GainSchedule> resolve_gain_schedule(const std::string& choice,
+                                                          const std::filesystem::path& data_dir,
+                                                          const std::string& database,
+                                                          const std::filesystem::path& relative_to,
+                                                          const GainScheduleField& field);
 
 }  // namespace f111

@@ -60,7 +60,10 @@ inline constexpr double kTunedTurnNormalAccelMargin_g = 0.1;
 struct TuneOptions {
   // The grid: every combination is a condition (a mass list of one value
   // gives a schedule without a mass axis).
-  std::vector<double> sweeps_deg = {16.0, 26.0, 45.0, 72.5};
+  // Sweep every 10° or so: the roll power changes fast past 45° (the
+  // spoilers' authority falls away as the wing sweeps), and bank gains
+  // interpolated between 45° and 72.5° limit-cycle at 55–65°.
+  std::vector<double> sweeps_deg = {16.0, 26.0, 35.0, 45.0, 55.0, 65.0, 72.5};
   std::vector<double> machs = {0.4, 0.6, 0.8, 0.95};
   std::vector<double> altitudes_ft = {400.0, 10000.0, 20000.0, 30000.0};
   std::vector<double> masses_kg = {30000.0};
@@ -68,7 +71,7 @@ struct TuneOptions {
   std::string database = "windtunnel";
   double drag_index = 0.0;
   // Cost evaluations (flown manoeuvre sets) per loop and condition.
-  int max_evaluations = 60;
+  int max_evaluations = 40;
   // The bound on a loop's control activity in moderate Dryden turbulence,
   // as a multiple of Table 6's at the same condition; 0 switches the check
   // off (faster, for tests).
@@ -115,9 +118,9 @@ struct ReactionCurve {
 // What a loop's test manoeuvres measured with one set of gains.
 struct LoopMetrics {
   double cost = 0.0;
-  double overshoot = 0.0;         // bank: deg past φ_ss; speed: m/s past the target
-  double tracking_error = 0.0;    // bank: max |φ − φ_ref| deg; speed m/s; altitude ft
-  double held_std = 0.0;          // bank: φ std over the held bank, deg (limit cycle)
+  double overshoot = 0.0;              // bank: deg past φ_ss; speed: m/s past the target
+  double tracking_error = 0.0;         // bank: max |φ − φ_ref| deg; speed m/s; altitude ft
+  double held_std = 0.0;               // bank: φ std over the held bank, deg (limit cycle)
   double normal_accel_excess_g = 0.0;  // altitude: max a_n − a_n,ref in the level turns
   double turbulence_activity = 0.0;    // RMS control rate in moderate turbulence (per s)
   bool failed = false;                 // a test flight ended early (ground, divergence, ...)
