@@ -116,16 +116,30 @@ bool check_range(double number, const ValueRule& rule, const std::string& pointe
   return false;
 }
 
-// The largest magnitude an "integer" key takes, so that it fits an int.
+// The largest magnitude of an "integer" key without a range of its own:
+// one that fits the int it is read into.
 constexpr double kMaxInteger = 2147483647.0;
+// Whole numbers up to 2^53 are exact in a double and in every JSON reader.
+constexpr double kMaxExactInteger = 9007199254740992.0;
 
-bool is_integral(const json& value) {
+// A key whose range bounds it both ways within 2^53 (a turbulence seed, 0
+// to 2^53) takes any whole number in it; the others fit an int.
+double integer_limit(const ValueRule& rule) {
+  const NumberRange& r = rule.range;
+  if (r.minimum && r.maximum && *r.maximum <= kMaxExactInteger && *r.minimum >= -kMaxExactInteger) {
+    return std::max({std::abs(*r.minimum), std::abs(*r.maximum), kMaxInteger});
+  }
+  return kMaxInteger;
+}
+
+bool is_integral(const json& value, const ValueRule& rule) {
+  const double limit = integer_limit(rule);
   if (value.is_number_integer()) {
-    return std::abs(value.get<double>()) <= kMaxInteger;
+    return std::abs(value.get<double>()) <= limit;
   }
   if (value.is_number_float()) {
     const double v = value.get<double>();
-    return std::floor(v) == v && std::abs(v) <= kMaxInteger;
+    return std::floor(v) == v && std::abs(v) <= limit;
   }
   return false;
 }
@@ -300,7 +314,7 @@ bool check_value(const json& value, const ValueRule& rule, const std::string& po
       }
       return check_range(value.get<double>(), rule, pointer, problems);
     case ValueKind::kInteger:
-      if (!is_integral(value)) {
+      if (!is_integral(value, rule)) {
         wrong_type(value, rule, pointer, "an integer", problems);
         return false;
       }

@@ -304,16 +304,35 @@ void direction_deg(ObjectShape<Spec>& shape, std::string key, double Spec::*memb
               });
 }
 
+// Bounds of the air's motion, checked when a scenario is validated (issue
+// 27): beyond them a run cannot fly, but only fails later (at t = 0, or
+// flies "ok" to absurd positions), or the wind's sum overflows. They are
+// far outside any wind, shear, gust or turbulence of the specifications
+// (MIL-F-8785C severe: W20 = 23 m/s, sigma about 7 m/s; the strongest
+// jet-stream winds about 110 m/s) and below the aircraft's own speed.
+constexpr double kMaxWindSpeed_mps = 200.0;
+constexpr double kMaxVerticalWind_mps = 100.0;
+constexpr double kMaxWind20ft_mps = 100.0;
+constexpr double kMaxGustAmplitude_mps = 100.0;
+constexpr double kMaxTurbulenceSigma_mps = 50.0;
+// A scale length L sets the Dryden filters' time constant L/V: it must span
+// more than the air a 60 Hz step flies through (250 m/s x 1/60 s ~ 4 m);
+// the specifications' lengths are 533 m and more above 1750 ft, and fall
+// to h (or h/2) near the ground, clamped at 10 ft.
+constexpr double kMinTurbulenceLength_m = 10.0;
+constexpr double kMaxTurbulenceLength_m = 1e5;
+
 ObjectShape<SteadyWind> wind_shape() {
   ObjectShape<SteadyWind> shape(
       "A steady, uniform wind (North-East-Down; not in the report, issue 19)");
-  shape.number("speed_mps", &SteadyWind::speed_mps, NumberRange::at_least(0.0), "m/s",
-               Presence::kRequired, "horizontal wind speed, m/s");
+  shape.number("speed_mps", &SteadyWind::speed_mps, NumberRange::between(0.0, kMaxWindSpeed_mps),
+               "m/s", Presence::kRequired, "horizontal wind speed, m/s");
   direction_deg(shape, "from_deg", &SteadyWind::from_rad,
                 "where the wind blows FROM, deg clockwise from North (meteorological: 270 is a "
                 "westerly, blowing towards the East)");
-  shape.number("down_mps", &SteadyWind::down_mps, NumberRange::any(), "m/s", Presence::kOptional,
-               "vertical wind, m/s, positive downwards (a downdraft)");
+  shape.number("down_mps", &SteadyWind::down_mps,
+               NumberRange::between(-kMaxVerticalWind_mps, kMaxVerticalWind_mps), "m/s",
+               Presence::kOptional, "vertical wind, m/s, positive downwards (a downdraft)");
   return shape;
 }
 
@@ -325,8 +344,9 @@ ObjectShape<WindShear> shear_shape() {
                std::vector<std::pair<std::string, ShearModel>>{
                    {"mil_f_8785c_log", ShearModel::kMilF8785cLog}},
                Presence::kRequired, "the shear model: \"mil_f_8785c_log\"");
-  shape.number("wind_20ft_mps", &WindShear::wind_20ft_mps, NumberRange::at_least(0.0), "m/s",
-               Presence::kRequired, "the mean wind 20 ft above the ground, m/s");
+  shape.number("wind_20ft_mps", &WindShear::wind_20ft_mps,
+               NumberRange::between(0.0, kMaxWind20ft_mps), "m/s", Presence::kRequired,
+               "the mean wind 20 ft above the ground, m/s");
   direction_deg(shape, "from_deg", &WindShear::from_rad,
                 "where the shear wind blows FROM, deg clockwise from North");
   return shape;
@@ -342,7 +362,8 @@ ObjectShape<DiscreteGust> gust_shape() {
       .number("length_m", &DiscreteGust::length_m, NumberRange::above(0.0), "m",
               Presence::kRequired,
               "the gust length dm: the distance from its edge to its peak (the gust spans 2 dm), m")
-      .number("amplitude_mps", &DiscreteGust::amplitude_mps, NumberRange::any(), "m/s",
+      .number("amplitude_mps", &DiscreteGust::amplitude_mps,
+              NumberRange::between(-kMaxGustAmplitude_mps, kMaxGustAmplitude_mps), "m/s",
               Presence::kRequired,
               "the peak Vm, m/s, along the body axis (a w gust > 0 moves the air down)")
       .choice("axis", &DiscreteGust::axis,
@@ -415,7 +436,14 @@ ObjectShape<TurbulenceOptions> turbulence_shape() {
     const bool sigma = std::string_view(key).starts_with("sigma");
     shape.field(
         {key,
-         {ValueKind::kNumber, NumberRange::above(0.0), sigma ? "m/s" : "m", {}, {}, {}, 0},
+         {ValueKind::kNumber,
+          sigma ? NumberRange::above_up_to(0.0, kMaxTurbulenceSigma_mps)
+                : NumberRange::between(kMinTurbulenceLength_m, kMaxTurbulenceLength_m),
+          sigma ? "m/s" : "m",
+          {},
+          {},
+          {},
+          0},
          Presence::kOptional,
          sigma ? "explicit RMS intensity at every altitude, m/s (instead of intensity)"
                : "explicit scale length at every altitude, m, as the spec defines it",
@@ -425,8 +453,8 @@ ObjectShape<TurbulenceOptions> turbulence_shape() {
           out.intensity = TurbulenceIntensity::kExplicit;
         });
   }
-  shape.number("wind_20ft_mps", &T::wind_20ft_mps, NumberRange::at_least(0.0), "m/s",
-               Presence::kOptional,
+  shape.number("wind_20ft_mps", &T::wind_20ft_mps, NumberRange::between(0.0, kMaxWind20ft_mps),
+               "m/s", Presence::kOptional,
                "W20 of the low-altitude model (below 1000 ft, sigma_w = 0.1 W20); absent: the "
                "spec's 15, 30, 45 kn for light, moderate, severe");
   shape.field(

@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <variant>
 
+#include "f111/common/error.h"
 #include "f111/scenario/scenario.h"
 
 namespace {
@@ -329,4 +332,20 @@ TEST_CASE("the environment key reads into EnvironmentOptions, degrees to radians
 
   // No environment: still air.
   CHECK(f111::load_scenario(kFixtures / "valid/minimal.json").environment.still());
+}
+
+TEST_CASE("a turbulence seed takes every whole number 0 to 2^53", "[scenario][environment]") {
+  std::ifstream in(kFixtures / "valid/environment_all_parts.json");
+  nlohmann::json document = nlohmann::json::parse(in);
+  const auto seed_of = [&document](const nlohmann::json& seed) {
+    document["environment"]["turbulence"]["seed"] = seed;
+    return f111::parse_scenario(document, "seed.json").environment.turbulence->seed;
+  };
+  // Issue 27: above 2^31 - 1 they were refused as "not an integer".
+  CHECK(seed_of(3000000000U) == 3000000000U);
+  CHECK(seed_of(3e9) == 3000000000U);
+  CHECK(seed_of(9007199254740992U) == 9007199254740992U);
+  CHECK_THROWS_AS(seed_of(9007199254740994U), f111::InputError);
+  CHECK_THROWS_AS(seed_of(-1), f111::InputError);
+  CHECK_THROWS_AS(seed_of(1.5), f111::InputError);
 }
