@@ -1,6 +1,8 @@
 #include "command_support.h"
 
 #include <fmt/format.h>
+#include <stdio_ext.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <csignal>
@@ -31,9 +33,52 @@ void watch_stop_signals() {
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
-  for (const int signal : {SIGINT, SIGTERM}) {
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
     sigaction(signal, &action, nullptr);
   }
+  std::signal(SIGPIPE, SIG_IGN);
+}
+
+void Console::print(std::string_view text) {
+  if (!lost_.empty()) return;
+  errno = 0;
+  const bool written =
+      std::fwrite(text.data(), 1, text.size(), stdout) == text.size() && std::fflush(stdout) == 0;
+  if (written) return;
+  const int error = errno;
+  lost_ = error != 0 ? std::strerror(error) : "write error";
+  if (error == EPIPE) {
+    // Not a failure of the run: drop what stdio still holds so that the
+    // final flush does not fail again.
+    __fpurge(stdout);
+    std::clearerr(stdout);
+    std::fprintf(stderr, "f111sim %s: the standard output was closed (%s); going on without it\n",
+                 command_.c_str(), lost_.c_str());
+  }
+}
+
+FolderLease take_output_folder(const std::filesystem::path& dir, const std::string& command,
+                               const std::string& manifest, const std::vector<std::string>& outputs,
+                               LockMode mode, bool clear_other_manifests) {
+  FolderLease lease =
+      take_folder(dir, "f111sim " + command, manifest, outputs, mode, clear_other_manifests);
+  if (lease.removed > 0) {
+    fmt::print(stderr,
+               "f111sim {}: removed {} file(s) and folder(s) an earlier f111sim run wrote in {}\n",
+               command, lease.removed, dir.string());
+  }
+  return lease;
+}
+
+std::string join_command_line(int argc, char** argv) {
+  std::string line;
+  for (int i = 0; i < argc; ++i) {
+    if (i > 0) line += ' ';
+    const std::string_view arg = argv[i];
+    const bool plain = !arg.empty() && arg.find_first_of(" \t\n'\"\\$`") == std::string_view::npos;
+    line += plain ? std::string(arg) : "'" + std::string(arg) + "'";
+  }
+  return line;
 }
 
 int stop_signal() { return g_stop_signal; }

@@ -3,10 +3,15 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "commands.h"
 #include "f111/common/error.h"
+#include "f111/io/run_folder.h"
 
 // What every f111sim subcommand does the same way: owning its options,
 // turning its handler's result into the exit status, and the options and
@@ -21,10 +26,12 @@ struct Command {
   Options* options;
 };
 
-// SIGINT and SIGTERM, for the commands that fly (run, batch): the first
-// sets a flag that their FlightObserver::stop_requested returns, so the
-// flight ends as interrupted with its outputs flushed and summary.json
-// written; a second one ends the process at once.
+// SIGINT, SIGTERM and SIGHUP, for the commands that fly (run, batch): the
+// first sets a flag that their FlightObserver::stop_requested returns, so
+// the flight ends as interrupted with its outputs flushed and summary.json
+// written; a second one ends the process at once. SIGPIPE is ignored: a
+// closed standard output is a failed write (EPIPE) that Console handles,
+// not the end of the flight (docs/robustness.md).
 void watch_stop_signals();
 // The signal received since watch_stop_signals (0 if none).
 int stop_signal();
@@ -66,6 +73,33 @@ CLI::Validator finite_range(double min, double max);
 // cannot be created (read-only file system) is bad usage (exit 2), found
 // before anything runs, not a filesystem exception later.
 void check_output_dir(const std::string& option, const std::filesystem::path& dir);
+
+// The standard output of a command that flies: each text written and
+// flushed at once. When the reader has gone (EPIPE: `f111sim run ... |
+// head -1`) the command goes on without its console, says so once on
+// stderr, and writes nothing more there; the exit status is the flight's.
+// Any other write error (a full disk) is also the end of the console, but
+// is left for checked_stdout to report as a failure.
+class Console {
+ public:
+  explicit Console(std::string command) : command_(std::move(command)) {}
+  void print(std::string_view text);
+  // Why the console was lost ("" while it is not).
+  const std::string& lost() const { return lost_; }
+
+ private:
+  std::string command_;
+  std::string lost_;
+};
+
+// take_folder (f111/io/run_folder.h) for a command, saying on stderr how
+// many files of earlier runs it removed.
+FolderLease take_output_folder(const std::filesystem::path& dir, const std::string& command,
+                               const std::string& manifest, const std::vector<std::string>& outputs,
+                               LockMode mode, bool clear_other_manifests = true);
+
+// The command line as given, for summary.json's "command".
+std::string join_command_line(int argc, char** argv);
 
 // Flushes the standard output and checks every write to it succeeded (a
 // full disk or /dev/full): otherwise prints why to stderr and returns 1

@@ -16,10 +16,10 @@ inline constexpr int kExitBadInput = 2;
 void add_atmosphere_command(CLI::App& parent, int* exit_status);
 void add_trim_command(CLI::App& parent, int* exit_status);
 void add_linearize_command(CLI::App& parent, int* exit_status);
-void add_run_commands(CLI::App& parent, int* exit_status);
+void add_run_commands(CLI::App& parent, int* exit_status, const std::string& command_line);
 void add_validate_command(CLI::App& parent, int* exit_status);
 void add_track_command(CLI::App& parent, int* exit_status);
-void add_batch_command(CLI::App& parent, int* exit_status);
+void add_batch_command(CLI::App& parent, int* exit_status, const std::string& command_line);
 void add_export_command(CLI::App& parent, int* exit_status);
 
 }  // namespace f111::app

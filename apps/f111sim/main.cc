@@ -59,13 +59,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   int exit_status = kExitOk;
+  const std::string command_line = join_command_line(argc, argv);
   add_atmosphere_command(app, &exit_status);
   add_trim_command(app, &exit_status);
   add_linearize_command(app, &exit_status);
-  add_run_commands(app, &exit_status);
+  add_run_commands(app, &exit_status, command_line);
   add_validate_command(app, &exit_status);
   add_track_command(app, &exit_status);
-  add_batch_command(app, &exit_status);
+  add_batch_command(app, &exit_status, command_line);
   add_export_command(app, &exit_status);
 
   if (argc > 1 && argv[1][0] != '-' && !is_subcommand(app, argv[1])) {

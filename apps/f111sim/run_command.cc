@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "acmi_export.h"
 #include "command_support.h"
@@ -16,6 +17,7 @@
 #include "f111/common/utc_time.h"
 #include "f111/io/flight_recorder.h"
 #include "f111/io/flightgear_fdm.h"
+#include "f111/io/run_folder.h"
 #include "f111/io/summary_json.h"
 #include "f111/scenario/scenario.h"
 #include "f111/scenario/scenario_flight.h"
@@ -32,6 +34,7 @@ struct RunOptions {
   std::string acmi;                // Tacview file written from the outputs after the flight
   std::string flightgear;          // HOST:PORT for native-fdm packets
   std::optional<double> realtime;  // simulated seconds per wall second
+  std::string command_line;        // for summary.json's "command"
 };
 
 struct HostPort {
@@ -74,8 +77,11 @@ std::unique_ptr<FlightGearStream> open_flightgear(const std::string& option,
                                             reference_time_s);
 }
 
-// The --acmi file's folder must exist: found before flying (exit 2).
-void check_acmi_option(const std::string& acmi) {
+// The --acmi file's folder must exist, and the file must not be one the
+// run writes (all.csv, summary.json, ...) or reads: found before flying
+// (exit 2).
+void check_acmi_option(const std::string& acmi, const std::filesystem::path& out_dir,
+                       const std::string& scenario) {
   if (acmi.empty()) {
     return;
   }
@@ -85,13 +91,46 @@ void check_acmi_option(const std::string& acmi) {
     throw option_error("--acmi", acmi, "a file path in an existing folder",
                        "not a writable file location");
   }
+  std::vector<std::string> own = run_output_files();
+  own.insert(own.end(), {kFolderLockFile, kManifestFile});
+  for (const std::string& file : own) {
+    if (same_file(acmi, out_dir / file)) {
+      throw option_error("--acmi", acmi, "a file the run does not write itself",
+                         fmt::format("it is the run's own {}", (out_dir / file).string()));
+    }
+  }
+  if (same_file(acmi, scenario)) {
+    throw option_error("--acmi", acmi, "a file the run does not read", "it is the scenario file");
+  }
+}
+
+// The --acmi file when it is in the run folder: the manifest lists it.
+std::optional<std::string> acmi_in_folder(const std::string& acmi,
+                                          const std::filesystem::path& out_dir) {
+  if (acmi.empty()) return std::nullopt;
+  const std::filesystem::path file(acmi);
+  const std::filesystem::path parent = file.parent_path().empty() ? "." : file.parent_path();
+  if (!same_file(parent, out_dir)) return std::nullopt;
+  return file.filename().string();
 }
 
 // Whole or not at all (a full disk is an OutputError, exit 1).
 void write_summary(const std::filesystem::path& file, const FlightSummary& summary,
-                   const nlohmann::json& scenario, const nlohmann::json& viewers) {
+                   const nlohmann::json& scenario, const nlohmann::json& extra) {
   nlohmann::json document = to_json(summary, scenario);
-  document.update(viewers);
+  document.update(extra);
+  write_file_atomically(file, document.dump(2) + '\n');
+}
+
+// The folder's mark while the run is at work, written before any other
+// output: a reader (export acmi, the plot scripts, Python) refuses it, and
+// after a SIGKILL it says so until a rerun replaces it.
+void write_running_summary(const std::filesystem::path& file, const std::string& command,
+                           const nlohmann::json& scenario) {
+  const nlohmann::json document = {{"status", kRunningStatus},
+                                   {"command", command},
+                                   {"pid", static_cast<long>(getpid())},
+                                   {"scenario", scenario}};
   write_file_atomically(file, document.dump(2) + '\n');
 }
 
@@ -118,17 +157,18 @@ nlohmann::json viewer_json(const RealTimePacer* pacer, const FlightGearStream* f
 // each manoeuvre; and records every sample.
 class ConsoleRun : public FlightObserver {
  public:
-  ConsoleRun(const std::filesystem::path& out_dir, UnitSystem units, FlightGearStream* flightgear)
-      : recorder_(out_dir),
+  ConsoleRun(const std::filesystem::path& out_dir, UnitSystem units, FlightGearStream* flightgear,
+             Console& console)
+      : console_(console),
+        recorder_(out_dir),
         units_(units),
         terminal_(isatty(fileno(stderr)) != 0),
         flightgear_(flightgear) {}
 
-  void on_trim(const TrimSummary& trim) override {
-    std::cout << trim.BriefReport(units_) << std::flush;
-  }
+  void on_trim(const TrimSummary& trim) override { console_.print(trim.BriefReport(units_)); }
   void on_manoeuvre_start(const ManoeuvreRecord& record) override {
-    fmt::print("Manoeuvre {} ({}) from {:.4f} s\n", record.index, record.type, record.start_time_s);
+    console_.print(fmt::format("Manoeuvre {} ({}) from {:.4f} s\n", record.index, record.type,
+                               record.start_time_s));
   }
   void on_sample(const Sample& sample) override {
     recorder_.write(sample);
@@ -145,9 +185,8 @@ class ConsoleRun : public FlightObserver {
   }
   void on_manoeuvre_end(const ManoeuvreRecord& record) override {
     clear_progress();
-    fmt::print("Manoeuvre {} completed by flight time {:.4f} s\n{}", record.index,
-               record.end_time_s, flight_condition_report(record.end, units_));
-    std::cout << std::flush;
+    console_.print(fmt::format("Manoeuvre {} completed by flight time {:.4f} s\n{}", record.index,
+                               record.end_time_s, flight_condition_report(record.end, units_)));
   }
   void on_failure(const FlightFailure& failure) override {
     clear_progress();
@@ -162,6 +201,7 @@ class ConsoleRun : public FlightObserver {
       fmt::print(stderr, "\r{:60}\r", "");
     }
   }
+  Console& console_;
   FlightRecorder recorder_;
   UnitSystem units_;  // the console's only (§UNITS); the files stay SI
   bool terminal_;
@@ -193,7 +233,7 @@ int run(const RunOptions& options) {
   }
   const std::filesystem::path out_dir = options.out_dir;
   FlightPlan plan = make_flight_plan(scenario, options.data_dir);
-  check_acmi_option(options.acmi);
+  check_acmi_option(options.acmi, out_dir, options.scenario);
   const std::unique_ptr<FlightGearStream> flightgear =
       open_flightgear(options.flightgear, scenario);
   std::optional<RealTimePacer> pacer;
@@ -201,37 +241,49 @@ int run(const RunOptions& options) {
     pacer.emplace(*options.realtime);
   }
   check_output_dir("--out", out_dir);  // after the plan: bad input creates no output
+  std::vector<std::string> outputs = run_output_files();
+  if (const std::optional<std::string> acmi = acmi_in_folder(options.acmi, out_dir)) {
+    outputs.push_back(*acmi);
+  }
+  const FolderLease lease =
+      take_output_folder(out_dir, "run", kManifestFile, outputs, LockMode::kExclusive);
   watch_stop_signals();
-  ConsoleRun console(out_dir, scenario.units, flightgear.get());
-  const FlightSummary summary = fly_paced(plan, console, pacer);
-  write_summary(out_dir / "summary.json", summary, scenario.raw,
-                viewer_json(pacer ? &*pacer : nullptr, flightgear.get(), options.flightgear));
+  write_running_summary(out_dir / "summary.json", options.command_line, scenario.raw);
+  Console console("run");
+  ConsoleRun run(out_dir, scenario.units, flightgear.get(), console);
+  const FlightSummary summary = fly_paced(plan, run, pacer);
+  nlohmann::json extra =
+      viewer_json(pacer ? &*pacer : nullptr, flightgear.get(), options.flightgear);
+  extra["command"] = options.command_line;
+  if (!console.lost().empty()) extra["console_lost"] = console.lost();
+  write_summary(out_dir / "summary.json", summary, scenario.raw, extra);
   if (!options.acmi.empty()) {
-    console.flush();
+    run.flush();
     export_run_acmi(out_dir, options.acmi);
   }
-  std::cout << summary.BriefReport();
+  console.print(summary.BriefReport());
   if (pacer) {
-    std::cout << pacer->report().BriefReport();
+    console.print(pacer->report().BriefReport());
   }
   if (flightgear) {
-    fmt::print("FlightGear: {} packets sent to {} ({} send errors)\n",
-               flightgear->sender().packets_sent(), options.flightgear,
-               flightgear->sender().send_errors());
+    console.print(fmt::format("FlightGear: {} packets sent to {} ({} send errors)\n",
+                              flightgear->sender().packets_sent(), options.flightgear,
+                              flightgear->sender().send_errors()));
   }
-  fmt::print("Outputs in {}\n", out_dir.string());
+  console.print(fmt::format("Outputs in {}\n", out_dir.string()));
   return summary.ok() ? kExitOk : kExitFailure;
 }
 
 }  // namespace
 
-void add_run_commands(CLI::App& parent, int* exit_status) {
+void add_run_commands(CLI::App& parent, int* exit_status, const std::string& command_line) {
   const auto [cmd, options] = add_command<RunOptions>(
       parent, exit_status, "run",
       "Trim the aircraft and fly the scenario's manoeuvres; write time histories (all.csv and\n"
       "the report's long/lat/xyz/mass/drag subsets) and summary.json into --out.\n"
       "Exit status 1 if the trim or the flight fails (the outputs so far are kept).",
       run);
+  options->command_line = command_line;
   cmd->add_option("scenario", options->scenario, "Scenario file (JSON)")->required();
   cmd->add_option("--out", options->out_dir, "Output folder (created if missing; default out)");
   cmd->add_option("--rate-hz", options->rate_hz,

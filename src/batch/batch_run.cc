@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <exception>
 #include <fstream>
 #include <map>
@@ -21,6 +22,7 @@
 #include "f111/common/output_file.h"
 #include "f111/database/aircraft_database.h"
 #include "f111/io/flight_recorder.h"
+#include "f111/io/run_folder.h"
 #include "f111/io/summary_json.h"
 #include "f111/scenario/scenario.h"
 #include "f111/scenario/scenario_flight.h"
@@ -106,23 +108,6 @@ std::string failure_reason(const FlightSummary& summary) {
                      failure.reason);
 }
 
-// One thread's models, one per database and aircraft configuration met:
-// building a model slices the tables at the case's sweep (~5 % of a case,
-// docs/performance.md), so cases that share a configuration share it.
-class ModelCache {
- public:
-  std::shared_ptr<const AircraftModel> get(const std::shared_ptr<const AircraftDatabase>& database,
-                                           const AircraftConfig& config) {
-    for (const auto& model : models_) {
-      if (model->built_for(*database, config)) return model;
-    }
-    return models_.emplace_back(std::make_shared<const AircraftModel>(database, config));
-  }
-
- private:
-  std::vector<std::shared_ptr<const AircraftModel>> models_;
-};
-
 void fly_case(const Matrix& matrix, const Scenario& scenario,
               std::shared_ptr<const AircraftDatabase> database,
               const std::filesystem::path& case_dir, const std::function<bool()>& stop,
@@ -157,6 +142,9 @@ CaseResult run_one(const Matrix& matrix, const BatchCase& c, const PreparedCase&
   try {
     const std::filesystem::path case_dir = options.out_dir / c.id;
     std::filesystem::create_directories(case_dir);
+    // The case's mark while it flies, before its other files: a reader
+    // (export acmi, --merge) refuses the folder until the end replaces it.
+    write_json(case_dir / "summary.json", {{"status", kRunningStatus}, {"case_id", c.id}});
     write_json(case_dir / "scenario.json", c.scenario);
     if (prepared.scenario) {
       if (auto error = errors.find(prepared.database); error != errors.end()) {
@@ -175,11 +163,36 @@ CaseResult run_one(const Matrix& matrix, const BatchCase& c, const PreparedCase&
   return result;
 }
 
+std::string read_whole_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 std::string figure_text(const std::optional<double>& value) {
   return value ? format_value(*value) : std::string();
 }
 
 }  // namespace
+
+ModelCache::ModelCache(std::size_t capacity) : capacity_(std::max<std::size_t>(capacity, 1)) {}
+
+std::shared_ptr<const AircraftModel> ModelCache::get(
+    const std::shared_ptr<const AircraftDatabase>& database, const AircraftConfig& config) {
+  // A linear search is right for a handful of models: each test is a
+  // pointer and a few doubles.
+  const auto found = std::find_if(models_.begin(), models_.end(), [&](const auto& model) {
+    return model->built_for(*database, config);
+  });
+  if (found != models_.end()) {
+    std::rotate(models_.begin(), found, found + 1);
+    return models_.front();
+  }
+  if (models_.size() == capacity_) models_.pop_back();  // the least recently used
+  models_.insert(models_.begin(), std::make_shared<const AircraftModel>(database, config));
+  return models_.front();
+}
 
 std::vector<CaseResult> run_batch(const Matrix& matrix, const std::vector<BatchCase>& cases,
                                   const BatchOptions& options, const BatchProgress& progress) {
@@ -212,6 +225,26 @@ std::vector<CaseResult> run_batch(const Matrix& matrix, const std::vector<BatchC
   return results;
 }
 
+std::vector<std::string> batch_output_files(const Matrix& matrix,
+                                            const std::vector<BatchCase>& cases,
+                                            const std::string& index, const std::string& summary,
+                                            bool report) {
+  std::vector<std::string> outputs = {summary, index};
+  const std::vector<std::string> run_files = run_output_files();
+  for (const BatchCase& c : cases) {
+    outputs.push_back(c.id + "/");
+    outputs.push_back(c.id + "/scenario.json");
+    for (const std::string& file : run_files) outputs.push_back(c.id + "/" + file);
+  }
+  if (report) {
+    for (const MatrixTable& table : matrix.tables) {
+      outputs.push_back(table.name + ".csv");
+      outputs.push_back(table.name + ".md");
+    }
+  }
+  return outputs;
+}
+
 std::string index_file_name(Shard shard) {
   if (shard.count == 1) return "index.csv";
   return fmt::format("index.shard-{}-of-{}.csv", shard.index, shard.count);
@@ -241,64 +274,148 @@ std::vector<std::string> index_columns(const Matrix& matrix) {
   return columns;
 }
 
+std::string matrix_hash(const std::vector<BatchCase>& all_cases) {
+  std::uint64_t hash = 14695981039346656037ULL;  // FNV-1a 64 offset basis
+  const auto add = [&hash](std::string_view text) {
+    for (const unsigned char c : text) {
+      hash ^= c;
+      hash *= 1099511628211ULL;  // FNV-1a 64 prime
+    }
+    hash ^= 0xFFU;  // a separator no UTF-8 text holds, so "ab","c" != "a","bc"
+    hash *= 1099511628211ULL;
+  };
+  for (const BatchCase& c : all_cases) {
+    add(c.id);
+    for (const std::string& label : c.labels) add(label);
+    add(c.scenario.dump());
+  }
+  return fmt::format("{:016x}", hash);
+}
+
 void write_index_csv(std::ostream& out, const Matrix& matrix,
-                     const std::vector<CaseResult>& results) {
+                     const std::vector<CaseResult>& results, const std::string& matrix_hash) {
   const char* separator = "";
   for (const std::string& column : index_columns(matrix)) {
     out << separator << csv_field(column);
     separator = ",";
   }
+  if (!matrix_hash.empty()) out << ",matrix_hash";
   out << '\n';
   for (const CaseResult& result : results) {
     out << csv_field(result.id);
     for (const std::string& label : result.labels) out << ',' << csv_field(label);
     out << ',' << (result.ok ? "ok" : "failed") << ',' << csv_field(result.reason);
     for (const std::optional<double>& value : result.figures) out << ',' << figure_text(value);
+    if (!matrix_hash.empty()) out << ',' << matrix_hash;
     out << '\n';
   }
 }
 
 void write_index_file(const std::filesystem::path& file, const Matrix& matrix,
-                      const std::vector<CaseResult>& results) {
+                      const std::vector<CaseResult>& results, const std::string& matrix_hash) {
   std::filesystem::create_directories(file.parent_path());
   std::ostringstream out;
-  write_index_csv(out, matrix, results);
+  write_index_csv(out, matrix, results, matrix_hash);
   write_file_atomically(file, out.str());
 }
 
 std::vector<CaseResult> merge_shard_indexes(const Matrix& matrix,
                                             const std::filesystem::path& out_dir, int shard_count) {
-  // Read as CSV records, not lines: a quoted failure reason may hold a
-  // line break.
-  std::map<std::string, CaseResult> by_id;
+  const auto merge_error = [](std::string field, std::string value, std::string allowed,
+                              std::string problem) {
+    return InputError({.source = "batch --merge",
+                       .field = std::move(field),
+                       .value = std::move(value),
+                       .allowed = std::move(allowed),
+                       .problem = std::move(problem)});
+  };
+  if (shard_count < 2 || shard_count > kMaxShards) {
+    throw merge_error("--merge", std::to_string(shard_count),
+                      fmt::format("2 to {} shards", kMaxShards),
+                      "one shard is the whole run: its index is index.csv already");
+  }
+  const std::vector<BatchCase> all_cases = expand_cases(matrix);
+  const std::string hash = matrix_hash(all_cases);
+  std::map<std::string, std::size_t> position;  // case id -> index in all_cases
+  for (std::size_t i = 0; i < all_cases.size(); ++i) position[all_cases[i].id] = i;
+  std::vector<std::optional<CaseResult>> merged(all_cases.size());
   for (int k = 1; k <= shard_count; ++k) {
     const std::filesystem::path file = out_dir / index_file_name({k, shard_count});
     if (!std::filesystem::is_regular_file(file)) {
-      throw InputError({.source = "batch --merge",
-                        .field = "shard index",
-                        .value = file.string(),
-                        .allowed = fmt::format("the index of every shard 1..{} in {}", shard_count,
-                                               out_dir.string()),
-                        .problem = "missing (has that shard run?)"});
+      throw merge_error(
+          "shard index", file.string(),
+          fmt::format("the index of every shard 1..{} in {}", shard_count, out_dir.string()),
+          "missing (has that shard run?)");
     }
-    for (CaseResult& result : read_index_file(file, matrix)) {
-      by_id[result.id] = std::move(result);
+    const std::vector<std::vector<std::string>> records = parse_csv(read_whole_file(file));
+    std::vector<std::string> header = index_columns(matrix);
+    header.emplace_back("matrix_hash");
+    if (records.empty() || records.front() != header) {
+      throw merge_error("shard index", file.string(),
+                        fmt::format("the columns {}", fmt::join(header, ",")),
+                        "not a shard index of this matrix (run the shard again)");
+    }
+    for (std::size_t r = 1; r < records.size(); ++r) {
+      const std::vector<std::string>& fields = records[r];
+      const std::string where = fmt::format("{}:{}", file.string(), r + 1);
+      if (fields.size() != header.size()) {
+        throw merge_error("shard index", where, fmt::format("{} fields", header.size()),
+                          fmt::format("{} fields", fields.size()));
+      }
+      if (fields.back() != hash) {
+        throw merge_error("matrix_hash", where + ": " + fields.back(), "this matrix's " + hash,
+                          "the row was written for another matrix (changed since the shard ran? "
+                          "run the shard again)");
+      }
+      const auto found = position.find(fields.front());
+      const bool of_this_shard =
+          found != position.end() &&
+          static_cast<int>(found->second % static_cast<std::size_t>(shard_count)) == k - 1;
+      if (!of_this_shard) {
+        throw merge_error("case_id", where + ": " + fields.front(),
+                          fmt::format("a case of shard {}/{} of this matrix", k, shard_count),
+                          "a foreign row");
+      }
+      if (merged[found->second]) {
+        throw merge_error("case_id", where + ": " + fields.front(), "each case once",
+                          "listed twice");
+      }
+      std::vector<std::string> fields_without_hash(fields.begin(), fields.end() - 1);
+      merged[found->second] = read_index_record(fields_without_hash, matrix);
     }
   }
-  std::vector<CaseResult> merged;
-  for (const BatchCase& c : expand_cases(matrix)) {
-    const auto found = by_id.find(c.id);
-    if (found == by_id.end()) {
-      throw InputError({.source = "batch --merge",
-                        .field = "case",
-                        .value = c.id,
-                        .allowed = "every case of the matrix in some shard's index",
-                        .problem = fmt::format("no shard of {} lists it", shard_count)});
+  std::vector<CaseResult> results;
+  for (std::size_t i = 0; i < all_cases.size(); ++i) {
+    if (!merged[i]) {
+      throw merge_error("case", all_cases[i].id, "every case of the matrix in some shard's index",
+                        fmt::format("no shard of {} lists it", shard_count));
     }
-    merged.push_back(found->second);
+    CaseResult& result = *merged[i];
+    if (result.ok) {
+      const std::filesystem::path summary = out_dir / result.id / "summary.json";
+      if (case_summary_status(summary) != "ok") {
+        throw merge_error(
+            "case", result.id,
+            "a folder with the committed summary.json (ok) its "
+            "shard wrote",
+            fmt::format("the index says ok, but {} is {}", summary.string(),
+                        std::filesystem::exists(summary) ? "not an ok summary" : "missing"));
+      }
+    }
+    results.push_back(std::move(result));
   }
-  write_index_file(out_dir / "index.csv", matrix, merged);
-  return merged;
+  write_index_file(out_dir / "index.csv", matrix, results);
+  return results;
+}
+
+std::string case_summary_status(const std::filesystem::path& summary) {
+  std::ifstream in(summary);
+  if (!in) return "";
+  const json document = json::parse(in, nullptr, false);
+  if (!document.is_object() || !document.contains("status") || !document["status"].is_string()) {
+    return "";
+  }
+  return document["status"].get<std::string>();
 }
 
 }  // namespace f111

@@ -6,6 +6,7 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <map>
@@ -217,16 +218,28 @@ std::vector<json> read_value_range(const json& range, const std::string& path, P
   check_keys(range, path, kRangeKeys, problems);
   auto whole = [&](std::string_view key, std::int64_t least) -> std::int64_t {
     const std::string name(key);
-    const bool ok = range.contains(name) && range[name].is_number_integer() &&
-                    range[name].get<std::int64_t>() >= least &&
-                    range[name].get<std::int64_t>() <= kMaxExactInteger;
+    // 3e9 is a whole number as much as 3000000000 is (as in a scenario's
+    // integer keys); the double compares exactly up to 2^53.
+    const json* value = range.contains(name) ? &range[name] : nullptr;
+    bool ok = false;
+    if (value != nullptr && value->is_number_unsigned()) {
+      ok = value->get<std::uint64_t>() <= static_cast<std::uint64_t>(kMaxExactInteger) &&
+           value->get<std::int64_t>() >= least;
+    } else if (value != nullptr && value->is_number_integer()) {
+      ok = value->get<std::int64_t>() >= least && value->get<std::int64_t>() <= kMaxExactInteger;
+    } else if (value != nullptr && value->is_number_float()) {
+      const double number = value->get<double>();
+      ok = std::floor(number) == number && number >= static_cast<double>(least) &&
+           number <= static_cast<double>(kMaxExactInteger);
+    }
     if (!ok) {
       problems.push_back({child(path, key),
                           range.contains(name) ? range[name].dump() + " is not allowed" : "missing",
                           std::string(kRangeAllowed)});
       return 0;
     }
-    return range[name].get<std::int64_t>();
+    return value->is_number_float() ? static_cast<std::int64_t>(value->get<double>())
+                                    : value->get<std::int64_t>();
   };
   const std::int64_t from = whole("from", 0);
   const std::int64_t count = whole("count", 1);
@@ -1097,13 +1110,14 @@ Shard parse_shard(std::string_view text, std::string_view option) {
   };
   const bool ok = slash != std::string_view::npos && number(text.substr(0, slash), shard.index) &&
                   number(text.substr(slash + 1), shard.count) && shard.count >= 1 &&
-                  shard.index >= 1 && shard.index <= shard.count;
+                  shard.count <= kMaxShards && shard.index >= 1 && shard.index <= shard.count;
   if (!ok) {
-    throw InputError({.source = "command line",
-                      .field = std::string(option),
-                      .value = std::string(text),
-                      .allowed = "K/N with whole numbers 1 <= K <= N, e.g. 3/8",
-                      .problem = "not a shard"});
+    throw InputError(
+        {.source = "command line",
+         .field = std::string(option),
+         .value = std::string(text),
+         .allowed = fmt::format("K/N with whole numbers 1 <= K <= N <= {}, e.g. 3/8", kMaxShards),
+         .problem = "not a shard"});
   }
   return shard;
 }

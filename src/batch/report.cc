@@ -35,7 +35,9 @@ std::optional<double> figure_value(const std::string& text) {
   return text == "nan" ? std::nan("") : std::stod(text);
 }
 
-CaseResult case_of(const std::vector<std::string>& fields, const Matrix& matrix) {
+}  // namespace
+
+CaseResult read_index_record(const std::vector<std::string>& fields, const Matrix& matrix) {
   CaseResult result;
   result.id = fields[0];
   result.ordinal = std::atoi(result.id.c_str());
@@ -48,6 +50,8 @@ CaseResult case_of(const std::vector<std::string>& fields, const Matrix& matrix)
   }
   return result;
 }
+
+namespace {
 
 std::string read_text(const std::filesystem::path& file) {
   std::ifstream in(file);
@@ -146,7 +150,7 @@ std::vector<CaseResult> read_index_file(const std::filesystem::path& file, const
       throw index_error(file, fmt::format("line {}", r + 1),
                         fmt::format("{} fields, not {}", records[r].size(), header.size()));
     }
-    results.push_back(case_of(records[r], matrix));
+    results.push_back(read_index_record(records[r], matrix));
   }
   return results;
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <limits>
 
@@ -29,8 +30,9 @@ double parse_cell(std::string_view text, const std::string& where, const std::st
   }
   double value = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size()) {
-    throw InputError({where, column, std::string(text), "a number or nan", "not a number"});
+  if (error != std::errc() || end != text.data() + text.size() || std::isinf(value)) {
+    throw InputError(
+        {where, column, std::string(text), "a finite number or nan", "not a finite number"});
   }
   return value;
 }
@@ -46,11 +48,17 @@ RunTable RunTable::read(const std::filesystem::path& all_csv) {
     throw InputError({all_csv.string(), "file", all_csv.string(), "the all.csv of an f111sim run",
                       "cannot open or empty"});
   }
+  // A CR LF file (edited on Windows) reads as the LF one.
+  const auto strip_cr = [](std::string& text) {
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+  };
+  strip_cr(line);
   for (const std::string_view name : split_commas(line)) {
     table.names_.emplace_back(name);
   }
   table.columns_.resize(table.names_.size());
   for (int line_number = 2; std::getline(stream, line); ++line_number) {
+    strip_cr(line);
     if (line.empty()) {
       continue;
     }

@@ -2,14 +2,18 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
 #include "f111/batch/matrix.h"
+#include "f111/common/data_path.h"
 #include "f111/common/error.h"
 #include "f111/common/units.h"
+#include "f111/database/aircraft_database.h"
 
 namespace f111 {
 namespace {
@@ -116,10 +120,23 @@ TEST_CASE("shard indexes merge into the whole index in case order", "[batch]") {
   all[1].ok = false;
   all[1].reason = "trim failed: insufficient thrust,\nthrust 120 kN needed";
   all[1].figures = {{}, {}, {}, {}, {}, {}};
-  // Shard 1 of 2 holds cases 1 and 3, shard 2 case 2.
-  write_index_file(out / index_file_name({1, 2}), matrix, {all[0], all[2]});
+  // Shard 1 of 2 holds cases 1 and 3, shard 2 case 2; each row carries the
+  // matrix's hash, and each ok case has its committed folder (issue 27).
+  const std::string hash = matrix_hash(cases);
+  for (const std::size_t ok_case : {0U, 2U}) {
+    std::filesystem::create_directories(out / all[ok_case].id);
+    std::ofstream(out / all[ok_case].id / "summary.json") << R"({"status": "ok"})";
+  }
+  write_index_file(out / index_file_name({1, 2}), matrix, {all[0], all[2]}, hash);
   CHECK_THROWS_AS(merge_shard_indexes(matrix, out, 2), InputError);  // shard 2 missing
   write_index_file(out / index_file_name({2, 2}), matrix, {all[1]});
+  CHECK_THROWS_AS(merge_shard_indexes(matrix, out, 2), InputError);  // shard 2 has no hash
+  write_index_file(out / index_file_name({2, 2}), matrix, {all[1]}, "0123456789abcdef");
+  CHECK_THROWS_AS(merge_shard_indexes(matrix, out, 2), InputError);  // another matrix's
+  write_index_file(out / index_file_name({2, 2}), matrix, {all[1], all[0]}, hash);
+  CHECK_THROWS_AS(merge_shard_indexes(matrix, out, 2), InputError);  // case 1 is shard 1's
+  write_index_file(out / index_file_name({2, 2}), matrix, {all[1]}, hash);
+  CHECK_THROWS_AS(merge_shard_indexes(matrix, out, 1), InputError);  // index.csv into itself
   const std::vector<CaseResult> merged = merge_shard_indexes(matrix, out, 2);
   REQUIRE(merged.size() == 3);
   CHECK(merged[0].ok);
@@ -130,6 +147,44 @@ TEST_CASE("shard indexes merge into the whole index in case order", "[batch]") {
   write_index_csv(whole, matrix, all);
   CHECK(read(out / "index.csv") == whole.str());
   CHECK(index_file_name({1, 1}) == "index.csv");
+}
+
+TEST_CASE("the matrix hash changes with any case's scenario", "[batch]") {
+  const Matrix matrix = three_case_matrix();
+  std::vector<BatchCase> cases = expand_cases(matrix);
+  const std::string hash = matrix_hash(cases);
+  CHECK(hash.size() == 16);
+  CHECK(matrix_hash(expand_cases(matrix)) == hash);
+  cases[2].scenario["aircraft"]["sweep_deg"] = 30;
+  CHECK(matrix_hash(cases) != hash);
+  cases = expand_cases(matrix);
+  cases.pop_back();
+  CHECK(matrix_hash(cases) != hash);
+}
+
+TEST_CASE("the model cache holds at most its capacity, dropping the least recently used",
+          "[batch]") {
+  const auto database = std::make_shared<const AircraftDatabase>(
+      AircraftDatabase::load(default_data_dir() / "database", "windtunnel"));
+  const auto config = [](double drag_index) {
+    AircraftConfig c;
+    c.weapons_drag_index = drag_index;
+    return c;
+  };
+  ModelCache cache(3);
+  const auto first = cache.get(database, config(0));
+  CHECK(cache.get(database, config(0)) == first);  // a hit builds nothing
+  const auto second = cache.get(database, config(1));
+  cache.get(database, config(2));
+  CHECK(cache.size() == 3);
+  CHECK(cache.get(database, config(0)) == first);  // now the most recent
+  cache.get(database, config(3));                  // drops drag index 1, the least recent
+  CHECK(cache.size() == 3);
+  CHECK(cache.get(database, config(0)) == first);
+  CHECK(cache.get(database, config(1)) != second);  // rebuilt
+  for (int i = 10; i < 200; ++i) cache.get(database, config(i));
+  CHECK(cache.size() == 3);
+  CHECK(ModelCache().capacity() == ModelCache::kDefaultCapacity);
 }
 
 TEST_CASE("csv fields with commas or quotes are quoted", "[batch]") {

@@ -169,6 +169,12 @@ TEST_CASE("a bad range names the field and what is allowed", "[batch]") {
   CHECK(mentions(problems_for({{"from", -1}, {"count", 3}}), "/axes/0/values/from", "-1"));
   CHECK(mentions(problems_for({{"from", 1}, {"count", 0}}), "/axes/0/values/count", "0"));
   CHECK(mentions(problems_for({{"from", 1.5}, {"count", 2}}), "/axes/0/values/from", "1.5"));
+  // Issue 27: a whole number written as a double is a whole number (3e9, a seed).
+  const std::vector<ScenarioProblem> big = problems_for({{"from", 3e9}, {"count", 2}});
+  CHECK_FALSE(mentions(big, "/axes/0/values/from", ""));
+  CHECK_FALSE(mentions(big, "/axes/0/values", ""));
+  CHECK(mentions(problems_for({{"from", 9007199254740993U}, {"count", 1}}), "/axes/0/values/from",
+                 "9007199254740993"));
   CHECK(mentions(problems_for({{"from", 1}}), "/axes/0/values/count", "missing"));
   CHECK(mentions(problems_for({{"from", 1}, {"count", 2}, {"step", 2}}), "/axes/0/values/step",
                  "unknown key 'step'"));

@@ -254,6 +254,174 @@ for i in range(20000): print(i, 250, 0, 1000)" > w.dat
     [ $got -eq 130 ] || fail "exit $got after SIGINT, wanted 130"
     [ "$(grep -c interrupted b/index.csv)" -eq 4 ] || fail "index.csv: $(cat b/index.csv)"
     ls b/*/summary.json > /dev/null || fail "no summary.json" ;;
+  folder_lock)  # issue 27 item 2: a second writer is refused at once, naming the holder
+    long_flight
+    "$BIN" run long.json --out o --realtime=1 > out.txt 2> err.txt &
+    pid=$!
+    wait_for_rows $pid 3 o/all.csv
+    [ "$(json_field o/summary.json "d['status']")" = running ] || fail "no running mark while flying"
+    grep -q "run long.json --out o" o/summary.json || fail "the running mark holds no command"
+    expect 2 "--out = o: in use by another f111sim \(pid $pid" "$BIN" run long.json --out o
+    expect 2 "in use by another f111sim \(pid $pid" "$BIN" export acmi o --out x.acmi
+    expect 2 "in use by another f111sim \(pid $pid" "$BIN" export acmi o
+    [ ! -e x.acmi ] && [ ! -e o/flight.acmi ] || fail "export wrote from a folder in use"
+    # The refused writers left the flight alone: it still writes rows of one width.
+    signal_and_wait $pid INT
+    [ $got -eq 130 ] || fail "exit $got after SIGINT"
+    awk -F, 'NR == 1 { n = NF } NF != n { exit 1 }' o/all.csv || fail "all.csv has rows of another width"
+    "$BIN" export acmi o --out x.acmi > /dev/null || fail "export of the committed folder failed"
+    # Batches: the same lock, also against a run.
+    very_long_flight
+    patched long.json m.json \
+      "s = {'base': s, 'axes': [{'name': 'mass', 'pointer': '/aircraft/mass_kg', 'values': [28000, 29000]}]}"
+    "$BIN" batch m.json --out b --jobs 1 > out.txt 2> err.txt &
+    pid=$!
+    wait_for_rows $pid 3 "b/*/all.csv"
+    [ "$(json_field b/summary.json "d['status']")" = running ] || fail "batch: no running mark"
+    expect 2 "in use by another f111sim \(pid $pid" "$BIN" batch m.json --out b --jobs 1
+    expect 2 "in use by another f111sim \(pid $pid" "$BIN" batch m.json --out b --shard 1/2
+    expect 2 "in use by another f111sim \(pid $pid" "$BIN" run long.json --out b
+    signal_and_wait $pid TERM
+    [ $got -eq 143 ] || fail "batch: exit $got after SIGTERM"
+    [ "$(json_field b/summary.json "d['status']")" = interrupted ] || fail "batch summary not interrupted" ;;
+  sigkill_heals)  # issue 27 item 1: SIGKILL leaves "running"; readers refuse it; a rerun heals it
+    "$BIN" run "$SCENARIOS/appendix_e.json" --out o > /dev/null || fail "first run failed"
+    long_flight
+    "$BIN" run long.json --out o --realtime=1 > out.txt 2> err.txt &
+    pid=$!
+    wait_for_rows $pid 3 o/all.csv
+    # all.csv held the first run's rows: wait for the second's mark too.
+    for _ in $(seq 100); do grep -q '"status": "running"' o/summary.json && break; sleep 0.1; done
+    wait_for_rows $pid 3 o/all.csv
+    kill -KILL $pid
+    wait $pid
+    [ "$(json_field o/summary.json "d['status']")" = running ] || fail "SIGKILL left a committed summary"
+    expect 2 "status = running.*not committed" "$BIN" export acmi o --out x.acmi
+    expect 2 "status running: the run folder is not committed" /usr/bin/python3 "$SRC/scripts/f111sim-plot" o --out p
+    # The rerun takes the folder at once (the kernel dropped the dead writer's lock).
+    expect 0 "Flight completed|Outputs in o" "$BIN" run "$SCENARIOS/appendix_e.json" --out o
+    [ "$(json_field o/summary.json "d['status']")" = ok ] || fail "the rerun did not commit"
+    "$BIN" export acmi o --out x.acmi > /dev/null || fail "export after the rerun" ;;
+  rerun_removes_own)  # issue 27 item 1: a rerun removes its own earlier files, no other
+    mkdir o && "$BIN" run "$SCENARIOS/appendix_e.json" --out o --acmi o/flight.acmi > /dev/null || fail "first run"
+    "$BIN" export acmi o --out o/second.acmi > /dev/null || fail "export into the folder"
+    echo "mine" > o/notes.txt
+    [ -s o/flight.acmi ] && [ -s o/second.acmi ] || fail "no ACMI files"
+    expect 0 "removed 9 file\(s\).* an earlier f111sim run wrote in o" \
+      "$BIN" run "$SCENARIOS/table08_throttle_step.json" --out o
+    [ ! -e o/flight.acmi ] && [ ! -e o/second.acmi ] || fail "the earlier run's ACMI files stayed"
+    [ "$(cat o/notes.txt)" = mine ] || fail "a file f111sim did not write was removed"
+    [ "$(json_field o/summary.json "d['scenario']['title']")" = "$(json_field "$SCENARIOS/table08_throttle_step.json" "d['title']")" ] ||
+      fail "summary.json is not the rerun's"
+    # A batch of 2 cases after one of 4: the 2 earlier extra case folders go.
+    patched "$SCENARIOS/table08_throttle_step.json" m4.json \
+      "s = {'base': s, 'axes': [{'name': 'mass', 'pointer': '/aircraft/mass_kg', 'values': [28000, 29000, 30000, 31000]}]}"
+    patched "$SCENARIOS/table08_throttle_step.json" m2.json \
+      "s = {'base': s, 'axes': [{'name': 'mass', 'pointer': '/aircraft/mass_kg', 'values': [28000, 29000]}]}"
+    "$BIN" batch m4.json --out b --jobs 2 --no-plots > /dev/null || fail "4-case batch"
+    mkdir -p b/mine && echo x > b/mine/keep.txt && echo x > b/004-31000/keep.txt
+    expect 0 "removed .* an earlier f111sim run wrote in b" "$BIN" batch m2.json --out b --jobs 2 --no-plots
+    # 2 new, and case 4's folder kept for the file f111sim did not write
+    [ "$(ls -d b/00?-* | wc -l)" -eq 3 ] || fail "case folders: $(ls b)"
+    [ -e b/mine/keep.txt ] && [ -e b/004-31000/keep.txt ] || fail "a file f111sim did not write was removed"
+    [ ! -e b/004-31000/all.csv ] || fail "the earlier case 4's all.csv stayed"
+    [ ! -e b/003-30000 ] || fail "the earlier case 3 stayed" ;;
+  sigpipe_run)  # issue 27 item 3: a closed stdout does not end the flight
+    "$BIN" run "$SCENARIOS/appendix_e.json" --out o 2> err.txt | head -1 > head.txt
+    got=${PIPESTATUS[0]}
+    [ "$got" -eq 0 ] || fail "exit $got with stdout closed (141 = killed by SIGPIPE)"
+    grep -q "standard output was closed" err.txt || fail "no note about the closed stdout: $(cat err.txt)"
+    [ "$(json_field o/summary.json "d['status']")" = ok ] || fail "summary.json not ok"
+    [ "$(json_field o/summary.json "d['console_lost']")" = "Broken pipe" ] || fail "summary does not say the console was lost"
+    end=$(json_field o/summary.json "d['manoeuvres'][-1]['end_time_s']")
+    last=$(tail -1 o/all.csv | cut -d, -f1)
+    python3 -c "import sys; sys.exit(abs(float('$last') - float('$end')) > 0.02)" ||
+      fail "all.csv ends at $last s, the flight at $end s" ;;
+  sighup_run)  # issue 27 item 3: SIGHUP as SIGTERM: exit 129, summary interrupted
+    long_flight
+    "$BIN" run long.json --out o --realtime=1 > out.txt 2> err.txt &
+    pid=$!
+    wait_for_rows $pid 3 o/all.csv
+    signal_and_wait $pid HUP
+    [ $got -eq 129 ] || fail "exit $got after SIGHUP, wanted 129"
+    [ "$(json_field o/summary.json "d['status']")" = interrupted ] || fail "summary.json status" ;;
+  output_aliases)  # issue 27 item 4: outputs that alias the run's own files
+    "$BIN" run "$SCENARIOS/table08_throttle_step.json" --out o > /dev/null || fail "first run"
+    cp o/all.csv all.before
+    expect 2 "--acmi = o/all.csv: it is the run's own" "$BIN" run "$SCENARIOS/appendix_e.json" --out o --acmi o/all.csv
+    expect 2 "--acmi = o/./summary.json: it is the run's own" "$BIN" run "$SCENARIOS/appendix_e.json" --out o --acmi o/./summary.json
+    expect 2 "--acmi = s.json: it is the scenario" bash -c "cp '$SCENARIOS/appendix_e.json' s.json && '$BIN' run s.json --out o2 --acmi s.json"
+    expect 2 "--out = o/all.csv: it is the run's" "$BIN" export acmi o --out o/all.csv
+    ln -s o/summary.json link.json
+    expect 2 "--out = link.json: it is the run's" "$BIN" export acmi o --out link.json
+    cmp -s o/all.csv all.before || fail "all.csv was changed" ;;
+  merge_verifies)  # issue 27 item 6: --merge checks each shard came from this matrix
+    patched "$SCENARIOS/table08_throttle_step.json" m.json \
+      "s = {'base': s, 'axes': [{'name': 'mass', 'pointer': '/aircraft/mass_kg', 'values': [28000, 29000, 30000]}]}"
+    for k in 1 2; do "$BIN" batch m.json --out b --jobs 1 --no-plots --shard $k/2 > /dev/null || fail "shard $k"; done
+    cp -r b good
+    expect 0 "Merged 2 shard indexes" "$BIN" batch m.json --out b --merge 2 --no-plots
+    # The matrix changed after the shards ran.
+    patched m.json m2.json "s['base']['aircraft']['sweep_deg'] = 30"
+    rm -rf b && cp -r good b
+    expect 2 "matrix_hash.*another matrix" "$BIN" batch m2.json --out b --merge 2 --no-plots
+    # A deleted case folder is not "ok".
+    rm -rf b && cp -r good b && rm -rf b/002-*
+    expect 2 "the index says ok, but .*summary.json is missing" "$BIN" batch m.json --out b --merge 2 --no-plots
+    # A foreign row: a case of shard 1 in shard 2's index.
+    rm -rf b && cp -r good b && sed -n 2p b/index.shard-1-of-2.csv >> b/index.shard-2-of-2.csv
+    expect 2 "a foreign row" "$BIN" batch m.json --out b --merge 2 --no-plots
+    # A shard still running (or killed) is not merged.
+    rm -rf b && cp -r good b && sed -i 's/"status": "ok"/"status": "running"/' b/summary.shard-2-of-2.json
+    expect 2 "summary.shard-2-of-2.json.*status running" "$BIN" batch m.json --out b --merge 2 --no-plots
+    expect 2 "--merge.*2 to 100000" "$BIN" batch m.json --out b --merge 1
+    expect 2 "--shard.*N <= 100000" "$BIN" batch m.json --out b --shard 2/100001
+    [ ! -e b/index.shard-2-of-100001.csv ] || fail "shard 2/100001 ran" ;;
+  export_checks)  # issue 27 smaller items: export acmi reads only one whole committed flight
+    "$BIN" run "$SCENARIOS/table08_throttle_step.json" --out o > /dev/null || fail "run"
+    cp -r o crlf && sed -i 's/$/\r/' crlf/all.csv
+    expect 0 "Wrote" "$BIN" export acmi crlf --out crlf.acmi   # CR LF reads as LF
+    "$BIN" export acmi o --out lf.acmi > /dev/null && cmp -s lf.acmi crlf.acmi || fail "CR LF all.csv exported differently"
+    cp -r o inf && sed -i '3s/^\([^,]*\),[^,]*,/\1,inf,/' inf/all.csv
+    expect 2 "all.csv:3.*inf.*not a finite number" "$BIN" export acmi inf --out x.acmi
+    cp -r o back && python3 - << 'PY'
+rows = open("back/all.csv").read().splitlines(True)
+rows[2], rows[3] = rows[3], rows[2]
+open("back/all.csv", "w").writelines(rows)
+PY
+    expect 2 "all.csv:4: t_s.*each later than the one before" "$BIN" export acmi back --out x.acmi
+    cp -r o dup && sed -n 3p o/all.csv >> dup/all.csv
+    expect 2 "t_s.*each later than the one before" "$BIN" export acmi dup --out x.acmi
+    cp -r o head && head -1 o/all.csv > head/all.csv
+    expect 2 "rows = 0.*the run wrote no samples" "$BIN" export acmi head --out x.acmi
+    cp -r o bad && printf '{"status": "ok", ' > bad/summary.json
+    expect 2 "not JSON at byte" "$BIN" export acmi bad --out x.acmi
+    grep -q "json.exception" err.txt && fail "a raw parser message"
+    cp -r o foreign && echo '{"title": "another"}' > foreign/summary.json
+    expect 2 "status = \(none\).*not the summary.json of an f111sim run" "$BIN" export acmi foreign --out x.acmi
+    [ ! -e x.acmi ] || fail "an ACMI file was written from a bad folder" ;;
+  environment_bounds)  # issue 27 smaller items: refused by validate, not failing at t = 0
+    for case in "wind:{'speed_mps': 1e300, 'from_deg': 270}:/environment/wind/speed_mps" \
+      "wind:{'speed_mps': 10, 'from_deg': 270, 'down_mps': -1e6}:/environment/wind/down_mps" \
+      "shear:{'model': 'mil_f_8785c_log', 'wind_20ft_mps': 1e308, 'from_deg': 0}:/environment/shear/wind_20ft_mps" \
+      "gusts:[{'start_s': 1, 'length_m': 100, 'amplitude_mps': 1e6, 'axis': 'w'}]:/environment/gusts/0/amplitude_mps" \
+      "turbulence:{'model': 'dryden', 'intensity': 'light', 'wind_20ft_mps': 1e6}:/environment/turbulence/wind_20ft_mps" \
+      "turbulence:{'model': 'dryden', 'sigma_u_mps': 2, 'sigma_v_mps': 2, 'sigma_w_mps': 2, 'length_u_m': 1e-3, 'length_v_m': 100, 'length_w_m': 100}:/environment/turbulence/length_u_m"; do
+      key=${case%%:*} rest=${case#*:}
+      value=${rest%:*} pointer=${rest##*:}
+      patched "$SCENARIOS/appendix_e.json" s.json "s['environment'] = {'$key': $value}"
+      expect 2 "$pointer.*out of range" "$BIN" validate s.json
+    done
+    # The bounds leave the specifications' air alone: severe turbulence, 10 m scale lengths.
+    patched "$SCENARIOS/appendix_e.json" s.json \
+      "s['environment'] = {'turbulence': {'model': 'dryden', 'sigma_u_mps': 2, 'sigma_v_mps': 2, 'sigma_w_mps': 2, 'length_u_m': 10, 'length_v_m': 10, 'length_w_m': 10}}"
+    expect 0 "Flight completed" "$BIN" run s.json --out o ;;
+  big_seeds)  # issue 27 item 8: seeds to 2^53, also on a batch seed axis from 3e9
+    patched "$SCENARIOS/table08_throttle_step.json" s.json \
+      "s['environment'] = {'turbulence': {'model': 'dryden', 'intensity': 'light', 'seed': 9007199254740992}}; s['manoeuvres'][0]['duration_s'] = 2"
+    expect 0 "valid" "$BIN" validate s.json
+    patched s.json m.json "s = {'base': s, 'axes': [{'name': 'seed', 'pointer': '/environment/turbulence/seed', 'values': {'from': 3e9, 'count': 2}}]}"
+    expect 0 "2 ok, 0 failed" "$BIN" batch m.json --out b --jobs 1 --no-plots ;;
   *) fail "unknown case" ;;
 esac
 echo "ok ($CASE)"

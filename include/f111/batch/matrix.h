@@ -155,8 +155,12 @@ struct Shard {
   int count = 1;
 };
 
-// "K/N" with 1 <= K <= N; throws InputError (source "command line", field
-// `option`) otherwise.
+// At most as many shards as a matrix may have cases (and --merge joins as
+// many as --shard can make).
+inline constexpr int kMaxShards = 100000;
+
+// "K/N" with 1 <= K <= N <= kMaxShards; throws InputError (source "command
+// line", field `option`) otherwise.
 Shard parse_shard(std::string_view text, std::string_view option = "--shard");
 
 std::vector<BatchCase> select_shard(const std::vector<BatchCase>& cases, Shard shard);

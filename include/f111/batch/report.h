@@ -20,6 +20,9 @@ namespace f111 {
 // quotes and line breaks).
 std::vector<std::vector<std::string>> parse_csv(std::string_view text);
 
+// One record of an index (its fields, as many as index_columns(matrix)).
+CaseResult read_index_record(const std::vector<std::string>& fields, const Matrix& matrix);
+
 // An index written by write_index_file (or merged) read back: ids, labels,
 // status, reason and figures (an empty field is no value). Throws
 // InputError when the file is missing or its columns are not the matrix's.
