@@ -19,6 +19,11 @@ from .errors import PlotInputError
 
 SAMPLES_FILE = "all.csv"
 SUMMARY_FILE = "summary.json"
+# summary.json's status while `f111sim run` (or a batch case) is at work;
+# it stays so after a SIGKILL until a rerun (docs/robustness.md).
+RUNNING_STATUS = "running"
+NOT_COMMITTED = ("status running: the run folder is not committed (its run is still writing "
+                 "it, or was killed before its end; rerun it)")
 
 # Columns every figure needs: time, the manoeuvre index and every response
 # and control a panel may show. The references are optional (absent = unused).
@@ -114,6 +119,8 @@ def read_summary(json_path):
         raise PlotInputError(path, f"not valid JSON ({error})") from None
     if not isinstance(summary, dict):
         raise PlotInputError(path, "expected a JSON object with status, failure and manoeuvres")
+    if summary.get("status") == RUNNING_STATUS:
+        raise PlotInputError(path, NOT_COMMITTED)
     return summary
 
 
@@ -185,8 +192,8 @@ def load_run(run_dir):
     if not folder.is_dir():
         raise PlotInputError(folder, "run folder not found (give the --out folder of "
                              "`f111sim run`, holding all.csv and summary.json)")
+    summary = read_summary(folder / SUMMARY_FILE)  # first: a running folder's CSVs are partial
     columns = read_samples(folder / SAMPLES_FILE)
-    summary = read_summary(folder / SUMMARY_FILE)
     failure = failure_from_summary(summary)
     if failure and math.isfinite(failure.time_s):
         columns = truncate_at(columns, failure.time_s)

@@ -8,6 +8,7 @@ writes OUT/figure30.png/.svg ... figure32, true airspeed (kn) against climb angl
 """
 
 import csv
+import json
 from pathlib import Path
 
 KNOTS_PER_MPS = 3600.0 / 1852.0
@@ -27,6 +28,14 @@ class StudyError(Exception):
 
 def read_case_columns(case_dir, columns):
     """{column: list of floats} of a case's all.csv, read by name."""
+    summary = Path(case_dir) / "summary.json"
+    try:
+        status = json.loads(summary.read_text()).get("status")
+    except (OSError, ValueError, AttributeError):
+        status = None
+    if status == "running":
+        raise StudyError(f"{summary}: status running: the case is not committed (its batch is "
+                         "still writing it, or was killed; run the batch again)")
     with open(Path(case_dir) / "all.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     if not rows:
