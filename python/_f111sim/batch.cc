@@ -8,6 +8,7 @@
 #include "bindings.h"
 #include "f111/batch/batch_run.h"
 #include "f111/batch/matrix.h"
+#include "f111/io/run_folder.h"
 #include "f111/scenario/scenario.h"
 
 namespace f111::python {
@@ -33,7 +34,14 @@ struct BatchOutcome {
 
 BatchOutcome run_matrix(const DocumentArgument& argument, const BatchOptions& options) {
   Matrix matrix = read_matrix_argument(argument);
-  std::vector<CaseResult> results = run_batch(matrix, expand_cases(matrix), options);
+  const std::vector<BatchCase> cases = expand_cases(matrix);
+  // A writer of the folder as `f111sim batch` is (docs/robustness.md).
+  prepare_out_folder("batch", options.out_dir);
+  const FolderLease lease =
+      take_folder(options.out_dir, "f111sim.batch", kManifestFile,
+                  batch_output_files(matrix, cases, index_file_name({}), "summary.json", false),
+                  LockMode::kExclusive);
+  std::vector<CaseResult> results = run_batch(matrix, cases, options);
   write_index_file(options.out_dir / index_file_name({}), matrix, results);
   return {std::move(matrix), std::move(results)};
 }
@@ -64,8 +72,10 @@ py::dict index_columns_of(const BatchOutcome& outcome) {
 }
 
 py::dict batch(py::handle matrix, py::handle out, int jobs, py::handle data_dir) {
-  if (jobs < 0)
-    throw_argument_error("batch", "jobs", std::to_string(jobs), "0 (every core) or more");
+  // The CLI's --jobs cap: more threads than that only exhausts the memory.
+  constexpr int kMaxJobs = 1024;
+  if (jobs < 0 || jobs > kMaxJobs)
+    throw_argument_error("batch", "jobs", std::to_string(jobs), "0 (every core) to 1024 threads");
   const DocumentArgument argument = read_document_argument(matrix);
   // No stop hook: the OpenMP threads cannot take the GIL to poll for signals.
   const BatchOptions options{optional_path(out), jobs, optional_path(data_dir), {}};

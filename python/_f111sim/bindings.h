@@ -43,6 +43,10 @@ inline const std::filesystem::path kDictSource = "<dict>";
 
 // An optional path argument (None or "" for none).
 std::filesystem::path optional_path(py::handle argument);
+// An `out` argument made ready for writing: an existing file or a folder
+// that cannot be created is an InputError naming f111sim.<function>'s out.
+std::filesystem::path prepare_out_folder(const std::string& function,
+                                         const std::filesystem::path& out);
 
 // Raises the module's InputError for a bad argument of a binding function.
 [[noreturn]] void throw_argument_error(const std::string& function, const std::string& argument,

@@ -1,11 +1,15 @@
+#include <fmt/format.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "bindings.h"
 #include "f111/common/error.h"
+#include "f111/common/input_file.h"
 #include "f111/scenario/scenario.h"
 
 namespace f111::python {
@@ -20,6 +24,17 @@ std::string at(const std::string& pointer) {
   return text;
 }
 
+// A Python value's JSON form is bad input, as the same text in a file
+// would be: a NaN, a container holding itself (it has no finite JSON form:
+// the walk would recurse until the stack overflows) or nesting deeper than
+// the CLI's check_json_text allows.
+[[noreturn]] void refuse(const std::string& pointer, std::string value, std::string allowed,
+                         std::string problem) {
+  throw InputError(InputErrorDetail{"f111sim (a dict or list argument)",
+                                    pointer.empty() ? "/" : pointer, std::move(value),
+                                    std::move(allowed), std::move(problem)});
+}
+
 json number_to_json(py::handle value, const std::string& pointer) {
   // bool before int: Python's bool is an int.
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
@@ -28,45 +43,76 @@ json number_to_json(py::handle value, const std::string& pointer) {
   }
   const double number = py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
   if (!std::isfinite(number)) {
-    throw py::value_error(at(pointer) + " = " + std::to_string(number) +
-                          ": JSON has no NaN or infinity");
+    refuse(pointer, std::string(py::repr(value)), "a finite number", "JSON has no NaN or infinity");
   }
   return number;
 }
 
-json mapping_to_json(py::handle value, const std::string& pointer) {
-  json object = json::object();
-  for (const auto& [key, item] : py::reinterpret_borrow<py::dict>(value)) {
-    if (!py::isinstance<py::str>(key)) {
-      throw py::type_error(at(pointer) + ": object keys must be str, got " +
-                           std::string(py::repr(key)));
+// The containers being converted, outermost first: a container met again
+// on its own path holds itself.
+class Walk {
+ public:
+  json value(py::handle item, const std::string& pointer) {
+    if (item.is_none()) return nullptr;
+    if (py::isinstance<py::str>(item)) return item.cast<std::string>();
+    const bool mapping = py::isinstance<py::dict>(item);
+    if (mapping || py::isinstance<py::list>(item) || py::isinstance<py::tuple>(item)) {
+      enter(item, pointer);
+      json out = mapping ? object(item, pointer) : array(item, pointer);
+      path_.pop_back();
+      return out;
     }
-    const auto name = key.cast<std::string>();
-    object[name] = to_json_value(item, pointer + "/" + name);
+    if (py::isinstance<py::bool_>(item) || py::isinstance<py::int_>(item) ||
+        py::isinstance<py::float_>(item) || py::hasattr(item, "__float__")) {
+      return number_to_json(item, pointer);
+    }
+    throw py::type_error(at(pointer) + ": " + std::string(py::repr(item)) +
+                         " has no JSON form (use dict, list, str, number, bool or None)");
   }
-  return object;
-}
+
+ private:
+  void enter(py::handle item, const std::string& pointer) {
+    if (std::find(path_.begin(), path_.end(), item.ptr()) != path_.end()) {
+      refuse(pointer, "(the container itself)", "dicts and lists that do not contain themselves",
+             "a dict or list that contains itself has no JSON form");
+    }
+    if (static_cast<int>(path_.size()) >= kMaxJsonDepth) {
+      refuse(pointer, fmt::format("nesting deeper than {}", kMaxJsonDepth),
+             fmt::format("at most {} nested dicts and lists (as in a JSON file)", kMaxJsonDepth),
+             "nested too deep");
+    }
+    path_.push_back(item.ptr());
+  }
+
+  json object(py::handle item, const std::string& pointer) {
+    json out = json::object();
+    for (const auto& [key, member] : py::reinterpret_borrow<py::dict>(item)) {
+      if (!py::isinstance<py::str>(key)) {
+        throw py::type_error(at(pointer) + ": object keys must be str, got " +
+                             std::string(py::repr(key)));
+      }
+      const auto name = key.cast<std::string>();
+      out[name] = value(member, pointer + "/" + name);
+    }
+    return out;
+  }
+
+  json array(py::handle item, const std::string& pointer) {
+    json out = json::array();
+    std::size_t index = 0;
+    for (py::handle member : item) {
+      out.push_back(value(member, pointer + "/" + std::to_string(index++)));
+    }
+    return out;
+  }
+
+  std::vector<PyObject*> path_;
+};
 
 }  // namespace
 
 json to_json_value(py::handle value, const std::string& pointer) {
-  if (value.is_none()) return nullptr;
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
-  if (py::isinstance<py::dict>(value)) return mapping_to_json(value, pointer);
-  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
-    json array = json::array();
-    std::size_t index = 0;
-    for (py::handle item : value) {
-      array.push_back(to_json_value(item, pointer + "/" + std::to_string(index++)));
-    }
-    return array;
-  }
-  if (py::isinstance<py::bool_>(value) || py::isinstance<py::int_>(value) ||
-      py::isinstance<py::float_>(value) || py::hasattr(value, "__float__")) {
-    return number_to_json(value, pointer);
-  }
-  throw py::type_error(at(pointer) + ": " + std::string(py::repr(value)) +
-                       " has no JSON form (use dict, list, str, number, bool or None)");
+  return Walk().value(value, pointer);
 }
 
 py::object from_json_value(const json& value) {
@@ -113,6 +159,22 @@ DocumentArgument read_document_argument(py::handle argument) {
   throw py::type_error(
       "f111sim: expected a path (str or os.PathLike) to a JSON file or a dict, got " +
       std::string(py::repr(argument)));
+}
+
+std::filesystem::path prepare_out_folder(const std::string& function,
+                                         const std::filesystem::path& out) {
+  std::error_code error;
+  if (std::filesystem::exists(out, error) && !std::filesystem::is_directory(out, error)) {
+    throw InputError(InputErrorDetail{"f111sim." + function, "out", out.string(),
+                                      "a folder (created if missing)",
+                                      "exists and is not a folder"});
+  }
+  std::filesystem::create_directories(out, error);
+  if (error) {
+    throw InputError(InputErrorDetail{"f111sim." + function, "out", out.string(),
+                                      "a folder that exists or can be created", error.message()});
+  }
+  return out;
 }
 
 std::filesystem::path optional_path(py::handle argument) {

@@ -1,10 +1,11 @@
-#include "f111/sim/flight.h"
-
+#include <fmt/format.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bindings.h"
@@ -88,6 +89,14 @@ FlightStatus step(PyFlight& self, long count, std::optional<double> stick_lon,
                   std::optional<double> stick_lat, std::optional<double> pedal,
                   std::optional<double> throttle) {
   if (count < 1) throw_argument_error("Flight.step", "n", std::to_string(count), "1 or more");
+  for (const auto& [name, value] :
+       {std::pair{"stick_lon", stick_lon}, std::pair{"stick_lat", stick_lat},
+        std::pair{"pedal", pedal}, std::pair{"throttle", throttle}}) {
+    // A NaN input would fly on to "diverged", blaming the aircraft.
+    if (value && !std::isfinite(*value)) {
+      throw_argument_error("Flight.step", name, fmt::format("{}", *value), "a finite number");
+    }
+  }
   const bool piloted = stick_lon || stick_lat || pedal || throttle;
   const PilotInputs pilot =
       pilot_inputs(self.flight().inputs(), stick_lon, stick_lat, pedal, throttle);
@@ -239,6 +248,14 @@ void bind_flight(py::module_& module) {
           py::arg("throttle"))
       .def("advance_to",
            [](PyFlight& self, double t_s) {
+             // A time already passed cannot be advanced to: silently doing
+             // nothing hid the caller's mistake.
+             const double now_s = self.flight().time_s();
+             if (!std::isfinite(t_s) || t_s < now_s - 0.5 * self.flight().dt_s()) {
+               throw_argument_error(
+                   "Flight.advance_to", "t_s", fmt::format("{}", t_s),
+                   fmt::format("a finite time not before the flight's {} s", now_s));
+             }
              return std::string(
                  to_string(self.without_gil([t_s](Flight& f) { return f.advance_to(t_s); })));
            })

@@ -12,7 +12,9 @@
 #include "columns.h"
 #include "errors.h"
 #include "f111/common/error.h"
+#include "f111/common/output_file.h"
 #include "f111/io/flight_recorder.h"
+#include "f111/io/run_folder.h"
 #include "f111/io/summary_json.h"
 #include "f111/scenario/scenario.h"
 #include "f111/scenario/scenario_flight.h"
@@ -55,13 +57,12 @@ void apply_rate(Scenario& scenario, std::optional<double> rate_hz) {
   scenario.simulation_rate_hz = *rate_hz;
 }
 
+// summary.json's "command" for a run from Python.
+constexpr const char* kPythonCommand = "f111sim.run (Python)";
+
+// Whole or not at all (docs/robustness.md, "The folder lifecycle").
 void write_summary(const std::filesystem::path& file, const nlohmann::json& summary) {
-  std::ofstream out(file);
-  out << summary.dump(2) << '\n';
-  if (!out) {
-    throw InputError({"f111sim.run", "out", file.string(), "a writable folder",
-                      "summary.json cannot be written"});
-  }
+  write_file_atomically(file, summary.dump(2) + '\n');
 }
 
 struct RunArguments {
@@ -81,9 +82,21 @@ FlownRun fly_scenario(const RunArguments& arguments, InterruptPoll& poll) {
   Scenario scenario = read_scenario(arguments.scenario);
   apply_rate(scenario, arguments.rate_hz);
   FlightPlan plan = make_flight_plan(scenario, arguments.data_dir);
+  // A writer of the folder as `f111sim run` is: the lock, the earlier
+  // run's files removed, the running mark before the CSV files.
+  std::optional<FolderLease> lease;
+  if (!arguments.out_dir.empty()) {
+    prepare_out_folder("run", arguments.out_dir);
+    lease.emplace(take_folder(arguments.out_dir, "f111sim.run", kManifestFile, run_output_files(),
+                              LockMode::kExclusive));
+    write_summary(
+        arguments.out_dir / "summary.json",
+        {{"status", kRunningStatus}, {"command", kPythonCommand}, {"scenario", scenario.raw}});
+  }
   auto observer = std::make_unique<RunObserver>(arguments.out_dir, poll);
   const FlightSummary summary = fly(plan, *observer);
   nlohmann::json summary_json = to_json(summary, scenario.raw);
+  summary_json["command"] = kPythonCommand;
   if (!arguments.out_dir.empty()) write_summary(arguments.out_dir / "summary.json", summary_json);
   return {std::move(summary_json), std::move(observer)};
 }

@@ -1,7 +1,9 @@
 #include "trim.h"
 
+#include <fmt/format.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <optional>
 
 #include "bindings.h"
@@ -21,7 +23,20 @@ struct TrimArguments {
   double drag_index = 0.0;
 };
 
+// NaN or infinity is a bad argument, as in a scenario (not a failed trim).
+void check_finite(const char* name, std::optional<double> value) {
+  if (value && !std::isfinite(*value)) {
+    throw_argument_error("trim", name, fmt::format("{}", *value), "a finite number");
+  }
+}
+
 TrimCondition trim_condition(const TrimArguments& arguments) {
+  check_finite("mass_kg", arguments.mass_kg);
+  check_finite("sweep_deg", arguments.sweep_deg);
+  check_finite("mach", arguments.mach);
+  check_finite("tas_mps", arguments.tas_mps);
+  check_finite("altitude_ft", arguments.altitude_ft);
+  check_finite("drag_index", arguments.drag_index);
   if (arguments.mach.has_value() == arguments.tas_mps.has_value()) {
     throw_argument_error("trim", "mach, tas_mps", arguments.mach ? "both given" : "neither given",
                          "exactly one of mach= and tas_mps=");

@@ -7,6 +7,16 @@ from . import _f111sim
 from ._results import BatchResult, RunResult, TrimResult
 
 
+def _call(public, native, *args, **kwargs):
+    """native(*args, **kwargs), a TypeError for a wrong argument type naming
+    the public function, not the compiled module's private one."""
+    try:
+        return native(*args, **kwargs)
+    except TypeError as error:
+        message = str(error).replace(f"{native.__name__}(", f"f111sim.{public}(")
+        raise TypeError(message) from None
+
+
 def trim(*, mass_kg, sweep_deg, altitude_ft, mach=None, tas_mps=None, database="windtunnel",
          drag_index=0.0, data_dir=None):
     """Trims in steady wings-level flight (report §2.4) at Mach `mach` or
@@ -15,9 +25,9 @@ def trim(*, mass_kg, sweep_deg, altitude_ft, mach=None, tas_mps=None, database="
     data) or an f111sim.Database. Returns a TrimResult with every key of
     `f111sim trim --json`; raises TrimError (status, message, summary) when
     there is no equilibrium and InputError for a bad argument."""
-    native = _f111sim._trim(mass_kg=mass_kg, sweep_deg=sweep_deg, mach=mach, tas_mps=tas_mps,
-                            altitude_ft=altitude_ft, database=database,
-                            drag_index=drag_index, data_dir=data_dir)
+    native = _call("trim", _f111sim._trim, mass_kg=mass_kg, sweep_deg=sweep_deg, mach=mach,
+                   tas_mps=tas_mps, altitude_ft=altitude_ft, database=database,
+                   drag_index=drag_index, data_dir=data_dir)
     return TrimResult(native)
 
 
@@ -29,7 +39,7 @@ def run(scenario, out=None, *, data_dir=None, rate_hz=None):
     simulation rate. A flight that fails part-way returns normally with
     status "failed" (the samples up to the failure kept); Ctrl-C raises
     KeyboardInterrupt (with `out`, summary.json says "interrupted")."""
-    native = _f111sim._run(scenario, out=out, data_dir=data_dir, rate_hz=rate_hz)
+    native = _call("run", _f111sim._run, scenario, out=out, data_dir=data_dir, rate_hz=rate_hz)
     return RunResult(native["summary"], native["columns"], _f111sim.ALL_COLUMNS,
                      None if out is None else os.fspath(out))
 
@@ -48,8 +58,8 @@ def batch(matrix, jobs=0, *, out=None, data_dir=None):
     removed. Returns a BatchResult (index as a structured array,
     to_pandas())."""
     if out is not None:
-        native = _f111sim._batch(matrix, out=out, jobs=jobs, data_dir=data_dir)
+        native = _call("batch", _f111sim._batch, matrix, out=out, jobs=jobs, data_dir=data_dir)
         return BatchResult(native["columns"], native["wall_time_s"], os.fspath(out))
     with tempfile.TemporaryDirectory(prefix="f111sim-batch-") as folder:
-        native = _f111sim._batch(matrix, out=folder, jobs=jobs, data_dir=data_dir)
+        native = _call("batch", _f111sim._batch, matrix, out=folder, jobs=jobs, data_dir=data_dir)
     return BatchResult(native["columns"], native["wall_time_s"], None)

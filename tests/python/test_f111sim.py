@@ -15,6 +15,7 @@ import pathlib
 import subprocess
 import tempfile
 import threading
+import time
 import unittest
 
 import numpy
@@ -283,6 +284,137 @@ class BatchTest(unittest.TestCase):
             f111sim.batch(matrix)
         self.assertTrue(any("/axes/0" in p.pointer for p in raised.exception.problems),
                         [str(p) for p in raised.exception.problems])
+
+
+class InputChecksTest(unittest.TestCase):
+    """Issue 27: arguments with no JSON form raise InputError, never crash the interpreter."""
+
+    def test_a_dict_or_list_that_contains_itself(self):
+        scenario = load(APPENDIX_E)
+        scenario["self"] = scenario
+        for call in (f111sim.validate, f111sim.run):
+            with self.assertRaises(f111sim.InputError) as raised:
+                call(scenario)
+            self.assertEqual(raised.exception.field, "/self")
+            self.assertIn("contains itself", str(raised.exception))
+        cycle = []
+        cycle.append(cycle)
+        scenario = load(APPENDIX_E)
+        scenario["manoeuvres"] = cycle
+        with self.assertRaisesRegex(f111sim.InputError, "/manoeuvres/0"):
+            f111sim.run(scenario)
+        matrix = small_matrix()
+        matrix["base"]["loop"] = matrix
+        with self.assertRaises(f111sim.InputError):
+            f111sim.batch(matrix)
+
+    def test_a_shared_value_is_not_a_cycle(self):
+        scenario = load(APPENDIX_E)
+        manoeuvre = scenario["manoeuvres"][0]
+        scenario["manoeuvres"] = [manoeuvre, manoeuvre]  # one dict twice: no cycle
+        self.assertEqual(f111sim.validate(scenario), [])
+
+    def test_nesting_deeper_than_the_cli_allows(self):
+        deep = {}
+        node = deep
+        for _ in range(100000):
+            node["a"] = {}
+            node = node["a"]
+        scenario = load(APPENDIX_E)
+        scenario["title"] = deep
+        with self.assertRaisesRegex(f111sim.InputError, "nested too deep.*at most 64"):
+            f111sim.validate(scenario)
+        nested = []
+        for _ in range(62):
+            nested = [nested]
+        scenario["title"] = nested  # 64 deep with the scenario: the wrong type, not too deep
+        self.assertTrue(f111sim.validate(scenario))
+
+    def test_nan_is_input_error(self):
+        scenario = load(APPENDIX_E)
+        scenario["trim"]["mach"] = float("nan")
+        with self.assertRaisesRegex(f111sim.InputError, "/trim/mach.*finite"):
+            f111sim.run(scenario)
+
+    def test_jobs_cap_of_the_cli(self):
+        for jobs in (10**6, 1025, -1):
+            with self.assertRaises(f111sim.InputError) as raised:
+                f111sim.batch(small_matrix(), jobs=jobs)
+            self.assertEqual(raised.exception.field, "jobs")
+
+
+class SmallerInputChecksTest(unittest.TestCase):
+    """Issue 27's smaller Python items: each a clear InputError or TypeError."""
+
+    def test_nan_trim_arguments_are_input_errors_not_trim_failures(self):
+        for name in ("mass_kg", "sweep_deg", "altitude_ft", "mach", "drag_index"):
+            arguments = dict(mass_kg=30000, sweep_deg=26, mach=0.7, altitude_ft=400)
+            arguments[name] = float("nan")
+            with self.assertRaises(f111sim.InputError) as raised:
+                f111sim.trim(**arguments)
+            self.assertEqual(raised.exception.field, name)
+
+    def test_nan_pilot_input_is_refused(self):
+        flight = f111sim.Flight(appendix_e_trim())
+        with self.assertRaises(f111sim.InputError) as raised:
+            flight.step(stick_lon=float("nan"))
+        self.assertEqual(raised.exception.field, "stick_lon")
+        self.assertEqual(flight.status, "flying")
+        self.assertEqual(flight.steps, 0)
+
+    def test_advance_to_a_past_time_is_refused(self):
+        flight = f111sim.Flight(appendix_e_trim())
+        flight.advance_to(1.0)
+        with self.assertRaises(f111sim.InputError) as raised:
+            flight.advance_to(0.5)
+        self.assertEqual(raised.exception.field, "t_s")
+        with self.assertRaises(f111sim.InputError):
+            flight.advance_to(float("nan"))
+        flight.advance_to(1.0)  # now: nothing to do, not an error
+
+    def test_out_that_is_a_file_is_input_error(self):
+        with tempfile.TemporaryDirectory() as folder:
+            afile = pathlib.Path(folder) / "afile"
+            afile.write_text("mine")
+            with self.assertRaises(f111sim.InputError) as raised:
+                f111sim.batch(small_matrix(), out=afile)
+            self.assertEqual(raised.exception.field, "out")
+            with self.assertRaises(f111sim.InputError):
+                f111sim.run(APPENDIX_E, out=afile)
+            self.assertEqual(afile.read_text(), "mine")
+
+    def test_type_errors_name_the_public_function(self):
+        with self.assertRaises(TypeError) as raised:
+            f111sim.trim(mass_kg="heavy", sweep_deg=26, mach=0.7, altitude_ft=400)
+        self.assertIn("f111sim.trim(", str(raised.exception))
+        self.assertNotIn("_trim(", str(raised.exception))
+
+    def test_run_out_is_a_folder_with_a_lifecycle(self):
+        with tempfile.TemporaryDirectory() as folder:
+            out = pathlib.Path(folder) / "o"
+            result = f111sim.run(APPENDIX_E, out=out)
+            summary = json.loads((out / "summary.json").read_text())
+            self.assertEqual(summary["status"], "ok")
+            self.assertEqual(summary["command"], result.summary["command"])
+            self.assertIn("all.csv", (out / ".f111sim-manifest").read_text())
+            # A folder another f111sim is writing is refused, naming its pid.
+            scenario = load(APPENDIX_E)
+            scenario["manoeuvres"][0]["duration_s"] = 600
+            (pathlib.Path(folder) / "long.json").write_text(json.dumps(scenario))
+            writer = subprocess.Popen([CLI, "run", str(pathlib.Path(folder) / "long.json"),
+                                       "--out", str(out), "--realtime=1"],
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            try:
+                for _ in range(100):
+                    text = (out / "summary.json").read_text()
+                    if '"running"' in text:
+                        break
+                    time.sleep(0.1)
+                with self.assertRaisesRegex(f111sim.InputError, f"pid {writer.pid}"):
+                    f111sim.run(APPENDIX_E, out=out)
+            finally:
+                writer.terminate()
+                writer.wait()
 
 
 class ThreadsTest(unittest.TestCase):
