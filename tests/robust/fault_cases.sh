@@ -422,6 +422,16 @@ PY
     expect 0 "valid" "$BIN" validate s.json
     patched s.json m.json "s = {'base': s, 'axes': [{'name': 'seed', 'pointer': '/environment/turbulence/seed', 'values': {'from': 3e9, 'count': 2}}]}"
     expect 0 "2 ok, 0 failed" "$BIN" batch m.json --out b --jobs 1 --no-plots ;;
+  batch_memory)  # issue 27 item 7: 800 distinct drag indices at --jobs 1 peak below 150 MB
+    [ -x /usr/bin/time ] || skip "no /usr/bin/time (Debian package 'time')"
+    patched "$SCENARIOS/table08_throttle_step.json" m.json \
+      "s.pop('\$schema', None); s['manoeuvres'][0]['duration_s'] = 2; s = {'base': s, 'axes': [{'name': 'drag', 'pointer': '/aircraft/drag_index', 'values': {'from': 0, 'count': 800}}]}"
+    /usr/bin/time -v "$BIN" batch m.json --out b --jobs 1 --no-plots > out.txt 2> time.txt
+    tail -2 out.txt
+    grep -q "^800 cases" out.txt || fail "the batch did not run its 800 cases: $(tail -3 time.txt)"
+    peak_kb=$(awk -F: '/Maximum resident set size/ { print $2 + 0 }' time.txt)
+    echo "peak RSS ${peak_kb} kB"
+    [ "$peak_kb" -gt 0 ] && [ "$peak_kb" -lt 153600 ] || fail "peak RSS ${peak_kb} kB, not below 150 MB" ;;
   *) fail "unknown case" ;;
 esac
 echo "ok ($CASE)"
