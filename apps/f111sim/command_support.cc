@@ -107,6 +107,13 @@ CLI::Validator finite_range(double min, double max) {
 
 void check_output_dir(const std::string& option, const std::filesystem::path& dir) {
   std::error_code error;
+  // A symlink to nothing: create_directories would say only "File exists".
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(dir, error)) &&
+      !std::filesystem::exists(dir, error)) {
+    throw option_error(option, dir.string(), "a folder (created if missing)",
+                       fmt::format("a dangling symbolic link (to {}, which does not exist)",
+                                   std::filesystem::read_symlink(dir, error).string()));
+  }
   if (std::filesystem::exists(dir, error) && !std::filesystem::is_directory(dir, error)) {
     throw option_error(option, dir.string(), "a folder (created if missing)",
                        "exists and is not a folder");

@@ -155,13 +155,42 @@ int export_acmi(const ExportOptions& options) {
   return kExitOk;
 }
 
+// summary.json and all.csv are one run's: the last sample is at the end of
+// the flight the summary describes (its failure, else its last manoeuvre's
+// end), to within a sample interval. Another run's summary beside them
+// would label the flight with its title and manoeuvres.
+void check_same_run(const nlohmann::json& summary, const RunTable& table,
+                    const std::filesystem::path& summary_file) {
+  double end_s = std::nan("");
+  if (summary.contains("failure") && summary["failure"].is_object() &&
+      summary["failure"].value("time_s", nlohmann::json()).is_number()) {
+    end_s = summary["failure"]["time_s"].get<double>();
+  } else if (summary.contains("manoeuvres") && summary["manoeuvres"].is_array() &&
+             !summary["manoeuvres"].empty() && summary["manoeuvres"].back().is_object() &&
+             summary["manoeuvres"].back().value("end_time_s", nlohmann::json()).is_number()) {
+    end_s = summary["manoeuvres"].back()["end_time_s"].get<double>();
+  }
+  const std::vector<double>& t = table.column("t_s");
+  if (!std::isfinite(end_s) || t.empty()) return;
+  const double interval_s = t.size() > 1 ? t[t.size() - 1] - t[t.size() - 2] : 0.0;
+  const double slack_s = 1e-6;
+  if (t.back() > end_s + slack_s || t.back() < end_s - interval_s - slack_s) {
+    throw InputError(
+        {table.file().string(), "t_s", fmt::format("{} (the last sample)", t.back()),
+         fmt::format("the end of the flight {} describes, {} s", summary_file.string(), end_s),
+         "all.csv and summary.json are not from one run"});
+  }
+}
+
 }  // namespace
 
 void export_run_acmi(const std::filesystem::path& run_dir, const std::filesystem::path& out) {
   const std::filesystem::path summary_file = run_dir / "summary.json";
-  const AcmiOptions options = acmi_options(read_summary(summary_file), summary_file);
+  const nlohmann::json summary = read_summary(summary_file);
+  const AcmiOptions options = acmi_options(summary, summary_file);
   const RunTable table = RunTable::read(run_dir / "all.csv");
   check_track(table);
+  check_same_run(summary, table, summary_file);
   write_file_atomically(out, acmi_text(acmi_frames(table), options));
 }
 

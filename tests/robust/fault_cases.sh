@@ -176,6 +176,11 @@ PY
       "$BIN" track --check $f --kind vbh > $f.txt || fail "$f: exit $?: $(cat $f.txt)"
       diff <(sed 's/[^ ]*\.dat//g' lf.txt) <(sed 's/[^ ]*\.dat//g' $f.txt) || fail "$f reads differently"
     done ;;
+  dangling_out)  # issue 27 smaller item: a dangling-symlink --out said "File exists"
+    ln -s nowhere/o o
+    expect 2 "--out = o: a dangling symbolic link \(to nowhere/o" "$BIN" run "$SCENARIOS/appendix_e.json" --out o
+    expect 2 "--out = o: a dangling symbolic link" "$BIN" batch "$SRC/data/studies/velocity_bleed_off.json" --out o
+    [ ! -e nowhere ] || fail "created the link's target" ;;
   batch_out_is_file)  # item 11: no raw filesystem error
     : > afile
     expect 2 "--out = afile.*not a folder" "$BIN" batch "$SRC/data/studies/velocity_bleed_off.json" --out afile
@@ -399,6 +404,9 @@ PY
     grep -q "json.exception" err.txt && fail "a raw parser message"
     cp -r o foreign && echo '{"title": "another"}' > foreign/summary.json
     expect 2 "status = \(none\).*not the summary.json of an f111sim run" "$BIN" export acmi foreign --out x.acmi
+    "$BIN" run "$SCENARIOS/appendix_e.json" --out other > /dev/null || fail "run appendix_e"
+    cp -r o mixed && cp other/summary.json mixed/summary.json
+    expect 2 "all.csv and summary.json are not from one run" "$BIN" export acmi mixed --out x.acmi
     [ ! -e x.acmi ] || fail "an ACMI file was written from a bad folder" ;;
   environment_bounds)  # issue 27 smaller items: refused by validate, not failing at t = 0
     for case in "wind:{'speed_mps': 1e300, 'from_deg': 270}:/environment/wind/speed_mps" \
