@@ -4,6 +4,8 @@
 // dive and climb on the climb-angle reference of eqs. 42–46. All bound the
 // stick by the normal-acceleration limits (eq. 25; eq. 47 when banked).
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -54,6 +56,7 @@ class AltitudeChange final : public GeneratorBase {
   void start(const ManoeuvreStart& start) override {
     record_start(start);
     const Measured& m0 = start_measured();
+    require_above_ground(m0.altitude_m);
     design_ =
         design_altitude_filter({p_.altitude_change_m, p_.normal_accel_max_g, p_.normal_accel_min_g,
                                 p_.k_an, p_.k_t, p_.throttle.mode == ThrottleMode::kConstantSpeed,
@@ -69,6 +72,19 @@ class AltitudeChange final : public GeneratorBase {
       bank_.emplace(start.gains.bank);
       manoeuvre_detail::start_bumpless(*bank_, start.inputs.stick_lat, m0, 0.0);
     }
+  }
+
+  // A target altitude below the ground is no manoeuvre: refused at the
+  // start, naming the change and the start altitude, rather than flown
+  // into the ground as "ground contact".
+  void require_above_ground(double start_altitude_m) const {
+    if (start_altitude_m + p_.altitude_change_m >= 0.0) return;
+    throw InputError({"manoeuvre " + std::string(p_.type), "altitude_change_ft",
+                      fmt::format("{:g}", m_to_ft(p_.altitude_change_m)),
+                      fmt::format("at least {:.0f} ft: the start altitude {:.0f} ft down to the "
+                                  "ground",
+                                  -m_to_ft(start_altitude_m), m_to_ft(start_altitude_m)),
+                      "the target altitude is below the ground"});
   }
 
   ManoeuvreCommand step(const ManoeuvreContext& c) override {

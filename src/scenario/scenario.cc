@@ -5,10 +5,13 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string_view>
+#include <type_traits>
 #include <utility>
+#include <variant>
 
 #include "f111/atmosphere/atmosphere.h"
 #include "f111/common/input_file.h"
@@ -649,10 +652,38 @@ EnvironmentOptions read_environment(const json& value, const std::string& pointe
 
 namespace {
 
+// The first manoeuvre starts at the trim altitude: an altitude change
+// below the ground from there is refused now, not flown into the ground
+// (later manoeuvres start where the flight has taken the aircraft; their
+// generator refuses such a change when it starts).
+void check_first_altitude_change(const Scenario& scenario, std::vector<ScenarioProblem>& problems) {
+  if (scenario.manoeuvres.empty() || scenario.manoeuvre_pointers.empty() ||
+      !std::isfinite(scenario.trim.altitude_ft)) {
+    return;
+  }
+  const auto change_ft = std::visit(
+      [](const auto& spec) -> std::optional<double> {
+        using Spec = std::decay_t<decltype(spec)>;
+        if constexpr (std::is_same_v<Spec, AltitudeChangeSpec> ||
+                      std::is_same_v<Spec, AltitudeChangeTurnSpec>) {
+          return spec.altitude_change_ft;
+        } else {
+          return std::nullopt;
+        }
+      },
+      scenario.manoeuvres.front());
+  if (!change_ft || scenario.trim.altitude_ft + *change_ft >= 0.0) return;
+  add_problem(problems, scenario.manoeuvre_pointers.front() + "/altitude_change_ft",
+              fmt::format("{:g} ft from the trim altitude {:g} ft is below the ground", *change_ft,
+                          scenario.trim.altitude_ft),
+              fmt::format("at least {:g} ft (down to the ground)", -scenario.trim.altitude_ft));
+}
+
 Scenario read_document(const json& document, const std::filesystem::path* source,
                        std::vector<ScenarioProblem>& problems) {
   Scenario scenario;
   scenario_shape().read(document, "", scenario, problems);
+  if (problems.empty()) check_first_altitude_change(scenario, problems);
   if (source != nullptr && document.is_object() && !has_problem_at(problems, "/aircraft")) {
     check_data_dir(scenario, *source, problems);
   }

@@ -440,6 +440,16 @@ PY
     peak_kb=$(awk -F: '/Maximum resident set size/ { print $2 + 0 }' time.txt)
     echo "peak RSS ${peak_kb} kB"
     [ "$peak_kb" -gt 0 ] && [ "$peak_kb" -lt 153600 ] || fail "peak RSS ${peak_kb} kB, not below 150 MB" ;;
+  altitude_below_ground)  # issue 27 smaller item: an altitude change to -2600 ft
+    patched "$SCENARIOS/table14_altitude_change.json" s.json "s['manoeuvres'][0]['altitude_change_ft'] = -3600"
+    expect 2 "/manoeuvres/0/altitude_change_ft: -3600 ft from the trim altitude 1000 ft is below the ground" "$BIN" validate s.json
+    expect 2 "below the ground" "$BIN" run s.json --out o
+    [ ! -e o ] || fail "outputs created for an invalid scenario"
+    # A later manoeuvre starts where the flight is: its generator refuses the change at its start.
+    patched "$SCENARIOS/table14_altitude_change.json" s.json \
+      "m = dict(s['manoeuvres'][0]); m['altitude_change_ft'] = -9000; s['manoeuvres'][0]['duration_s'] = 20; s['manoeuvres'].append(m)"
+    expect 1 "manoeuvre 2 .*altitude_change_ft = -9000: the target altitude is below the ground" "$BIN" run s.json --out o
+    [ "$(json_field o/summary.json "d['failure']['manoeuvre']")" = 2 ] || fail "summary.json: not manoeuvre 2's failure" ;;
   *) fail "unknown case" ;;
 esac
 echo "ok ($CASE)"
