@@ -27,6 +27,13 @@ constexpr double kFullCircleBankLimit_deg = 180.0;
 // altitude column read as an (400 g) while leaving room beyond anything the
 // aircraft can fly; the real limits are the manoeuvre's (eqs 66-67).
 constexpr double kNormalAccelRange_g[2] = {-10.0, 10.0};
+// The fastest a track may ask for: the F-111C's Mach 2.5 (at altitude).
+// A track beyond it (Mach 5) cannot be followed: the aircraft lagged it
+// and the flight ended "ok" with the track never flown.
+constexpr double kMaxTrackMach = 2.5;
+// The slowest speed of sound of the standard atmosphere (the tropopause
+// and above): the bound for a vban track, which has no altitude.
+constexpr double kTropopauseAltitude_ft = 36089.0;
 
 using track_detail::Quantity;
 
@@ -164,6 +171,37 @@ void check_row(const track_detail::RowTable& table, std::size_t row, TrackKind k
   }
 }
 
+// Mach of the speed a row asks for (vbh, vban: its V; xyh: the speed
+// implied by the step from the row before), or 0 where there is none.
+double row_mach(const track_detail::RowTable& table, std::size_t row, TrackKind kind) {
+  const auto& r = table.rows[row];
+  switch (kind) {
+    case TrackKind::kVelocityBankAltitude:
+      return mach_number(standard_atmosphere(r[3]), r[1]);
+    case TrackKind::kVelocityBankNormalAccel:
+      return mach_number(standard_atmosphere(kTropopauseAltitude_ft), r[1]);
+    case TrackKind::kCartesian: {
+      if (row == 0) return 0.0;
+      const auto& before = table.rows[row - 1];
+      const double dt_s = r[0] - before[0];
+      const double distance_m =
+          std::hypot(r[1] - before[1], r[2] - before[2], ft_to_m(r[3]) - ft_to_m(before[3]));
+      return mach_number(standard_atmosphere(std::min(r[3], before[3])), distance_m / dt_s);
+    }
+  }
+  return 0.0;
+}
+
+void check_speed(const track_detail::RowTable& table, std::size_t row, TrackKind kind) {
+  const double mach = row_mach(table, row, kind);
+  if (mach <= kMaxTrackMach) return;
+  const bool implied = kind == TrackKind::kCartesian;
+  throw_cell(table, row, 1,
+             fmt::format("a speed up to Mach {} (the F-111C's maximum)", kMaxTrackMach),
+             fmt::format("the track {} Mach {:.2f}{}", implied ? "implies" : "asks for", mach,
+                         implied ? " from the row before" : ""));
+}
+
 }  // namespace
 
 namespace track_detail {
@@ -199,6 +237,8 @@ void validate_rows(const RowTable& table, TrackKind kind, const RowRules& rules)
   for (std::size_t row = 0; row < table.rows.size(); ++row) {
     check_row(table, row, kind, rules);
   }
+  // Once every row is finite with times increasing (an xyh step needs both).
+  for (std::size_t row = 0; row < table.rows.size(); ++row) check_speed(table, row, kind);
 }
 
 RowTable rows_from_track(const Track& track) {

@@ -57,12 +57,14 @@ def assert_close_mapping(test, expected, actual, where):
 
 
 def failing_scenario():
-    """Appendix E's trim, then a 2000 ft descent from 400 ft: ground contact."""
+    """Appendix E's trim, then a 30 deg dive from 400 ft to pull up at 100 ft with 2 g: the
+    pull-up cannot stop the sink in time, ground contact. (A descent whose target is below the
+    ground is refused by validate since issue 27.)"""
     scenario = load(APPENDIX_E)
     scenario["manoeuvres"] = [{
-        "type": "altitude_change", "altitude_change_ft": -2000, "normal_accel_max_g": 2,
-        "normal_accel_min_g": 0, "throttle": {"mode": "constant_speed"}, "delay_s": 1,
-        "duration_s": 40}]
+        "type": "dive_climb", "sequence": "dive", "gamma_min_deg": -30, "altitude_min_ft": 100,
+        "normal_accel_max_g": 2, "normal_accel_min_g": 0, "throttle": {"mode": "constant_speed"},
+        "delay_s": 1, "duration_s": 40}]
     return scenario
 
 

@@ -450,6 +450,14 @@ PY
       "m = dict(s['manoeuvres'][0]); m['altitude_change_ft'] = -9000; s['manoeuvres'][0]['duration_s'] = 20; s['manoeuvres'].append(m)"
     expect 1 "manoeuvre 2 .*altitude_change_ft = -9000: the target altitude is below the ground" "$BIN" run s.json --out o
     [ "$(json_field o/summary.json "d['failure']['manoeuvre']")" = 2 ] || fail "summary.json: not manoeuvre 2's failure" ;;
+  track_too_fast)  # issue 27 smaller item: a track implying Mach 5 flew "ok" without a word
+    awk '/^#/ { print; next } { $2 = $2 * 7.2; print }' "$SRC/data/tracks/table18_vbh.dat" > fast_vbh.dat
+    expect 2 "fast_vbh.dat:3: column 2 \(tas_mps\) = 1711.7: the track asks for Mach 5" "$BIN" track --check fast_vbh.dat --kind vbh
+    awk '/^#/ { print; next } { $2 = $2 * 7.2; $3 = $3 * 7.2; print }' "$SRC/data/tracks/table18_xyh.dat" > fast_xyh.dat
+    expect 2 "fast_xyh.dat:4: .*the track implies Mach 5.*from the row before" "$BIN" track --check fast_xyh.dat --kind xyh
+    # Mach 2.5 and below stay allowed (the shipped tracks, and twice their speed).
+    awk '/^#/ { print; next } { $2 = $2 * 2; print }' "$SRC/data/tracks/table18_vbh.dat" > double.dat
+    expect 0 "" "$BIN" track --check double.dat --kind vbh ;;
   *) fail "unknown case" ;;
 esac
 echo "ok ($CASE)"
