@@ -174,6 +174,18 @@ std::vector<std::string> remove_manifest_outputs(const std::filesystem::path& di
   for (const std::string& folder : folders) {
     std::error_code error;
     const std::filesystem::path path = dir / folder;
+    // A folder it made may hold files another f111sim writer added under
+    // its own lifecycle (export acmi into a batch case folder): those are
+    // f111sim's too, listed in that folder's manifest.
+    if (std::filesystem::is_directory(std::filesystem::symlink_status(path, error))) {
+      for (const std::string& inner : remove_manifest_outputs(path, path / kManifestFile)) {
+        removed.push_back(folder + inner);
+      }
+      if (std::filesystem::is_regular_file(
+              std::filesystem::symlink_status(path / kFolderLockFile, error))) {
+        std::filesystem::remove(path / kFolderLockFile, error);
+      }
+    }
     if (std::filesystem::symlink_status(path, error).type() ==
             std::filesystem::file_type::directory &&
         std::filesystem::is_empty(path, error) && !error && std::filesystem::remove(path, error)) {

@@ -325,6 +325,7 @@ for i in range(20000): print(i, 250, 0, 1000)" > w.dat
       "s = {'base': s, 'axes': [{'name': 'mass', 'pointer': '/aircraft/mass_kg', 'values': [28000, 29000]}]}"
     "$BIN" batch m4.json --out b --jobs 2 --no-plots > /dev/null || fail "4-case batch"
     mkdir -p b/mine && echo x > b/mine/keep.txt && echo x > b/004-31000/keep.txt
+    "$BIN" export acmi b/003-30000 > /dev/null || fail "export acmi into a case folder"
     expect 0 "removed .* an earlier f111sim run wrote in b" "$BIN" batch m2.json --out b --jobs 2 --no-plots
     # 2 new, and case 4's folder kept for the file f111sim did not write
     [ "$(ls -d b/00?-* | wc -l)" -eq 3 ] || fail "case folders: $(ls b)"
