@@ -342,7 +342,14 @@ for i in range(20000): print(i, 250, 0, 1000)" > w.dat
     end=$(json_field o/summary.json "d['manoeuvres'][-1]['end_time_s']")
     last=$(tail -1 o/all.csv | cut -d, -f1)
     python3 -c "import sys; sys.exit(abs(float('$last') - float('$end')) > 0.02)" ||
-      fail "all.csv ends at $last s, the flight at $end s" ;;
+      fail "all.csv ends at $last s, the flight at $end s"
+    # A batch the same: its tables and summary are written after the console has gone.
+    "$BIN" batch "$SRC/data/studies/velocity_bleed_off.json" --out b --no-plots 2> err.txt | true
+    got=${PIPESTATUS[0]}
+    [ "$got" -eq 0 ] || fail "batch: exit $got with stdout closed: $(tail -3 err.txt)"
+    [ "$(json_field b/summary.json "d['status']")" = ok ] || fail "batch summary.json not ok"
+    ls b/*.md > /dev/null || fail "batch: no tables written"
+    grep -q "f111sim batch: the standard output was closed" err.txt || fail "batch: no note about the closed stdout" ;;
   sighup_run)  # issue 27 item 3: SIGHUP as SIGTERM: exit 129, summary interrupted
     long_flight
     "$BIN" run long.json --out o --realtime=1 > out.txt 2> err.txt &
