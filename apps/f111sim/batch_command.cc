@@ -112,8 +112,8 @@ std::string shard_suffix(Shard shard) {
   return shard.count == 1 ? "" : fmt::format(".shard-{}-of-{}", shard.index, shard.count);
 }
 
-// Waits for no shard, and checks that every shard ended (committed its
-// summary): a shard still running or killed leaves "running".
+// Every shard must have ended (committed its summary; one still running
+// or killed says "running") and have run this matrix (its hash).
 void check_shards_committed(const std::filesystem::path& out_dir, int shards,
                             const std::string& hash) {
   for (int k = 1; k <= shards; ++k) {
@@ -168,18 +168,20 @@ int run_batch_command(const BatchCommandOptions& options) {
     check_shards_committed(out_dir, options.merge, hash);
     write_batch_summary(out_dir / "summary.json", kRunningStatus, options.command_line, hash,
                         "index.csv", all_cases.size(), 0);
-    const std::vector<CaseResult> merged = merge_shard_indexes(matrix, out_dir, options.merge);
-    const auto failed = std::count_if(merged.begin(), merged.end(),
-                                      [](const CaseResult& result) { return !result.ok; });
-    console.print(fmt::format("Merged {} shard indexes into {}: {} cases, {} failed\n",
-                              options.merge, (out_dir / "index.csv").string(), merged.size(),
-                              failed));
-    const int report =
-        write_report(matrix, out_dir, !options.no_plots, console, out_dir / manifest);
-    write_batch_summary(out_dir / "summary.json", batch_status(failed, report),
-                        options.command_line, hash, "index.csv", merged.size(), failed);
-    // The same contract as an unsharded run: 1 if any case failed.
-    return failed == 0 && report == kExitOk ? kExitOk : kExitFailure;
+    return committing_errors(out_dir / "summary.json", options.command_line, [&] {
+      const std::vector<CaseResult> merged = merge_shard_indexes(matrix, out_dir, options.merge);
+      const auto failed = std::count_if(merged.begin(), merged.end(),
+                                        [](const CaseResult& result) { return !result.ok; });
+      console.print(fmt::format("Merged {} shard indexes into {}: {} cases, {} failed\n",
+                                options.merge, (out_dir / "index.csv").string(), merged.size(),
+                                failed));
+      const int report =
+          write_report(matrix, out_dir, !options.no_plots, console, out_dir / manifest);
+      write_batch_summary(out_dir / "summary.json", batch_status(failed, report),
+                          options.command_line, hash, "index.csv", merged.size(), failed);
+      // The same contract as an unsharded run: 1 if any case failed.
+      return failed == 0 && report == kExitOk ? kExitOk : kExitFailure;
+    });
   }
   const std::vector<BatchCase> cases = select_shard(all_cases, shard);
   const std::string index_name = index_file_name(shard);
@@ -194,29 +196,31 @@ int run_batch_command(const BatchCommandOptions& options) {
   watch_stop_signals();
   write_batch_summary(out_dir / summary_name, kRunningStatus, options.command_line, hash,
                       index_name, cases.size(), 0);
-  BatchOptions batch{out_dir, options.jobs, options.data_dir, [] { return stop_signal() != 0; }};
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<CaseResult> results = run_batch(matrix, cases, batch, Progress());
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::filesystem::path index = out_dir / index_name;
-  write_index_file(index, matrix, results, shard.count == 1 ? "" : hash);
-  const auto failed = std::count_if(results.begin(), results.end(),
-                                    [](const CaseResult& result) { return !result.ok; });
-  console.print(fmt::format(
-      "{} cases (shard {}/{}): {} ok, {} failed; {:.2f} s wall time with {} threads\n",
-      results.size(), shard.index, shard.count, static_cast<long>(results.size()) - failed, failed,
-      wall_s, options.jobs > 0 ? fmt::format("{}", options.jobs) : "all"));
-  console.print(fmt::format("Index: {}\n", index.string()));
-  // A shard writes no report: --merge does, from the whole index; nor does
-  // an interrupted batch (its index lists the cases not run).
-  const int report =
-      shard.count == 1 && stop_signal() == 0
-          ? write_report(matrix, out_dir, !options.no_plots, console, out_dir / manifest)
-          : kExitOk;
-  write_batch_summary(out_dir / summary_name, batch_status(failed, report), options.command_line,
-                      hash, index_name, results.size(), failed);
-  return failed == 0 && report == kExitOk ? kExitOk : kExitFailure;
+  return committing_errors(out_dir / summary_name, options.command_line, [&] {
+    BatchOptions batch{out_dir, options.jobs, options.data_dir, [] { return stop_signal() != 0; }};
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<CaseResult> results = run_batch(matrix, cases, batch, Progress());
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::filesystem::path index = out_dir / index_name;
+    write_index_file(index, matrix, results, shard.count == 1 ? "" : hash);
+    const auto failed = std::count_if(results.begin(), results.end(),
+                                      [](const CaseResult& result) { return !result.ok; });
+    console.print(fmt::format(
+        "{} cases (shard {}/{}): {} ok, {} failed; {:.2f} s wall time with {} threads\n",
+        results.size(), shard.index, shard.count, static_cast<long>(results.size()) - failed,
+        failed, wall_s, options.jobs > 0 ? fmt::format("{}", options.jobs) : "all"));
+    console.print(fmt::format("Index: {}\n", index.string()));
+    // A shard writes no report: --merge does, from the whole index; nor does
+    // an interrupted batch (its index lists the cases not run).
+    const int report =
+        shard.count == 1 && stop_signal() == 0
+            ? write_report(matrix, out_dir, !options.no_plots, console, out_dir / manifest)
+            : kExitOk;
+    write_batch_summary(out_dir / summary_name, batch_status(failed, report), options.command_line,
+                        hash, index_name, results.size(), failed);
+    return failed == 0 && report == kExitOk ? kExitOk : kExitFailure;
+  });
 }
 
 }  // namespace

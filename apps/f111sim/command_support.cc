@@ -9,6 +9,9 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "f111/common/output_file.h"
 
 namespace f111::app {
 namespace {
@@ -68,6 +71,18 @@ FolderLease take_output_folder(const std::filesystem::path& dir, const std::stri
                command, lease.removed, dir.string());
   }
   return lease;
+}
+
+void commit_error_summary(const std::filesystem::path& summary, const std::string& command,
+                          const std::string& reason) {
+  const nlohmann::json document = {{"status", "failed"},
+                                   {"command", command},
+                                   {"failure", {{"kind", "error"}, {"reason", reason}}}};
+  try {
+    write_file_atomically(summary, document.dump(2) + '\n');
+  } catch (const std::exception&) {
+    // The summary stays "running": a reader still refuses the folder.
+  }
 }
 
 std::string join_command_line(int argc, char** argv) {

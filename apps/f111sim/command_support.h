@@ -1,6 +1,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -97,6 +98,27 @@ class Console {
 FolderLease take_output_folder(const std::filesystem::path& dir, const std::string& command,
                                const std::string& manifest, const std::vector<std::string>& outputs,
                                LockMode mode, bool clear_other_manifests = true);
+
+// A writer's summary after an exception ended it between its running mark
+// and its final summary (a case folder that cannot be created, an index
+// that cannot be written): status failed, failure.kind "error" and the
+// message. Best effort: the disk may take nothing more.
+void commit_error_summary(const std::filesystem::path& summary, const std::string& command,
+                          const std::string& reason);
+
+// work(), the part of a writer between its running mark and its committed
+// summary, with an escaping exception committed as commit_error_summary
+// and rethrown (the exit status stays the contract's).
+template <typename Work>
+auto committing_errors(const std::filesystem::path& summary, const std::string& command, Work work)
+    -> decltype(work()) {
+  try {
+    return work();
+  } catch (const std::exception& error) {
+    commit_error_summary(summary, command, error.what());
+    throw;
+  }
+}
 
 // The command line as given, for summary.json's "command".
 std::string join_command_line(int argc, char** argv);

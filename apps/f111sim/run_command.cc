@@ -250,15 +250,20 @@ int run(const RunOptions& options) {
   watch_stop_signals();
   write_running_summary(out_dir / "summary.json", options.command_line, scenario.raw);
   Console console("run");
-  ConsoleRun run(out_dir, scenario.units, flightgear.get(), console);
-  const FlightSummary summary = fly_paced(plan, run, pacer);
-  nlohmann::json extra =
-      viewer_json(pacer ? &*pacer : nullptr, flightgear.get(), options.flightgear);
-  extra["command"] = options.command_line;
-  if (!console.lost().empty()) extra["console_lost"] = console.lost();
-  write_summary(out_dir / "summary.json", summary, scenario.raw, extra);
+  const FlightSummary summary =
+      committing_errors(out_dir / "summary.json", options.command_line, [&] {
+        ConsoleRun run(out_dir, scenario.units, flightgear.get(), console);
+        FlightSummary flown = fly_paced(plan, run, pacer);
+        run.flush();  // a write error fails the run before its summary says ok
+        nlohmann::json extra =
+            viewer_json(pacer ? &*pacer : nullptr, flightgear.get(), options.flightgear);
+        extra["command"] = options.command_line;
+        if (!console.lost().empty()) extra["console_lost"] = console.lost();
+        write_summary(out_dir / "summary.json", flown, scenario.raw, extra);
+        return flown;
+      });
+  // After the commit: a failed ACMI file fails the command, not the run's summary.
   if (!options.acmi.empty()) {
-    run.flush();
     export_run_acmi(out_dir, options.acmi);
   }
   console.print(summary.BriefReport());

@@ -466,6 +466,15 @@ PY
     # Mach 2.5 and below stay allowed (the shipped tracks, and twice their speed).
     awk '/^#/ { print; next } { $2 = $2 * 2; print }' "$SRC/data/tracks/table18_vbh.dat" > double.dat
     expect 0 "" "$BIN" track --check double.dat --kind vbh ;;
+  error_commits_summary)  # issue 27: an error after the running mark commits a summary saying why
+    mkdir -p o/all.csv
+    expect 2 "o/all.csv.*cannot create the output file" "$BIN" run "$SCENARIOS/appendix_e.json" --out o
+    [ "$(json_field o/summary.json "d['status']")" = failed ] || fail "run: the summary still says $(json_field o/summary.json "d['status']")"
+    [ "$(json_field o/summary.json "d['failure']['kind']")" = error ] || fail "run: failure.kind"
+    mkdir -p b/index.csv
+    expect 1 "cannot write b/index.csv: Is a directory" "$BIN" batch "$SRC/data/studies/velocity_bleed_off.json" --out b --no-plots
+    [ "$(json_field b/summary.json "d['status']")" = failed ] || fail "batch: the summary still says running"
+    json_field b/summary.json "d['failure']['reason']" | grep -q "index.csv: Is a directory" || fail "batch: failure.reason" ;;
   *) fail "unknown case" ;;
 esac
 echo "ok ($CASE)"

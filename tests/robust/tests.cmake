@@ -9,7 +9,7 @@ if(TARGET f111sim_app)
     summary_is_directory full_disk readonly_out sigint_run sigterm_run sigint_batch
     folder_lock sigkill_heals rerun_removes_own sigpipe_run sighup_run output_aliases merge_verifies
     export_checks environment_bounds big_seeds batch_memory dangling_out
-    altitude_below_ground track_too_fast)
+    altitude_below_ground track_too_fast error_commits_summary)
   foreach(fault ${F111_FAULT_CASES})
     add_test(NAME "robust: ${fault}"
       COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/fault_cases.sh $<TARGET_FILE:f111sim_app>
