@@ -227,7 +227,8 @@ TEST_CASE("tracks written in both formats read back the same", "[track]") {
   Track track;
   track.kind = kXyh;
   track.source = "made";
-  track.time_s = {0.0, 0.1, 1.0 / 3.0, 7.25};
+  // Times long enough that the steps ask for no more than Mach 2.5 (issue 27).
+  track.time_s = {0.0, 10.1, 1000.0 / 3.0, 7250.25};
   track.altitude_m = {121.92, 200.0 / 3.0, 1000.0, 19000.0};
   track.xe_m = {0.0, 12.345678901234, -3.0e4, 1e-7};
   track.ye_m = {0.0, -1.0 / 7.0, 2.5e5, 3.0};
