@@ -65,7 +65,6 @@ std::string gain_schedule_line(const GainScheduleIdentity& id) {
   }
   return fmt::format("Gains: {} ({}, {})\n", id.name, id.source, id.hash);
 }
-}
 
 struct HostPort {
   std::string host;
