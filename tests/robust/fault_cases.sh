@@ -40,11 +40,13 @@ long_flight() { # a level flight of 600 s simulated: run with --realtime, it las
     "s['manoeuvres'][0]['duration_s'] = 600; s['manoeuvres'][0]['hold_s'] = 600"
 }
 
-# A level flight of 1e5 s simulated at 1 Hz output: 6e6 RK4 steps, over a minute
-# unpaced on this machine (~3 us a step at best), for commands without --realtime.
+# A level flight long by construction for commands without --realtime: at
+# 1000 Hz it takes 2.4 million RK4 steps before the fuel runs out (about 2400 s
+# simulated; 1e5 s asked), over ten seconds unpaced at this machine's fastest
+# (~3 us a step), against the half second its first rows take to appear.
 very_long_flight() {
   patched "$SCENARIOS/table08_throttle_step.json" long.json \
-    "s['output_rate_hz'] = 1; s['manoeuvres'][0]['duration_s'] = 1e5; s['manoeuvres'][0]['hold_s'] = 1e5"
+    "s['simulation_rate_hz'] = 1000; s['output_rate_hz'] = 1; s['manoeuvres'][0]['duration_s'] = 1e5; s['manoeuvres'][0]['hold_s'] = 1e5"
 }
 
 # The signal tests' synchronisation (issue 25): wait until the flight has written
@@ -236,11 +238,11 @@ for i in range(20000): print(i, 250, 0, 1000)" > w.dat
     SIG=INT; WANT=130
     [ $CASE = sigterm_run ] && SIG=TERM && WANT=143
     long_flight
-    "$BIN" run long.json --out o --realtime=1 > out.txt 2> err.txt &
+    "$BIN" run long.json --out o --realtime=1 > bg_out.txt 2> bg_err.txt &
     pid=$!
     wait_for_rows $pid 3 o/all.csv
     signal_and_wait $pid $SIG
-    cat err.txt
+    cat bg_err.txt
     [ $got -eq $WANT ] || fail "exit $got after SIG$SIG, wanted $WANT"
     [ "$(json_field o/summary.json "d['status']")" = interrupted ] || fail "summary.json status"
     [ "$(json_field o/summary.json "d['failure']['kind']")" = interrupted ] || fail "failure.kind"
@@ -252,17 +254,17 @@ for i in range(20000): print(i, 250, 0, 1000)" > w.dat
     very_long_flight
     patched long.json m.json \
       "s = {'base': s, 'axes': [{'name': 'mass', 'pointer': '/aircraft/mass_kg', 'values': [28000, 29000, 30000, 31000]}]}"
-    "$BIN" batch m.json --out b --jobs 1 > out.txt 2> err.txt &
+    "$BIN" batch m.json --out b --jobs 1 > bg_out.txt 2> bg_err.txt &
     pid=$!
     wait_for_rows $pid 3 "b/*/all.csv"
     signal_and_wait $pid INT
-    cat out.txt err.txt | tail -5
+    cat bg_out.txt bg_err.txt | tail -5
     [ $got -eq 130 ] || fail "exit $got after SIGINT, wanted 130"
     [ "$(grep -c interrupted b/index.csv)" -eq 4 ] || fail "index.csv: $(cat b/index.csv)"
     ls b/*/summary.json > /dev/null || fail "no summary.json" ;;
   folder_lock)  # issue 27 item 2: a second writer is refused at once, naming the holder
     long_flight
-    "$BIN" run long.json --out o --realtime=1 > out.txt 2> err.txt &
+    "$BIN" run long.json --out o --realtime=1 > bg_out.txt 2> bg_err.txt &
     pid=$!
     wait_for_rows $pid 3 o/all.csv
     [ "$(json_field o/summary.json "d['status']")" = running ] || fail "no running mark while flying"
@@ -280,7 +282,7 @@ for i in range(20000): print(i, 250, 0, 1000)" > w.dat
     very_long_flight
     patched long.json m.json \
       "s = {'base': s, 'axes': [{'name': 'mass', 'pointer': '/aircraft/mass_kg', 'values': [28000, 29000]}]}"
-    "$BIN" batch m.json --out b --jobs 1 > out.txt 2> err.txt &
+    "$BIN" batch m.json --out b --jobs 1 > bg_out.txt 2> bg_err.txt &
     pid=$!
     wait_for_rows $pid 3 "b/*/all.csv"
     [ "$(json_field b/summary.json "d['status']")" = running ] || fail "batch: no running mark"
@@ -293,7 +295,7 @@ for i in range(20000): print(i, 250, 0, 1000)" > w.dat
   sigkill_heals)  # issue 27 item 1: SIGKILL leaves "running"; readers refuse it; a rerun heals it
     "$BIN" run "$SCENARIOS/appendix_e.json" --out o > /dev/null || fail "first run failed"
     long_flight
-    "$BIN" run long.json --out o --realtime=1 > out.txt 2> err.txt &
+    "$BIN" run long.json --out o --realtime=1 > bg_out.txt 2> bg_err.txt &
     pid=$!
     wait_for_rows $pid 3 o/all.csv
     # all.csv held the first run's rows: wait for the second's mark too.
@@ -353,7 +355,7 @@ for i in range(20000): print(i, 250, 0, 1000)" > w.dat
     grep -q "f111sim batch: the standard output was closed" err.txt || fail "batch: no note about the closed stdout" ;;
   sighup_run)  # issue 27 item 3: SIGHUP as SIGTERM: exit 129, summary interrupted
     long_flight
-    "$BIN" run long.json --out o --realtime=1 > out.txt 2> err.txt &
+    "$BIN" run long.json --out o --realtime=1 > bg_out.txt 2> bg_err.txt &
     pid=$!
     wait_for_rows $pid 3 o/all.csv
     signal_and_wait $pid HUP
