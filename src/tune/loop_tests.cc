@@ -147,6 +147,15 @@ double std_dev(const std::vector<double>& x, std::size_t from, std::size_t to) {
   return std::sqrt(sum / n);
 }
 
+// A test flight that ended early (ground, α off the tables, divergence)
+// costs more than any flown one; false for such a flight.
+bool flew(const TestFlight& f, LoopMetrics& m) {
+  if (f.completed) return true;
+  m.failed = true;
+  m.cost += kFailedTestCost;
+  return false;
+}
+
 struct BankScore {
   double overshoot = 0.0, rms = 0.0, worst = 0.0, held_std = 0.0, rollout = 0.0;
 };
@@ -193,11 +202,7 @@ void score_bank(const TestCondition& c, const std::shared_ptr<const GainSchedule
   for (const bool steep : {false, true}) {
     const double bank = bank_test_angle(c, steep);
     const TestFlight f = fly_test(c.model, c.trim, bank_capture(bank), gains, false);
-    if (!f.completed) {
-      m.failed = true;
-      m.cost += kFailedTestCost;
-      continue;
-    }
+    if (!flew(f, m)) continue;
     const BankScore s = score_bank_capture(f.trace, bank);
     m.overshoot = std::max(m.overshoot, s.overshoot);
     m.tracking_error = std::max(m.tracking_error, s.worst);
@@ -211,11 +216,7 @@ void score_velocity(const TestCondition& c, const std::shared_ptr<const GainSche
   const double v0 = c.trim.state.airframe.tas_mps;
   for (const double pct : {kSpeedChange_pct, -kSpeedChange_pct}) {
     const TestFlight f = fly_test(c.model, c.trim, speed_change(pct), gains, false);
-    if (!f.completed) {
-      m.failed = true;
-      m.cost += kFailedTestCost;
-      continue;
-    }
+    if (!flew(f, m)) continue;
     const Trace& t = f.trace;
     const double target = v0 * (1.0 + pct / 100.0);
     const double error = max_abs_error(t.tas_mps, t.tas_ref_mps, v0);
@@ -230,21 +231,13 @@ void score_velocity(const TestCondition& c, const std::shared_ptr<const GainSche
   if (c.max_turn_g) {
     const double n = std::min(3.0, *c.max_turn_g);
     const TestFlight f = fly_test(c.model, c.trim, g_turn(n, v0), gains, false);
-    if (!f.completed) {
-      m.failed = true;
-      m.cost += kFailedTestCost;
-      return;
-    }
+    if (!flew(f, m)) return;
     const double error = max_abs_error(f.trace.tas_mps, f.trace.tas_ref_mps, v0);
     m.tracking_error = std::max(m.tracking_error, error);
     m.cost += sq(error / kSpeedErrorScale_mps);
     const TestFlight climb =
         fly_test(c.model, c.trim, altitude_change(kAltitudeChange_ft, *c.max_turn_g), gains, false);
-    if (!climb.completed) {
-      m.failed = true;
-      m.cost += kFailedTestCost;
-      return;
-    }
+    if (!flew(climb, m)) return;
     const double climb_error = max_abs_error(climb.trace.tas_mps, climb.trace.tas_ref_mps, v0);
     m.cost += sq(climb_error / kClimbSpeedErrorScale_mps);
   }
@@ -259,11 +252,7 @@ void score_altitude(const TestCondition& c, const std::shared_ptr<const GainSche
   if (*c.max_turn_g >= 2.5) loads.push_back(*c.max_turn_g);
   for (const double n : loads) {
     const TestFlight f = fly_test(c.model, c.trim, g_turn(n, v0), gains, false);
-    if (!f.completed) {
-      m.failed = true;
-      m.cost += kFailedTestCost;
-      continue;
-    }
+    if (!flew(f, m)) continue;
     const Trace& t = f.trace;
     const double error = max_abs_error(t.h_ft, t.h_ref_ft, h0);
     // Past the turn's own a_n (Appendix E's 3 g turn peaking at 3.90 g is
@@ -281,11 +270,7 @@ void score_altitude(const TestCondition& c, const std::shared_ptr<const GainSche
   // (issue 26: α diverging at idle), so the loop is scored on them too.
   for (const double pct : {kSpeedChange_pct, -kSpeedChange_pct}) {
     const TestFlight f = fly_test(c.model, c.trim, speed_change(pct), gains, false);
-    if (!f.completed) {
-      m.failed = true;
-      m.cost += kFailedTestCost;
-      continue;
-    }
+    if (!flew(f, m)) continue;
     const double error = max_abs_error(f.trace.h_ft, f.trace.h_ref_ft, h0);
     m.tracking_error = std::max(m.tracking_error, error);
     m.cost += sq(error / kLevelAltitudeErrorScale_ft);
@@ -294,40 +279,29 @@ void score_altitude(const TestCondition& c, const std::shared_ptr<const GainSche
     if (change < 0.0 && h0 + change < kLowestTestAltitude_ft) continue;
     const TestFlight f =
         fly_test(c.model, c.trim, altitude_change(change, *c.max_turn_g), gains, false);
-    if (!f.completed) {
-      m.failed = true;
-      m.cost += kFailedTestCost;
-      continue;
-    }
+    if (!flew(f, m)) continue;
     const double error = max_abs_error(f.trace.h_ft, f.trace.h_ref_ft, h0);
     m.tracking_error = std::max(m.tracking_error, error);
     m.cost += sq(error / kClimbAltitudeErrorScale_ft);
   }
 }
 
-const std::vector<double>& loop_control(const Trace& t, TunedLoop loop) {
-  switch (loop) {
-    case TunedLoop::kBank:
-      return t.stick_lat;
-    case TunedLoop::kVelocity:
-      return t.throttle;
-    case TunedLoop::kAltitude:
-      return t.stick_lon;
-  }
-  return t.stick_lat;
-}
+// A loop's control and the response its reaction curve reads.
+struct LoopSignals {
+  const std::vector<double>* control;
+  const std::vector<double>* response;
+};
 
-// The response a loop's reaction curve reads.
-const std::vector<double>& loop_response(const Trace& t, TunedLoop loop) {
+LoopSignals loop_signals(const Trace& t, TunedLoop loop) {
   switch (loop) {
-    case TunedLoop::kBank:
-      return t.phi_deg;
     case TunedLoop::kVelocity:
-      return t.tas_mps;
+      return {&t.throttle, &t.tas_mps};
     case TunedLoop::kAltitude:
-      return t.h_ft;
+      return {&t.stick_lon, &t.h_ft};
+    case TunedLoop::kBank:
+      break;
   }
-  return t.phi_deg;
+  return {&t.stick_lat, &t.phi_deg};
 }
 
 }  // namespace
@@ -339,7 +313,7 @@ double turbulence_activity(const TestCondition& c, TunedLoop loop,
                                 constant_schedule(gains, structure), true);
   if (f.trace.t_s.size() < 2) return kNaN;
   const double dt = f.trace.t_s[1] - f.trace.t_s[0];
-  return rms_rate(loop_control(f.trace, loop), dt);
+  return rms_rate(*loop_signals(f.trace, loop).control, dt);
 }
 
 LoopMetrics score_loop(const TestCondition& c, TunedLoop loop,
@@ -397,7 +371,7 @@ ReactionCurve reaction_curve(const TestCondition& c, TunedLoop loop) {
   const Trace& t = f.trace;
   if (t.t_s.size() < 3) return r;
   // The response in the loop's gain units: deg, m/s, m.
-  std::vector<double> y = loop_response(t, loop);
+  std::vector<double> y = *loop_signals(t, loop).response;
   if (loop == TunedLoop::kAltitude) {
     for (double& h : y) h = ft_to_m(h);
   }
