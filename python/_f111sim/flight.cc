@@ -15,7 +15,6 @@
 #include "f111/common/error.h"
 #include "f111/io/summary_json.h"
 #include "f111/scenario/gain_schedule_file.h"
-#include "f111/scenario/manoeuvre_shapes.h"
 #include "f111/scenario/scenario.h"
 #include "interrupt.h"
 #include "trim.h"
@@ -115,19 +114,7 @@ FlightStatus step(PyFlight& self, long count, std::optional<double> stick_lon,
 // read and checked by the scenario component; a general manoeuvre's
 // track_file is relative to the working folder.
 ManoeuvreSpec read_command(py::handle spec) {
-  const nlohmann::json entry = to_json_value(spec);
-  std::vector<ScenarioProblem> problems;
-  std::optional<ManoeuvreSpec> read = read_manoeuvre(entry, "", problems);
-  if (read) {
-    for (ScenarioProblem& p : spec_problems_at(*read, "")) problems.push_back(std::move(p));
-  }
-  if (read && problems.empty()) {
-    std::vector<ManoeuvreSpec> specs{*read};
-    load_general_tracks(specs, {""}, kDictSource, problems);
-    read = specs.front();
-  }
-  if (!problems.empty()) throw ScenarioError(kDictSource, std::move(problems));
-  return *read;
+  return read_manoeuvre_command(to_json_value(spec), kDictSource);
 }
 
 py::dict state_dict(const AircraftState& state) {

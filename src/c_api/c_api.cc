@@ -12,7 +12,6 @@
 #include "c_api_internal.h"
 #include "f111/common/data_path.h"
 #include "f111/common/units.h"
-#include "f111/scenario/manoeuvre_shapes.h"
 #include "f111/scenario/scenario.h"
 #include "f111/scenario/scenario_flight.h"
 #include "f111/version.h"
@@ -198,18 +197,7 @@ ManoeuvreSpec read_command(const char* text) {
     fail(F111SIM_ERROR_INPUT,
          std::string("f111sim_flight_command_json: not JSON: ") + error.what());
   }
-  std::vector<ScenarioProblem> problems;
-  std::optional<ManoeuvreSpec> read = read_manoeuvre(entry, "", problems);
-  if (read) {
-    for (ScenarioProblem& p : spec_problems_at(*read, "")) problems.push_back(std::move(p));
-  }
-  if (read && problems.empty()) {
-    std::vector<ManoeuvreSpec> specs{*read};
-    load_general_tracks(specs, {""}, source, problems);
-    read = specs.front();
-  }
-  if (!problems.empty()) throw ScenarioError(source, std::move(problems));
-  return *read;
+  return read_manoeuvre_command(entry, source);
 }
 
 }  // namespace

@@ -930,6 +930,21 @@ ScenarioPlacement read_scenario_placement(const json& document,
   return placement;
 }
 
+ManoeuvreSpec read_manoeuvre_command(const json& entry, const std::filesystem::path& source) {
+  std::vector<ScenarioProblem> problems;
+  std::optional<ManoeuvreSpec> read = read_manoeuvre(entry, "", problems);
+  if (read) {
+    for (ScenarioProblem& p : spec_problems_at(*read, "")) problems.push_back(std::move(p));
+  }
+  if (read && problems.empty()) {
+    std::vector<ManoeuvreSpec> specs{*read};
+    load_general_tracks(specs, {""}, source, problems);
+    read = specs.front();
+  }
+  if (!problems.empty()) throw ScenarioError(source, std::move(problems));
+  return *read;
+}
+
 Scenario load_scenario(const std::filesystem::path& file) {
   std::vector<ScenarioProblem> problems;
   const json document = parse_scenario_text(read_text(file), file, problems);

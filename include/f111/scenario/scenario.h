@@ -134,6 +134,13 @@ Scenario parse_scenario(const nlohmann::json& document, const std::filesystem::p
 ScenarioPlacement read_scenario_placement(const nlohmann::json& document,
                                           const std::filesystem::path& source);
 
+// One manoeuvre entry given on its own (a host's command: the C API, the
+// Python Flight), checked as a scenario's entries are and a general
+// manoeuvre's track loaded relative to the folder of `source`. Throws
+// ScenarioError naming `source` with every problem.
+ManoeuvreSpec read_manoeuvre_command(const nlohmann::json& entry,
+                                     const std::filesystem::path& source);
+
 // Reads and parses a file: JSON syntax errors name the line and column,
 // and every other problem (duplicate keys included) is thrown at once.
 Scenario load_scenario(const std::filesystem::path& file);
