@@ -220,24 +220,6 @@ std::vector<TuneCondition> TuneOptions::conditions() const {
   return out;
 }
 
-LoopMetrics evaluate_loop(const std::shared_ptr<const AircraftModel>& model,
-                          const TuneOptions& options, const TuneCondition& condition,
-                          TunedLoop loop, const Gains& gains, double table6_activity) {
-  TrimCondition level;
-  level.mass_kg = condition.mass_kg;
-  level.altitude_ft = condition.altitude_ft;
-  level.mach = condition.mach;
-  const TestCondition c{model, trim(*model, level),
-                        tune_detail::feasible_turn_load_factor(*model, level)};
-  if (!c.trim.converged()) {
-    LoopMetrics m;
-    m.failed = true;
-    return m;
-  }
-  return tune_detail::score_loop(c, loop, gains, options.structure, table6_activity,
-                                 options.turbulence_activity_limit);
-}
-
 ConditionResult tune_condition(std::shared_ptr<const AircraftDatabase> database,
                                const TuneOptions& options, const TuneCondition& condition) {
   ConditionResult result;

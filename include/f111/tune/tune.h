@@ -166,12 +166,6 @@ TuneSummary tune_gains(std::shared_ptr<const AircraftDatabase> database, const T
 ConditionResult tune_condition(std::shared_ptr<const AircraftDatabase> database,
                                const TuneOptions& options, const TuneCondition& condition);
 
-// The loop's metrics at a condition with given gains for all fifteen.
-LoopMetrics evaluate_loop(const std::shared_ptr<const AircraftModel>& model,
-                          const TuneOptions& options, const TuneCondition& condition,
-                          TunedLoop loop, const std::array<double, kScheduledGainCount>& gains,
-                          double table6_activity);
-
 // The schedule from the conditions of every shard (the full grid): one
 // table per gain over the grid's axes (one-value axes left out), nodes not
 // trimmed filled from the nearest trimmed node, then smoothed.
