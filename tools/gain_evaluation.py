@@ -92,6 +92,11 @@ HELD_BANK_TOLERANCE_DEG = 0.05
 TURN_G_CANDIDATES = (3.0, 2.75, 2.5, 2.25, 2.0)   # the highest that trims in a steady turn
 SPEED_CHANGE_PCT = 5.0
 ALTITUDE_CHANGE_FT = 2000.0
+ALTITUDE_CHANGE_DELAY_S = 4.0
+# The thrust-bound twin's lever step starts this long before the reference (the step takes
+# at least 0.5 s, §4.3), and moves the lever by the whole range, clamped at idle or 15.
+THROTTLE_STEP_LEAD_S = 0.5
+THROTTLE_FULL_TRAVEL = 14.0
 ALTITUDE_CHANGE_DURATION_S = 60.0  # long enough for the reference to end within 6 ft of target
 LOWEST_DESCENT_END_FT = 400.0
 # A condition is used where the steady trims (level, the 60 deg bank, the g-turn) need a lever
@@ -149,6 +154,11 @@ def within(lo, hi, unit=""):
 
 
 SPEED_REL = Target("rel", 0.40, 1.5, "m/s")
+# An altitude change whose lever limit alone (thrust_bound) leaves more speed error than
+# SPEED_REL's absolute target is thrust-limited (issue 26: the targets hold "where neither
+# idle nor full thrust limits what a good loop could do"): its speed error is judged against
+# that bound plus the absolute target instead.
+THRUST_LIMITED_MARGIN_MPS = SPEED_REL.b
 ALTITUDE_REL = Target("rel", 0.50, 60.0, "ft")
 
 
@@ -373,6 +383,18 @@ def speed_change(run):
     return {"speed_error": speed_error(run), "altitude_error": altitude_error(run)}
 
 
+def thrust_bound(run):
+    """The speed error the lever's own limit leaves in an altitude change (the case's
+    "_bound" twin: the lever stepped to idle for a descent, to full afterburner for a climb,
+    just before the altitude reference starts, then held): how far above the start speed the
+    descent runs, or below it the climb falls. No throttle loop can do better with the same
+    altitude loop, since any other lever history gives more thrust in a descent or less in a
+    climb at every instant."""
+    change = run.scenario["manoeuvres"][-1]["altitude_change_ft"]
+    excess = run["tas_mps"] - run.first("tas_mps")
+    return {"thrust_bound": finite_max(excess if change < 0 else -excess)}
+
+
 def altitude_change(run):
     spec = run.scenario["manoeuvres"][0]
     change = spec["altitude_change_ft"]
@@ -456,6 +478,12 @@ CASE_TARGETS = {
         ("speed_error", "max |V - V_ref|", SPEED_REL),
         ("altitude_error", "max |h - h_ref|", ALTITUDE_REL),
     ],
+    "altitude_bound": [
+        ("thrust_bound", "(info) speed error the lever's limit alone leaves", None),
+    ],
+    "speed_bound": [
+        ("thrust_bound", "(info) speed error the lever's limit alone leaves", None),
+    ],
     "altitude": [
         ("speed_error", "max |V - V_trim|", SPEED_REL),
         ("altitude_tracking", "max |h - h_ref|", ALTITUDE_REL),
@@ -471,6 +499,8 @@ METRICS = {
     "table14_altitude_change": table14, "table15_dive_climb": table15,
     "table16_altitude_change_turn": table16, "table17_hook_turn": table17,
     "bank60": bank_turn, "gturn": g_turn, "speed": speed_change, "altitude": altitude_change,
+    "altitude_bound": thrust_bound,
+    "speed_bound": lambda run: {},  # needs the loop case's V_ref: speed_bounds()
 }
 
 REPORT_CASES = list(CASE_TARGETS)[:11]
@@ -523,19 +553,48 @@ def held_out_manoeuvres(condition, turn_g):
     del gturn["bank_deg"]
     out = [("bank60", "bank60", bank), ("gturn", f"turn{turn_g:g}g", gturn)]
     for sign, tag in ((1, "+"), (-1, "-")):
-        out.append(("speed", f"speed{tag}{SPEED_CHANGE_PCT:g}%",
-                    {"type": "accel_decel", "profile": "one_way", "change_duration_s": 20,
-                     "speed_change_pct": sign * SPEED_CHANGE_PCT, "delay_s": 5,
-                     "duration_s": 45}))
+        speed = {"type": "accel_decel", "profile": "one_way", "change_duration_s": 20,
+                 "speed_change_pct": sign * SPEED_CHANGE_PCT, "delay_s": 5, "duration_s": 45}
+        out.append(("speed", f"speed{tag}{SPEED_CHANGE_PCT:g}%", speed))
+        out.append(("speed_bound", f"speed{tag}{SPEED_CHANGE_PCT:g}%_bound",
+                    speed_bound_manoeuvre(speed, sign)))
     for sign, tag in ((1, "+"), (-1, "-")):
         if altitude + sign * ALTITUDE_CHANGE_FT < LOWEST_DESCENT_END_FT:
             continue
-        out.append(("altitude", f"alt{tag}{ALTITUDE_CHANGE_FT:g}ft",
-                    {"type": "altitude_change", "altitude_change_ft": sign * ALTITUDE_CHANGE_FT,
-                     "normal_accel_max_g": turn_g, "normal_accel_min_g": 0,
-                     "throttle": {"mode": "constant_speed"}, "delay_s": 4,
-                     "duration_s": ALTITUDE_CHANGE_DURATION_S}))
+        change = {"type": "altitude_change", "altitude_change_ft": sign * ALTITUDE_CHANGE_FT,
+                  "normal_accel_max_g": turn_g, "normal_accel_min_g": 0,
+                  "throttle": {"mode": "constant_speed"}, "delay_s": ALTITUDE_CHANGE_DELAY_S,
+                  "duration_s": ALTITUDE_CHANGE_DURATION_S}
+        out.append(("altitude", f"alt{tag}{ALTITUDE_CHANGE_FT:g}ft", change))
+        out.append(("altitude_bound", f"alt{tag}{ALTITUDE_CHANGE_FT:g}ft_bound",
+                    thrust_bound_manoeuvres(change, sign)))
     return out
+
+
+def speed_bound_manoeuvre(speed, sign):
+    """The speed change `speed` with the lever at its limit: the report's throttle step
+    (§4.1: the altitude held, the lever scripted) to idle (slowing) or full afterburner
+    (speeding up), THROTTLE_STEP_LEAD_S before the speed reference starts, held to the end.
+    Its speeds against the loop case's own V_ref give the bound (speed_bounds)."""
+    step_s = THROTTLE_STEP_LEAD_S
+    return {"type": "throttle_step", "change_mode": "absolute",
+            "throttle_change": THROTTLE_FULL_TRAVEL if sign > 0 else -THROTTLE_FULL_TRAVEL,
+            "hold_s": speed["duration_s"], "delay_s": speed["delay_s"] - step_s,
+            "duration_s": speed["duration_s"]}
+
+
+def thrust_bound_manoeuvres(change, sign):
+    """The altitude change `change` flown with the lever at its limit: a throttle step to idle
+    (descent) or full afterburner (climb) that ends as the reference starts, then the same
+    change with the lever held. The step's lever change runs past either end of the lever's
+    range, which the throttle profile clamps."""
+    step_s = THROTTLE_STEP_LEAD_S
+    lever_change = THROTTLE_FULL_TRAVEL if sign > 0 else -THROTTLE_FULL_TRAVEL
+    step = {"type": "throttle_step", "change_mode": "absolute", "throttle_change": lever_change,
+            "hold_s": ALTITUDE_CHANGE_DURATION_S + step_s, "delay_s": change["delay_s"] - step_s,
+            "duration_s": change["delay_s"]}
+    held = dict(change, throttle={"mode": "constant_throttle"}, delay_s=0)
+    return [step, held]
 
 
 def trim_point(app, data_dir, condition, extra):
@@ -614,6 +673,10 @@ def held_out_cases(app, data_dir, jobs):
         for kind, tag, manoeuvre in held_out_manoeuvres(condition, turn_g):
             title = f"L{sweep:g}/M{mach:g}/{altitude / 1000:g}kft/{mass / 1000:g}t"
             scenario = held_out_scenario(condition, manoeuvre, data_dir)
+            if kind == "altitude_bound":
+                scenario["manoeuvres"] = manoeuvre
+            if kind in ("altitude_bound", "speed_bound"):
+                scenario["title"] += " (the lever at its limit)"
             scenario["title"] = f"held-out {cid} {title}: {tag}"
             cases.append(Case(f"{cid}_{tag}", kind, scenario, title))
     return cases, used, skipped
@@ -708,13 +771,59 @@ def judge(cases, schedules, results, baseline):
             for g in schedules:
                 values, note = results[(g, case.case_id)]
                 value = values.get(key)
+                bound = thrust_limit(results, g, case, key)
                 if target is None:
                     ok = None
                 else:
                     ok = bool(not note and target.passes(value, base))
+                    if bound is not None and not note:
+                        # The bound only relaxes the target, never tightens it.
+                        ok = ok or (value is not None and
+                                    value <= bound + THRUST_LIMITED_MARGIN_MPS)
+                        note = (f"thrust-limited: the lever's limit alone leaves {bound:.3g} "
+                                f"m/s; also met by <= that + {THRUST_LIMITED_MARGIN_MPS:g}")
                 row["results"][g] = {"value": value, "pass": ok, "note": note}
             rows.append(row)
     return rows
+
+
+def speed_bounds(cases, schedules, results, work):
+    """Fills each speed change's bound twin: how far the lever-limited flight's speed trails
+    the loop case's own V_ref (above it when slowing, below it when speeding up). No throttle
+    loop holding the altitude can do better: any other lever history gives more thrust when
+    slowing, less when speeding up, at every instant."""
+    for case in cases:
+        if case.kind != "speed_bound":
+            continue
+        loop_id = case.case_id[:-len("_bound")]
+        slowing = case.scenario["manoeuvres"][0]["throttle_change"] < 0
+        for g in schedules:
+            values, note = results[(g, case.case_id)]
+            loop_values, loop_note = results[(g, loop_id)]
+            if note or loop_note:
+                continue
+            try:
+                bound = Run(os.path.join(work, safe_name(g), case.case_id, "out"), case.scenario)
+                loop = Run(os.path.join(work, safe_name(g), loop_id, "out"), case.scenario)
+            except (OSError, ValueError) as error:
+                results[(g, case.case_id)] = ({}, f"unreadable output: {error}")
+                continue
+            n = min(len(bound["t_s"]), len(loop["t_s"]))
+            ref = filled_reference(loop, "tas_ref_mps", loop.first("tas_mps"))[:n]
+            trail = bound["tas_mps"][:n] - ref
+            values["thrust_bound"] = finite_max(trail if slowing else -trail)
+
+
+def thrust_limit(results, schedule, case, key):
+    """The thrust bound of an altitude or speed change's speed error when it exceeds the
+    absolute target (the case is thrust-limited), else None."""
+    if case.kind not in ("altitude", "speed") or key != "speed_error":
+        return None
+    values, note = results.get((schedule, case.case_id + "_bound"), ({}, "missing"))
+    bound = values.get("thrust_bound")
+    if note or bound is None or not math.isfinite(bound) or bound <= SPEED_REL.b:
+        return None
+    return bound
 
 
 def fmt(value):
@@ -859,6 +968,7 @@ def main(argv):
         held, used, skipped = held_out_cases(app, args.data_dir, args.jobs)
         cases += held
     results = fly_all(app, cases, schedules, args.gains_via, args.work, args.jobs)
+    speed_bounds(cases, schedules, results, args.work)
     rows = judge(cases, schedules, results, baseline)
     counts = summary_counts(rows, schedules)
     elapsed = time.monotonic() - started

@@ -196,6 +196,9 @@ json options_json(const TuneOptions& o) {
         {"turn_feedforward_lead_s", o.structure.turn_feedforward_lead_s},
         {"turn_normal_accel_margin_g", o.structure.turn_normal_accel_margin_g},
         {"climb_feedforward", o.structure.climb_feedforward},
+        {"climb_angle_reference", o.structure.climb_angle_reference},
+        {"normal_accel_limit_feedback", o.structure.normal_accel_limit_feedback},
+        {"climb_thrust_feedforward", o.structure.climb_thrust_feedforward},
         {"bank_integrate_near_reference_only", o.structure.bank_integrate_near_reference_only}}}};
 }
 

@@ -1,5 +1,6 @@
 #include "f111/control/altitude_controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "f111/common/units.h"
@@ -18,6 +19,11 @@ double turn_stick_feedforward(double bank_ref_rad, double climb_angle_rad, doubl
   return steady_state_stick_lon(load_factor_g, climb_angle_rad, bank_ref_rad, tas_mps);
 }
 
+double reference_climb_angle_rad(double climb_rate_ref_mps, double tas_mps) {
+  if (!(tas_mps > 0.0)) return 0.0;
+  return std::asin(std::clamp(climb_rate_ref_mps / tas_mps, -1.0, 1.0));
+}
+
 AltitudeController::AltitudeController(const AltitudeGains& gains) : gains_(gains) {}
 
 double AltitudeController::step(const AltitudeControllerInput& input, double dt_s,
@@ -27,9 +33,13 @@ double AltitudeController::step(const AltitudeControllerInput& input, double dt_
       reference_rate_.update(input.altitude_ref_m, input.climb_rate_ref_mps, dt_s);
   const double error_m = input.altitude_ref_m - input.altitude_m;
   const double error_rate_mps = climb_rate_ref_mps - input.climb_rate_mps;
+  const double climb_angle_term_rad =
+      gains_.climb_angle_reference
+          ? input.climb_angle_rad - reference_climb_angle_rad(climb_rate_ref_mps, input.tas_mps)
+          : input.climb_angle_rad;
   const double preliminary = gains_.proportional_per_m * error_m +
                              gains_.derivative_per_mps * error_rate_mps +
-                             gains_.climb_angle_per_deg * rad_to_deg(input.climb_angle_rad);
+                             gains_.climb_angle_per_deg * rad_to_deg(climb_angle_term_rad);
   double stick = altitude_bank_compensation(input.bank_ref_rad) * preliminary;
   if (gains_.climb_feedforward) {
     stick += climb_stick_feedforward(climb_rate_ref_mps, input, dt_s);

@@ -38,6 +38,9 @@ void apply_structure(const GainScheduleStructure& s, ControllerGains& g) {
   g.altitude.turn_feedforward_lead_s = s.turn_feedforward_lead_s;
   g.altitude.turn_normal_accel_margin_g = s.turn_normal_accel_margin_g;
   g.altitude.climb_feedforward = s.climb_feedforward;
+  g.altitude.climb_angle_reference = s.climb_angle_reference;
+  g.altitude.normal_accel_limit_feedback = s.normal_accel_limit_feedback;
+  g.velocity.climb_thrust_feedforward = s.climb_thrust_feedforward;
   g.bank.integrate_near_reference_only = s.bank_integrate_near_reference_only;
 }
 
@@ -107,6 +110,11 @@ bool GainSchedule::IsValid(std::string* why) const {
         structure.turn_feedforward_lead_s <= kMaxTurnFeedforwardLead_s)) {
     return fail("structure.turn_feedforward_lead_s = " +
                 std::to_string(structure.turn_feedforward_lead_s) + ": 0 to 5 s");
+  }
+  if (!(structure.normal_accel_limit_feedback >= 0.0 &&
+        structure.normal_accel_limit_feedback <= kMaxNormalAccelLimitFeedback)) {
+    return fail("structure.normal_accel_limit_feedback = " +
+                std::to_string(structure.normal_accel_limit_feedback) + ": 0 to 5");
   }
   if (!(structure.turn_normal_accel_margin_g >= 0.0 &&
         structure.turn_normal_accel_margin_g <= kMaxTurnNormalAccelMargin_g)) {

@@ -18,17 +18,15 @@ double VelocityController::step(const VelocityControllerInput& input, double dt_
   const double ref_rate_mps2 =
       reference_rate_.update(input.tas_ref_mps, input.tas_ref_rate_mps2, dt_s);
   const double error_mps = input.tas_ref_mps - input.tas_mps;
-  const double proportional_and_derivative =
+  const double unintegrated_demand =
       gains_.proportional_per_mps * error_mps +
-      gains_.derivative_per_mps2 * (ref_rate_mps2 - input.tas_dot_mps2);
-  const double held_demand =
-      proportional_and_derivative + gains_.integral_per_m * integrator_.value();
+      gains_.derivative_per_mps2 * (ref_rate_mps2 - input.tas_dot_mps2) + input.lever_feedforward;
+  const double held_demand = unintegrated_demand + gains_.integral_per_m * integrator_.value();
   if (integration_would_deepen_saturation(held_demand, gains_.integral_per_m * error_mps,
                                           kThrottleLeverMin, profile_.upper_limit())) {
     demand_ = held_demand;
   } else {
-    demand_ =
-        proportional_and_derivative + gains_.integral_per_m * integrator_.update(error_mps, dt_s);
+    demand_ = unintegrated_demand + gains_.integral_per_m * integrator_.update(error_mps, dt_s);
   }
   return profile_.step(demand_, dt_s);
 }

@@ -161,6 +161,9 @@ nlohmann::json gains_json(const ControllerGains& gains) {
   out["altitude_turn_feedforward_lead_s"] = gains.altitude.turn_feedforward_lead_s;
   out["altitude_turn_normal_accel_margin_g"] = gains.altitude.turn_normal_accel_margin_g;
   out["altitude_climb_feedforward"] = gains.altitude.climb_feedforward;
+  out["altitude_climb_angle_reference"] = gains.altitude.climb_angle_reference;
+  out["altitude_normal_accel_limit_feedback"] = gains.altitude.normal_accel_limit_feedback;
+  out["velocity_climb_thrust_feedforward"] = gains.velocity.climb_thrust_feedforward;
   out["bank_integrate_near_reference_only"] = gains.bank.integrate_near_reference_only;
   return out;
 }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -27,9 +28,71 @@ Measured measure(const AircraftState& state, const AircraftDerivative& derivativ
   m.bank_rate_radps = rate.phi_rad;
   m.track_heading_rad = x.psiw_rad;
   m.mach = derivative.outputs.mach;
+  m.drag_N = derivative.outputs.airframe.aero_forces.drag_N;
   m.cos_gamma = derivative.outputs.airframe.trig.gammaw.c;
   m.cos_bank = derivative.outputs.airframe.trig.phi.c;
   return m;
+}
+
+namespace {
+
+// The map's sampling within each valid lever zone: fine enough that the
+// linear inverse is within a few hundredths of the lever of the table's
+// own interpolation (the propulsion tables are linear between their lever
+// breakpoints, which are whole lever positions).
+constexpr double kThrustMapLeverStep = 0.25;
+
+// The valid lever zones ([1, 5], [6, 7], ... [14, 15]) up to `upper_limit`.
+std::vector<double> valid_lever_samples(double upper_limit) {
+  std::vector<double> levers;
+  double zone_bottom = kThrottleLeverMin;
+  auto add_zone = [&](double bottom, double top) {
+    top = std::min(top, upper_limit);
+    for (double lever = bottom; lever < top; lever += kThrustMapLeverStep) levers.push_back(lever);
+    if (top >= bottom) levers.push_back(top);
+  };
+  for (const double gap_bottom : kAfterburnerGapLowerEdges) {
+    if (zone_bottom > upper_limit) break;
+    add_zone(zone_bottom, gap_bottom);
+    zone_bottom = gap_bottom + 1.0;
+  }
+  if (zone_bottom <= upper_limit) add_zone(zone_bottom, kThrottleLeverMax);
+  return levers;
+}
+
+}  // namespace
+
+ThrustLeverMap::ThrustLeverMap(const ManoeuvreStart& start, double upper_limit) {
+  const Measured m0 = measure(start);
+  AircraftScratch scratch;
+  for (const double lever : valid_lever_samples(effective_throttle_upper_limit(upper_limit))) {
+    const double thrust_N =
+        start.model.database().propulsion(m0.altitude_m, m0.mach, lever, scratch.lookup).thrust_N;
+    // A flat stretch has no inverse: its first lever stands for it.
+    if (!thrusts_N_.empty() && !(thrust_N > thrusts_N_.back())) continue;
+    levers_.push_back(lever);
+    thrusts_N_.push_back(thrust_N);
+  }
+  start_thrust_N_ = std::clamp(start.derivative.outputs.propulsion.thrust_N, thrusts_N_.front(),
+                               thrusts_N_.back());
+  start_lever_ = lever_for_thrust(start_thrust_N_);
+}
+
+double ThrustLeverMap::lever_for_thrust(double thrust_N) const {
+  if (thrusts_N_.size() < 2 || !(thrust_N > thrusts_N_.front())) return levers_.front();
+  if (!(thrust_N < thrusts_N_.back())) return levers_.back();
+  const auto upper = std::upper_bound(thrusts_N_.begin(), thrusts_N_.end(), thrust_N);
+  const std::size_t i = static_cast<std::size_t>(upper - thrusts_N_.begin());
+  const double fraction = (thrust_N - thrusts_N_[i - 1]) / (thrusts_N_[i] - thrusts_N_[i - 1]);
+  return levers_[i - 1] + fraction * (levers_[i] - levers_[i - 1]);
+}
+
+double ThrustLeverMap::lever_increment(double thrust_increment_N) const {
+  return lever_for_thrust(start_thrust_N_ + thrust_increment_N) - start_lever_;
+}
+
+double climb_thrust_increment_N(double mass_kg, double sin_gamma_ref, double sin_gamma_start) {
+  return mass_kg * kGravity_mps2 * (sin_gamma_ref - sin_gamma_start);
 }
 
 ThrottleChannel::ThrottleChannel(double start_lever, PiecewiseLinear demand)
@@ -53,11 +116,19 @@ ThrottleChannel ThrottleChannel::scripted(PiecewiseLinear demand, double start_l
   return channel;
 }
 
+void ThrottleChannel::add_thrust_feedforward(ThrustLeverMap map) {
+  thrust_feedforward_.emplace(std::move(map));
+}
+
 double ThrottleChannel::step(double time_s, double dt_s, double tas_ref_mps,
-                             std::optional<double> tas_ref_rate, const Measured& measured) {
+                             std::optional<double> tas_ref_rate, const Measured& measured,
+                             double thrust_increment_N) {
   if (velocity_) {
-    return velocity_->step({tas_ref_mps, measured.tas_mps, measured.tas_dot_mps2, tas_ref_rate},
-                           dt_s);
+    const double lever_feedforward =
+        thrust_feedforward_ ? thrust_feedforward_->lever_increment(thrust_increment_N) : 0.0;
+    return velocity_->step(
+        {tas_ref_mps, measured.tas_mps, measured.tas_dot_mps2, tas_ref_rate, lever_feedforward},
+        dt_s);
   }
   if (!profile_) return start_lever_;
   const double demand = demand_.value(time_s);
@@ -65,6 +136,23 @@ double ThrottleChannel::step(double time_s, double dt_s, double tas_ref_mps,
   // it, even inside an afterburner gap the profile would resolve.
   if (demand == start_lever_ && profile_->output() == start_lever_) return start_lever_;
   return profile_->step(demand, dt_s);
+}
+
+ClimbThrust::ClimbThrust(const ManoeuvreStart& start, const ThrottleSpec& spec,
+                         ThrottleChannel& channel) {
+  if (!start.gains.velocity.climb_thrust_feedforward || !channel.holds_speed()) return;
+  channel.add_thrust_feedforward(ThrustLeverMap(start, throttle_upper_limit(spec)));
+  active_ = true;
+  mass_kg_ = start.state.airframe.mass_kg;
+  const Measured m0 = measure(start);
+  sin_gamma_start_ = std::sin(m0.gamma_rad);
+  drag_start_N_ = m0.drag_N;
+}
+
+double ClimbThrust::increment_N(double sin_gamma_ref, double drag_N) const {
+  if (!active_) return 0.0;
+  return climb_thrust_increment_N(mass_kg_, sin_gamma_ref, sin_gamma_start_) +
+         (drag_N - drag_start_N_);
 }
 
 double throttle_upper_limit(const ThrottleSpec& spec) {

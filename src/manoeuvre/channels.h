@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "f111/common/units.h"
 #include "f111/control/alpha_controller.h"
@@ -36,6 +37,7 @@ struct Measured {
   double bank_rate_radps = 0.0;
   double track_heading_rad = 0.0;
   double mach = 0.0;
+  double drag_N = 0.0;  // the aerodynamic drag (A5)
   // cos γ and cos φ as the airframe's evaluation at the state computed them
   // (equal to std::cos of gamma_rad and bank_rad), for eq. 20's limits.
   double cos_gamma = 1.0;
@@ -45,6 +47,56 @@ struct Measured {
 Measured measure(const AircraftState& state, const AircraftDerivative& derivative);
 inline Measured measure(const ManoeuvreContext& c) { return measure(c.state, c.derivative); }
 inline Measured measure(const ManoeuvreStart& s) { return measure(s.state, s.derivative); }
+
+// The engine's steady thrust against lever position at a manoeuvre's start
+// altitude and Mach, over the lever's valid zones up to an upper limit, and
+// its inverse: the lever increment a thrust increment needs
+// (VelocityGains::climb_thrust_feedforward). A thrust between two zones maps
+// into the gap between them, which the throttle profile resolves.
+class ThrustLeverMap {
+ public:
+  ThrustLeverMap(const ManoeuvreStart& start, double upper_limit);
+
+  // The lever increment from the start's steady thrust to that thrust plus
+  // `thrust_increment_N`, the target clamped to the thrust the map spans.
+  double lever_increment(double thrust_increment_N) const;
+  // The lever that gives `thrust_N`, clamped as above.
+  double lever_for_thrust(double thrust_N) const;
+
+ private:
+  std::vector<double> levers_;     // ascending
+  std::vector<double> thrusts_N_;  // strictly ascending
+  double start_thrust_N_ = 0.0;    // the start's steady thrust, within the map
+  double start_lever_ = 0.0;       // lever_for_thrust(start_thrust_N_)
+};
+
+// The thrust increment a climb at γ_ref asks for against the start's γ0 at
+// a constant speed: m g (sin γ_ref − sin γ0), the weight's component along
+// the path (A5).
+double climb_thrust_increment_N(double mass_kg, double sin_gamma_ref, double sin_gamma_start);
+
+class ThrottleChannel;
+
+// A constant-speed climb's thrust feed-forward (VelocityGains::
+// climb_thrust_feedforward): built at the start, it gives the thrust
+// increment a climb needs against the start, the weight's component along
+// the reference path (climb_thrust_increment_N) plus the drag the aircraft
+// has gained since the start (the pull-up's induced drag, A5's D), and arms
+// the channel with the start condition's thrust map. Inactive (no
+// increment, nothing armed) unless the gains ask for it and the channel
+// holds speed.
+class ClimbThrust {
+ public:
+  ClimbThrust() = default;
+  ClimbThrust(const ManoeuvreStart& start, const ThrottleSpec& spec, ThrottleChannel& channel);
+  double increment_N(double sin_gamma_ref, double drag_N) const;
+
+ private:
+  bool active_ = false;
+  double mass_kg_ = 0.0;
+  double sin_gamma_start_ = 0.0;
+  double drag_start_N_ = 0.0;
+};
 
 // The throttle lever of a manoeuvre: the velocity controller holding a
 // speed reference, the start lever held, or a scripted demand through the
@@ -56,9 +108,14 @@ class ThrottleChannel {
   static ThrottleChannel held(double start_lever);
   static ThrottleChannel scripted(PiecewiseLinear demand, double start_lever, double upper_limit);
 
-  // The lever for [t, t + dt). tas_ref is read only when holding speed.
+  // The lever for [t, t + dt). tas_ref is read only when holding speed;
+  // thrust_increment_N only when holding speed with a thrust feed-forward.
   double step(double time_s, double dt_s, double tas_ref_mps, std::optional<double> tas_ref_rate,
-              const Measured& measured);
+              const Measured& measured, double thrust_increment_N = 0.0);
+  // Holding speed, the lever also moves by the map's increment for the
+  // thrust increment step() is given (VelocityGains::
+  // climb_thrust_feedforward). Ignored by a held or scripted lever.
+  void add_thrust_feedforward(ThrustLeverMap map);
   bool holds_speed() const { return velocity_.has_value(); }
   // False when the lever is only held at its start position.
   bool flies_lever() const { return velocity_.has_value() || profile_.has_value(); }
@@ -70,6 +127,7 @@ class ThrottleChannel {
   PiecewiseLinear demand_;
   std::optional<VelocityController> velocity_;
   std::optional<ThrottleProfile> profile_;
+  std::optional<ThrustLeverMap> thrust_feedforward_;
 };
 
 // The channel for a ThrottleSpec at a start lever.

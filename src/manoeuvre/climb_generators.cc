@@ -14,6 +14,7 @@
 #include "f111/common/error.h"
 #include "f111/common/units.h"
 #include "f111/control/normal_accel_control.h"
+#include "f111/fcs/fcs_config.h"
 #include "f111/manoeuvre/dive_climb_reference.h"
 #include "f111/manoeuvre/generators.h"
 #include "f111/manoeuvre/manoeuvre_design.h"
@@ -67,6 +68,7 @@ class AltitudeChange final : public GeneratorBase {
     altitude_.emplace(start.gains.altitude);
     throttle_.emplace(manoeuvre_detail::make_throttle_channel(p_.throttle, start.gains.velocity,
                                                               start.inputs.throttle_lever));
+    climb_thrust_ = manoeuvre_detail::ClimbThrust(start, p_.throttle, *throttle_);
     if (p_.turn) {
       turn_.emplace(p_.turn->reference, m0.bank_rad, m0.track_heading_rad);
       bank_.emplace(start.gains.bank);
@@ -112,14 +114,20 @@ class AltitudeChange final : public GeneratorBase {
       command.references.phi_rad = bank_ref;
       if (turn.heading_rad) command.references.heading_rad = *turn.heading_rad;
     }
-    // Eqs. 25 / 47: the stick that would settle at a_n,max and a_n,min.
+    // Eqs. 25 / 47: the stick that would settle at a_n,max and a_n,min
+    // (with the limit feedback, at limits moved by the measured shortfall).
+    const double feedback = gains().altitude.normal_accel_limit_feedback;
+    const double normal_accel_g = c.derivative.outputs.airframe.normal_accel_g;
     const StickLonBounds bounds = normal_accel_stick_bounds(
-        p_.normal_accel_min_g, p_.normal_accel_max_g,
+        p_.normal_accel_min_g + feedback * (p_.normal_accel_min_g - normal_accel_g),
+        p_.normal_accel_max_g + feedback * (p_.normal_accel_max_g - normal_accel_g),
         steady_stick_condition(m.cos_gamma, cos_bank_for_limit, m.tas_mps));
     command.inputs.stick_lon = altitude_->step(
         manoeuvre_detail::altitude_input(altitude_ref.value, altitude_ref.rate, bank_ref, m),
         c.dt_s, bounds);
-    command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m);
+    command.inputs.throttle_lever = throttle_->step(
+        c.time_s, c.dt_s, m0.tas_mps, 0.0, m,
+        climb_thrust_.increment_N(led_climb_sine(altitude_ref, preliminary, m0), m.drag_N));
     command.references.altitude_m = altitude_ref.value;
     if (throttle_->holds_speed()) command.references.tas_mps = m0.tas_mps;
     return command;
@@ -133,11 +141,24 @@ class AltitudeChange final : public GeneratorBase {
   }
 
  private:
+  // sin γ_ref a engine lag ahead, (ḣ_ref + τ ḧ_ref) / V0: eq. 37's
+  // reference acceleration is exact from the filter's state and input,
+  // ḧ = ωn² (h̃_ref − h_ref) − 2 ωn ḣ_ref.
+  double led_climb_sine(const ReferenceSample& altitude_ref, double preliminary_m,
+                        const manoeuvre_detail::Measured& m0) const {
+    const double wn = design_.natural_frequency_radps;
+    const double accel_mps2 =
+        wn * wn * (preliminary_m - altitude_ref.value) - 2.0 * wn * altitude_ref.rate;
+    const double rate_mps = altitude_ref.rate + kEngineTimeConstant_s * accel_mps2;
+    return std::clamp(rate_mps / m0.tas_mps, -1.0, 1.0);
+  }
+
   AltitudeChangeParameters p_;
   AltitudeFilterDesign design_;
   CriticallyDampedFilter altitude_filter_;
   std::optional<AltitudeController> altitude_;
   std::optional<ThrottleChannel> throttle_;
+  manoeuvre_detail::ClimbThrust climb_thrust_;
   std::optional<TurnReference> turn_;
   std::optional<BankController> bank_;
 };
@@ -158,6 +179,7 @@ class DiveClimb final : public GeneratorBase {
     manoeuvre_detail::start_bumpless(*climb_, start.inputs.stick_lon);
     throttle_.emplace(manoeuvre_detail::make_throttle_channel(spec_.throttle, start.gains.velocity,
                                                               start.inputs.throttle_lever));
+    climb_thrust_ = manoeuvre_detail::ClimbThrust(start, spec_.throttle, *throttle_);
   }
 
   ManoeuvreCommand step(const ManoeuvreContext& c) override {
@@ -171,7 +193,11 @@ class DiveClimb final : public GeneratorBase {
     ManoeuvreCommand command{start_inputs(), {}};
     command.inputs.stick_lon =
         climb_->step(manoeuvre_detail::climb_angle_input(gamma_ref.value, m), c.dt_s, bounds);
-    command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m);
+    // sin γ_ref an engine lag ahead (γ_ref + τ γ̇_ref).
+    const double led_climb_sine =
+        std::sin(gamma_ref.value + kEngineTimeConstant_s * gamma_ref.rate);
+    command.inputs.throttle_lever = throttle_->step(
+        c.time_s, c.dt_s, m0.tas_mps, 0.0, m, climb_thrust_.increment_N(led_climb_sine, m.drag_N));
     command.references.gamma_rad = gamma_ref.value;
     if (throttle_->holds_speed()) command.references.tas_mps = m0.tas_mps;
     return command;
@@ -214,6 +240,7 @@ class DiveClimb final : public GeneratorBase {
   std::optional<DiveClimbReference> reference_;
   std::optional<ClimbAngleController> climb_;
   std::optional<ThrottleChannel> throttle_;
+  manoeuvre_detail::ClimbThrust climb_thrust_;
 };
 
 }  // namespace

@@ -33,9 +33,11 @@ struct StructureKey {
   std::string_view key;
   bool GainScheduleStructure::*member;
 };
-constexpr std::array<StructureKey, 3> kStructureKeys = {
+constexpr std::array<StructureKey, 5> kStructureKeys = {
     {{"turn_stick_feedforward", &GainScheduleStructure::turn_stick_feedforward},
      {"climb_feedforward", &GainScheduleStructure::climb_feedforward},
+     {"climb_angle_reference", &GainScheduleStructure::climb_angle_reference},
+     {"climb_thrust_feedforward", &GainScheduleStructure::climb_thrust_feedforward},
      {"bank_integrate_near_reference_only",
       &GainScheduleStructure::bank_integrate_near_reference_only}}};
 
@@ -45,11 +47,13 @@ struct NumberKey {
   double max;
   std::string_view allowed;
 };
-constexpr std::array<NumberKey, 2> kNumberKeys = {
+constexpr std::array<NumberKey, 3> kNumberKeys = {
     {{"turn_feedforward_lead_s", &GainScheduleStructure::turn_feedforward_lead_s,
       kMaxTurnFeedforwardLead_s, "a time in seconds, 0 to 5"},
      {"turn_normal_accel_margin_g", &GainScheduleStructure::turn_normal_accel_margin_g,
-      kMaxTurnNormalAccelMargin_g, "a load factor margin in g, 0 to 2"}}};
+      kMaxTurnNormalAccelMargin_g, "a load factor margin in g, 0 to 2"},
+     {"normal_accel_limit_feedback", &GainScheduleStructure::normal_accel_limit_feedback,
+      kMaxNormalAccelLimitFeedback, "a gain in g per g, 0 to 5"}}};
 
 bool is_number_key(std::string_view key) {
   return std::any_of(kNumberKeys.begin(), kNumberKeys.end(),
@@ -92,7 +96,9 @@ GainScheduleStructure read_structure(const json& metadata, const std::string& so
     if (known == kStructureKeys.end()) {
       fail(source, "metadata.structure." + key, value.dump(),
            "turn_stick_feedforward, turn_feedforward_lead_s, turn_normal_accel_margin_g, "
-           "climb_feedforward, bank_integrate_near_reference_only");
+           "normal_accel_limit_feedback, "
+           "climb_feedforward, climb_angle_reference, climb_thrust_feedforward, "
+           "bank_integrate_near_reference_only");
     }
     if (!value.is_boolean()) {
       fail(source, "metadata.structure." + key, value.dump(), "true or false");

@@ -1,6 +1,8 @@
-// The altitude controller's laws that are not the report's (issue 26,
-// docs/tuning.md): the turn feed-forward's lead and the climb feed-forward,
-// each checked against eq. 20 computed by hand, and each zero when off.
+// The altitude and velocity controllers' laws that are not the report's
+// (issue 26, docs/tuning.md): the turn feed-forward's lead and the climb
+// feed-forward, each checked against eq. 20 computed by hand, and each zero
+// when off; the climb-angle reference; the velocity controller's lever
+// feed-forward.
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -8,6 +10,7 @@
 #include "f111/common/units.h"
 #include "f111/control/altitude_controller.h"
 #include "f111/control/normal_accel_control.h"
+#include "f111/control/velocity_controller.h"
 
 namespace f111 {
 
@@ -85,6 +88,77 @@ TEST_CASE("the climb feed-forward pulls for the reference's acceleration", "[con
   CHECK(on.step(in, kDt_s) > 0.0);
   on.reset();
   CHECK(on.step(in, kDt_s) == 0.0);
+}
+
+TEST_CASE("the reference climb angle is asin(climb rate / V), clamped", "[control][altitude]") {
+  CHECK(reference_climb_angle_rad(0.0, kTas_mps) == 0.0);
+  CHECK(reference_climb_angle_rad(20.0, 200.0) == Approx(std::asin(0.1)).epsilon(1e-15));
+  CHECK(reference_climb_angle_rad(-20.0, 200.0) == Approx(-std::asin(0.1)).epsilon(1e-15));
+  CHECK(reference_climb_angle_rad(500.0, 200.0) == Approx(std::asin(1.0)).epsilon(1e-15));
+  CHECK(reference_climb_angle_rad(-500.0, 200.0) == Approx(-std::asin(1.0)).epsilon(1e-15));
+  CHECK(reference_climb_angle_rad(10.0, 0.0) == 0.0);
+}
+
+TEST_CASE("the climb-angle reference removes the altitude error a steady climb needs",
+          "[control][altitude]") {
+  // Table 6's high-q̄ gains: the report's Khγ γ asks for stick in a steady
+  // climb at the reference's rate, which only an altitude error of
+  // Khγ γ / Khp can cancel; on γ − γ_ref it asks for none.
+  AltitudeGains gains{kTable6AltitudeProportional_per_m, kTable6AltitudeDerivative_per_mps,
+                      kTable6AltitudeClimbAngle_per_deg};
+  AltitudeController report(gains);
+  gains.climb_angle_reference = true;
+  AltitudeController referenced(gains);
+  const double gamma_rad = deg_to_rad(10.0);
+  AltitudeControllerInput in = level(0.0);
+  in.climb_angle_rad = gamma_rad;
+  in.climb_rate_ref_mps = kTas_mps * std::sin(gamma_rad);
+  in.climb_rate_mps = *in.climb_rate_ref_mps;
+  CHECK(referenced.step(in, kDt_s) == Approx(0.0).margin(1e-15));
+  CHECK(report.step(in, kDt_s) == Approx(kTable6AltitudeClimbAngle_per_deg * 10.0).epsilon(1e-12));
+  // The error that balances the report's γ term: about 9.1 ft per degree.
+  const double balancing_error_m =
+      -kTable6AltitudeClimbAngle_per_deg * 10.0 / kTable6AltitudeProportional_per_m;
+  in.altitude_ref_m += balancing_error_m;
+  CHECK(report.step(in, kDt_s) == Approx(0.0).margin(1e-12));
+  CHECK(m_to_ft(balancing_error_m) / 10.0 == Approx(9.84).margin(0.01));
+  // Still a damping term: γ above the reference's pushes.
+  in.altitude_ref_m -= balancing_error_m;
+  in.climb_angle_rad = gamma_rad + deg_to_rad(1.0);
+  CHECK(referenced.step(in, kDt_s) ==
+        Approx(kTable6AltitudeClimbAngle_per_deg * 1.0).epsilon(1e-9));
+}
+
+TEST_CASE("the velocity controller adds the lever feed-forward to its demand",
+          "[control][velocity]") {
+  const VelocityGains gains{0.5, 0.2, 1.0};
+  VelocityController plain(gains, 3.0);
+  VelocityController fed(gains, 3.0);
+  VelocityControllerInput in{240.0, 239.0, 0.1, 0.0};
+  plain.step(in, kDt_s);
+  VelocityControllerInput with = in;
+  with.lever_feedforward = 0.75;
+  fed.step(with, kDt_s);
+  CHECK(fed.demand() == Approx(plain.demand() + 0.75).epsilon(1e-14));
+  // Zero feed-forward is the report's law, bit for bit.
+  VelocityController zero(gains, 3.0);
+  with.lever_feedforward = 0.0;
+  zero.step(with, kDt_s);
+  VelocityController again(gains, 3.0);
+  again.step(in, kDt_s);
+  CHECK(zero.demand() == again.demand());
+  // A feed-forward that drives the demand past idle holds the integrator
+  // (anti-windup sees the whole demand); without it the integrator runs.
+  VelocityControllerInput fast{239.9, 240.0, 0.0, 0.0};
+  VelocityController integrating(gains, 3.0);
+  const double start = integrating.integrator_m();
+  integrating.step(fast, kDt_s);
+  CHECK(integrating.integrator_m() < start);
+  fast.lever_feedforward = -5.0;
+  VelocityController held(gains, 3.0);
+  held.step(fast, kDt_s);
+  CHECK(held.integrator_m() == start);
+  CHECK(held.demand() < kThrottleLeverMin);
 }
 
 }  // namespace f111

@@ -5,6 +5,7 @@
 #include "f111/control/gain_schedule.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -109,11 +110,20 @@ TEST_CASE("a schedule's structural options reach the gains", "[control][gain_sch
   GainSchedule s = constant_grid();
   const GainScheduleInputs here{{26.0, 0.7, 400.0, 3e4}, 30000.0};
   CHECK_FALSE(evaluate_gain_schedule(s, here).altitude.turn_stick_feedforward);
+  CHECK_FALSE(evaluate_gain_schedule(s, here).altitude.climb_angle_reference);
+  CHECK_FALSE(evaluate_gain_schedule(s, here).velocity.climb_thrust_feedforward);
+  CHECK(evaluate_gain_schedule(s, here).altitude.normal_accel_limit_feedback == 0.0);
   s.structure.turn_stick_feedforward = true;
   s.structure.bank_integrate_near_reference_only = true;
+  s.structure.climb_angle_reference = true;
+  s.structure.climb_thrust_feedforward = true;
+  s.structure.normal_accel_limit_feedback = 1.25;
   const ControllerGains g = evaluate_gain_schedule(s, here);
   CHECK(g.altitude.turn_stick_feedforward);
   CHECK(g.bank.integrate_near_reference_only);
+  CHECK(g.altitude.climb_angle_reference);
+  CHECK(g.velocity.climb_thrust_feedforward);
+  CHECK(g.altitude.normal_accel_limit_feedback == 1.25);
   GainSchedule report = report_gain_schedule();
   report.structure.bank_integrate_near_reference_only = true;
   CHECK(evaluate_gain_schedule(report, here).bank.integrate_near_reference_only);
@@ -142,6 +152,13 @@ TEST_CASE("invalid schedules are refused with the reason", "[control][gain_sched
   GainSchedule report = report_gain_schedule();
   report.gains.push_back(constant_gain(0, 1.0));
   CHECK_FALSE(report.IsValid(&why));
+
+  for (const double feedback : {-0.1, 5.5, std::nan("")}) {
+    s = constant_grid();
+    s.structure.normal_accel_limit_feedback = feedback;
+    CHECK_FALSE(s.IsValid(&why));
+    CHECK(why.find("normal_accel_limit_feedback") != std::string::npos);
+  }
 }
 
 TEST_CASE("FNV-1a 64 matches its published test vectors", "[control][gain_schedule]") {

@@ -47,6 +47,8 @@ GainSchedule small_grid() {
   s.plant = "windtunnel";
   s.form = GainScheduleForm::kGrid;
   s.structure.turn_stick_feedforward = true;
+  s.structure.climb_thrust_feedforward = true;
+  s.structure.normal_accel_limit_feedback = 0.75;
   for (std::size_t i = 0; i < kScheduledGainCount; ++i) {
     const std::string name(scheduled_gain_names()[i]);
     if (name == "bank_proportional_per_deg") {
@@ -104,6 +106,9 @@ TEST_CASE("a grid schedule is written and read back exactly", "[scenario][gain_s
   CHECK(back.description == "a test grid");
   CHECK(back.structure.turn_stick_feedforward);
   CHECK_FALSE(back.structure.bank_integrate_near_reference_only);
+  CHECK(back.structure.climb_thrust_feedforward);
+  CHECK_FALSE(back.structure.climb_angle_reference);
+  CHECK(back.structure.normal_accel_limit_feedback == 0.75);
   CHECK(back.identity.hash == fnv1a64_hash(text));
   REQUIRE(back.gains.size() == kScheduledGainCount);
   for (std::size_t i = 0; i < kScheduledGainCount; ++i) {
@@ -130,6 +135,10 @@ TEST_CASE("a malformed schedule file is refused naming the field", "[scenario][g
   CHECK_THAT(
       error_of(edited([](json& j) { j["metadata"]["structure"]["turn_stick_feedforward"] = 1; })),
       Catch::Contains("true or false"));
+  CHECK_THAT(error_of(edited(
+                 [](json& j) { j["metadata"]["structure"]["normal_accel_limit_feedback"] = 7.0; })),
+             Catch::Contains("metadata.structure.normal_accel_limit_feedback") &&
+                 Catch::Contains("0 to 5"));
   CHECK_THAT(error_of(edited([](json& j) { j["tables"].erase("bank_integral_per_deg_s"); })),
              Catch::Contains("tables.bank_integral_per_deg_s = (missing)"));
   CHECK_THAT(error_of(edited([](json& j) {

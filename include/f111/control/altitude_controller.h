@@ -31,8 +31,14 @@ struct AltitudeControllerInput {
   double bank_ref_rad = 0.0;     // φ_ref, not the aircraft's bank (§3.2.2)
   // ḣ_ref from the generator; if absent the reference is differenced.
   std::optional<double> climb_rate_ref_mps;
-  double tas_mps = 0.0;  // V, for the turn stick feed-forward (eq. 20) only
+  // V, for the turn stick feed-forward (eq. 20) and the climb-angle
+  // reference (asin(ḣ_ref / V)) only.
+  double tas_mps = 0.0;
 };
+
+// The climb angle of a reference climb rate at a speed, asin(ḣ_ref / V),
+// the ratio clamped to [-1, 1]; 0 for a speed that is not positive.
+double reference_climb_angle_rad(double climb_rate_ref_mps, double tas_mps);
 
 // The turn stick feed-forward (AltitudeGains::turn_stick_feedforward):
 // eq. 20's stick for the load factor cos γ / cos φ_ref that holds a level

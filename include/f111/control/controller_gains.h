@@ -53,6 +53,24 @@ struct AltitudeGains {
   // generator's ḣ_ref), so that a climb's pull-up starts with the
   // reference instead of after an altitude error has built up.
   bool climb_feedforward = false;
+  // Not the report's: the climb-angle term reads γ − γ_ref, γ_ref =
+  // asin(ḣ_ref / V), instead of γ. The report's Khγ γ is a damping term
+  // that, in a steady climb, must be balanced by an altitude error of
+  // Khγ γ / Khp (about 10 ft per degree of climb with Table 6's ratio), so
+  // the aircraft trails an altitude change's reference by 100 ft and more;
+  // on the reference's γ the term still damps and no longer asks for that
+  // error (docs/controllers.md, "Climb-angle reference").
+  bool climb_angle_reference = false;
+  // Not the report's: in an altitude change (§4.7, §4.9) the stick limits
+  // of eqs. 25 / 47 are set for a_n,max + k (a_n,max − a_n) and a_n,min +
+  // k (a_n,min − a_n), a_n measured, instead of for a_n,max and a_n,min.
+  // Eq. 20's stick is where a_n settles only once the pitch CAS's series
+  // trim integrator has caught up, seconds after the stick reaches it, so
+  // with k = 0 the aircraft creeps towards a_n,max while eq. 37's reference
+  // (K_an = 1.3: 30 % more than a_n,max allows at first) draws away; k > 0
+  // drives a_n to the limit and holds it there (docs/controllers.md,
+  // "Normal-acceleration limit feedback"). 0 is the report's.
+  double normal_accel_limit_feedback = 0.0;
 };
 
 // Climb angle (Fig. 9): PI on the γ error plus γ̇ feedback.
@@ -88,6 +106,13 @@ struct VelocityGains {
   double proportional_per_mps = 0.0;  // KVp, lever per m/s of error
   double integral_per_m = 0.0;        // KVi, lever per m of integrated error
   double derivative_per_mps2 = 0.0;   // KVd, lever per m/s² of error rate
+  // Not the report's: in the manoeuvres that climb or dive at a constant
+  // speed (§4.7–4.9) the lever also moves, ahead of the PID, by the
+  // increment that gives the thrust m g (sin γ_ref − sin γ0) the reference's
+  // climb asks for, read from the engine's steady thrust at the start
+  // condition and led by the engine lag (docs/controllers.md, "Climb thrust
+  // feed-forward"). The PID then only corrects what the estimate misses.
+  bool climb_thrust_feedforward = false;
 };
 
 struct ControllerGains {

@@ -62,6 +62,12 @@ struct GainScheduleStructure {
   double turn_normal_accel_margin_g = 0.0;
   // AltitudeGains::climb_feedforward.
   bool climb_feedforward = false;
+  // AltitudeGains::climb_angle_reference.
+  bool climb_angle_reference = false;
+  // AltitudeGains::normal_accel_limit_feedback.
+  double normal_accel_limit_feedback = 0.0;
+  // VelocityGains::climb_thrust_feedforward.
+  bool climb_thrust_feedforward = false;
   // BankGains::integrate_near_reference_only.
   bool bank_integrate_near_reference_only = false;
 };
@@ -69,6 +75,8 @@ struct GainScheduleStructure {
 // The longest lead a feed-forward may take (several times the aircraft's
 // 0.6 s normal-acceleration lag, §5.2).
 inline constexpr double kMaxTurnFeedforwardLead_s = 5.0;
+// The largest a_n limit feedback (AltitudeGains::normal_accel_limit_feedback).
+inline constexpr double kMaxNormalAccelLimitFeedback = 5.0;
 // The widest a_n margin a turn's stick bound may take.
 inline constexpr double kMaxTurnNormalAccelMargin_g = 2.0;
 

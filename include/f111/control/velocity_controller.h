@@ -26,6 +26,10 @@ struct VelocityControllerInput {
   double tas_dot_mps2 = 0.0;  // V̇ (A5)
   // V̇_ref from the generator; if absent the reference is differenced.
   std::optional<double> tas_ref_rate_mps2;
+  // A lever increment added to the PID's demand before the profile (the
+  // generator's climb thrust feed-forward, VelocityGains::
+  // climb_thrust_feedforward); 0 is the report's law.
+  double lever_feedforward = 0.0;
 };
 
 class VelocityController {

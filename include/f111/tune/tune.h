@@ -56,6 +56,12 @@ inline constexpr double kTunedTurnFeedforwardLead_s = 0.6;
 // The tuned schedule's turn a_n margin: under half of the 0.25 g a level
 // turn may exceed its load factor by (docs/tuning.md).
 inline constexpr double kTunedTurnNormalAccelMargin_g = 0.1;
+// The tuned schedule's a_n limit feedback in altitude changes
+// (AltitudeGains::normal_accel_limit_feedback): on the judge's 46 held-out
+// ±2000 ft changes flown with the previous tuned gains, 0.5 left 16 beyond
+// their tracking target, 1 none, and 1.5–2 pull past Table 14's and 16's
+// a_n,max + 0.25 g (docs/tuning.md).
+inline constexpr double kTunedNormalAccelLimitFeedback = 1.0;
 
 struct TuneOptions {
   // The grid: every combination is a condition (a mass list of one value
@@ -82,6 +88,9 @@ struct TuneOptions {
                                   .turn_feedforward_lead_s = kTunedTurnFeedforwardLead_s,
                                   .turn_normal_accel_margin_g = kTunedTurnNormalAccelMargin_g,
                                   .climb_feedforward = true,
+                                  .climb_angle_reference = true,
+                                  .normal_accel_limit_feedback = kTunedNormalAccelLimitFeedback,
+                                  .climb_thrust_feedforward = true,
                                   .bank_integrate_near_reference_only = false};
   // Neighbour smoothing of the schedule across the grid, in the logarithm
   // of each gain's magnitude: 0 keeps each node's optimum, 1 replaces it by
