@@ -608,4 +608,16 @@ std::complex<double> least_stable_eigenvalue(const LinearModel& linear, double n
   return worst;
 }
 
+const char* to_string(FlightPhaseCategory category) {
+  switch (category) {
+    case FlightPhaseCategory::kA:
+      return "A";
+    case FlightPhaseCategory::kB:
+      return "B";
+    case FlightPhaseCategory::kC:
+      return "C";
+  }
+  return "A";
+}
+
 }  // namespace f111

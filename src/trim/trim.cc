@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "f111/aircraft/flight_report.h"
+#include "f111/aircraft/linearize.h"
 #include "f111/airframe/aero_build_up.h"
 #include "f111/common/error.h"
 #include "f111/common/units.h"
@@ -125,21 +126,49 @@ double scaled_norm(const Vector3& step) {
                    std::pow(step[2] / kUnknownScale[2], 2));
 }
 
-std::optional<std::string> out_of_range(const TrimCondition& c, double sweep_deg, double mach) {
+// A bound of trim()'s range broken: the message trim() reports with
+// kOutOfRange in problem, the value in the field's own unit.
+InputErrorDetail range_problem(std::string field, double value, std::string allowed,
+                               std::string message) {
+  return {.source = "trim",
+          .field = std::move(field),
+          .value = fmt::format("{:g}", value),
+          .allowed = std::move(allowed),
+          .problem = std::move(message)};
+}
+
+InputErrorDetail altitude_problem(double altitude_ft) {
+  using L = TrimLimits;
+  return range_problem("altitude_ft", altitude_ft,
+                       fmt::format("{:g} to {:g} ft", L::kMinAltitude_ft, L::kMaxAltitude_ft),
+                       fmt::format("altitude {:g} ft is outside {:g} to {:g} ft", altitude_ft,
+                                   L::kMinAltitude_ft, L::kMaxAltitude_ft));
+}
+
+std::optional<InputErrorDetail> out_of_range(const TrimCondition& c, double sweep_deg,
+                                             double mach) {
   using L = TrimLimits;
   if (!(c.mass_kg >= L::kMinMass_kg && c.mass_kg <= L::kMaxMass_kg)) {
-    return fmt::format("mass {:g} kg is outside {:g} to {:g} kg", c.mass_kg, L::kMinMass_kg,
-                       L::kMaxMass_kg);
+    return range_problem("mass_kg", c.mass_kg,
+                         fmt::format("{:g} to {:g} kg", L::kMinMass_kg, L::kMaxMass_kg),
+                         fmt::format("mass {:g} kg is outside {:g} to {:g} kg", c.mass_kg,
+                                     L::kMinMass_kg, L::kMaxMass_kg));
   }
   if (!(c.altitude_ft >= L::kMinAltitude_ft && c.altitude_ft <= L::kMaxAltitude_ft)) {
-    return fmt::format("altitude {:g} ft is outside {:g} to {:g} ft", c.altitude_ft,
-                       L::kMinAltitude_ft, L::kMaxAltitude_ft);
+    return altitude_problem(c.altitude_ft);
   }
   if (!(mach > 0.0 && mach <= L::kMaxMach)) {
-    return fmt::format("Mach {:g} is outside 0 to {:g}", mach, L::kMaxMach);
+    const std::string message = fmt::format("Mach {:g} is outside 0 to {:g}", mach, L::kMaxMach);
+    if (c.tas_mps) {
+      return range_problem(
+          "tas_mps", *c.tas_mps,
+          fmt::format("a true airspeed of Mach 0 to {:g} at this altitude", L::kMaxMach), message);
+    }
+    return range_problem("mach", mach, fmt::format("0 (exclusive) to {:g}", L::kMaxMach), message);
   }
   if (!(sweep_deg >= 16.0 && sweep_deg <= 72.5)) {
-    return fmt::format("sweep {:g} deg is outside 16 to 72.5 deg", sweep_deg);
+    return range_problem("sweep_deg", sweep_deg, "16 to 72.5 deg",
+                         fmt::format("sweep {:g} deg is outside 16 to 72.5 deg", sweep_deg));
   }
   return std::nullopt;
 }
@@ -674,28 +703,41 @@ constexpr double kMaxLoadFactor = 10.0;
 constexpr double kMaxClimb_rad = 60.0 * kRadPerDeg;
 
 // The requested motion is physical and within what the trim searches.
-std::optional<std::string> steady_out_of_range(const TrimCondition& c) {
+std::optional<InputErrorDetail> steady_out_of_range(const TrimCondition& c) {
   if (!(std::abs(c.gamma_rad) <= kMaxClimb_rad)) {
-    return fmt::format("climb angle {:g} deg is outside -60 to 60 deg", rad_to_deg(c.gamma_rad));
+    return range_problem(
+        "gamma_rad", c.gamma_rad, "-60 to 60 deg",
+        fmt::format("climb angle {:g} deg is outside -60 to 60 deg", rad_to_deg(c.gamma_rad)));
   }
   if (c.turn_load_factor && !(std::abs(*c.turn_load_factor) > std::cos(c.gamma_rad) &&
                               std::abs(*c.turn_load_factor) <= kMaxLoadFactor)) {
-    return fmt::format("turn load factor {:g} g is outside {:.4g} to {:g} g (|N| > cos γ)",
-                       *c.turn_load_factor, std::cos(c.gamma_rad), kMaxLoadFactor);
+    return range_problem(
+        "turn_load_factor", *c.turn_load_factor,
+        fmt::format("{:.4g} (exclusive) to {:g} g in magnitude (|N| > cos gamma)",
+                    std::cos(c.gamma_rad), kMaxLoadFactor),
+        fmt::format("turn load factor {:g} g is outside {:.4g} to {:g} g (|N| > cos γ)",
+                    *c.turn_load_factor, std::cos(c.gamma_rad), kMaxLoadFactor));
   }
   if (c.turn_rate_radps && !(std::abs(*c.turn_rate_radps) <= kMaxTurnRate_radps)) {
-    return fmt::format("turn rate {:g} deg/s is outside -57.3 to 57.3 deg/s",
-                       rad_to_deg(*c.turn_rate_radps));
+    return range_problem("turn_rate_radps", *c.turn_rate_radps, "-57.3 to 57.3 deg/s (1 rad/s)",
+                         fmt::format("turn rate {:g} deg/s is outside -57.3 to 57.3 deg/s",
+                                     rad_to_deg(*c.turn_rate_radps)));
   }
   if (c.bank_rad && !(std::abs(*c.bank_rad) < kMaxBank_rad)) {
-    return fmt::format("bank {:g} deg is outside -85 to 85 deg", rad_to_deg(*c.bank_rad));
+    return range_problem(
+        "bank_rad", *c.bank_rad, "-85 to 85 deg (exclusive)",
+        fmt::format("bank {:g} deg is outside -85 to 85 deg", rad_to_deg(*c.bank_rad)));
   }
   if (c.pullup_load_factor &&
       !(*c.pullup_load_factor >= -kMaxLoadFactor && *c.pullup_load_factor <= kMaxLoadFactor)) {
-    return fmt::format("pull-up load factor {:g} g is outside -10 to 10 g", *c.pullup_load_factor);
+    return range_problem(
+        "pullup_load_factor", *c.pullup_load_factor, "-10 to 10 g",
+        fmt::format("pull-up load factor {:g} g is outside -10 to 10 g", *c.pullup_load_factor));
   }
   if (c.sideslip_rad && !(std::abs(*c.sideslip_rad) <= kMaxSideslip_rad)) {
-    return fmt::format("sideslip {:g} deg is outside -20 to 20 deg", rad_to_deg(*c.sideslip_rad));
+    return range_problem(
+        "sideslip_rad", *c.sideslip_rad, "-20 to 20 deg",
+        fmt::format("sideslip {:g} deg is outside -20 to 20 deg", rad_to_deg(*c.sideslip_rad)));
   }
   return std::nullopt;
 }
@@ -1096,6 +1138,27 @@ std::string TrimSummary::FullReport() const {
   return out;
 }
 
+std::optional<InputErrorDetail> trim_condition_out_of_range(const TrimCondition& condition,
+                                                            double sweep_deg) {
+  // The atmosphere's range first: the Mach number of a true airspeed needs it.
+  if (!altitude_in_range_ft(condition.altitude_ft)) return altitude_problem(condition.altitude_ft);
+  const double mach =
+      condition.mach ? *condition.mach
+                     : mach_number(standard_atmosphere(condition.altitude_ft), *condition.tas_mps);
+  if (auto problem = out_of_range(condition, sweep_deg, mach)) return problem;
+  return steady_out_of_range(condition);
+}
+
+AircraftState steady_rates(const TrimSummary& trim) {
+  AircraftState rates = no_rates();
+  rates.airframe.altitude_m = trim.state.airframe.tas_mps * std::sin(trim.gamma_rad);
+  if (trim.condition.pullup_load_factor) {
+    rates.airframe.theta_rad = trim.state.airframe.q_radps;
+    rates.airframe.gammaw_rad = trim.state.airframe.q_radps;
+  }
+  return rates;
+}
+
 TrimSummary trim(const AircraftModel& model, const TrimCondition& condition,
                  const TrimOptions& options) {
   std::string why;
@@ -1120,25 +1183,14 @@ TrimSummary trim(const AircraftModel& model, const TrimCondition& condition,
   summary.weapons_drag_index = model.config().weapons_drag_index;
   summary.database_variant = model.full_database().variant();
 
-  if (!altitude_in_range_ft(condition.altitude_ft)) {
+  if (std::optional<InputErrorDetail> problem =
+          trim_condition_out_of_range(condition, summary.sweep_deg)) {
     summary.status = TrimStatus::kOutOfRange;
-    summary.message =
-        fmt::format("altitude {:g} ft is outside {:g} to {:g} ft", condition.altitude_ft,
-                    TrimLimits::kMinAltitude_ft, TrimLimits::kMaxAltitude_ft);
+    summary.message = std::move(problem->problem);
     return summary;
   }
   const AtmosphereSample air = standard_atmosphere(condition.altitude_ft);
   const double mach = condition.mach ? *condition.mach : mach_number(air, *condition.tas_mps);
-  if (auto problem_text = out_of_range(condition, summary.sweep_deg, mach)) {
-    summary.status = TrimStatus::kOutOfRange;
-    summary.message = *problem_text;
-    return summary;
-  }
-  if (auto problem_text = steady_out_of_range(condition)) {
-    summary.status = TrimStatus::kOutOfRange;
-    summary.message = *problem_text;
-    return summary;
-  }
 
   Problem problem(model, condition);
   problem.mach = mach;

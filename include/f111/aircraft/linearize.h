@@ -111,6 +111,8 @@ std::vector<ModeSummary> summarize_modes(const AircraftModes& modes);
 // manoeuvring, precision tracking), B (gradual: climb, cruise), C
 // (terminal: take-off, approach, landing). The aircraft is Class IV.
 enum class FlightPhaseCategory { kA, kB, kC };
+// "A", "B" or "C".
+const char* to_string(FlightPhaseCategory category);
 
 // One flying-quality criterion: the value, its level (1..3, or 4 when worse
 // than Level 3, 0 when the mode is absent) and the table it comes from.

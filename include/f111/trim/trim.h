@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "f111/aircraft/aircraft.h"
+#include "f111/common/error.h"
 #include "f111/common/units.h"
 #include "f111/fcs/fcs_types.h"
 
@@ -145,6 +146,21 @@ std::string flight_condition_block(const AircraftState& state, const PilotInputs
 // The load factor normal to the flight path, g: the air-path z acceleration
 // of A33 with thrust, positive up (1 in level flight, 1/cos φ in a level turn).
 double path_load_factor_g(const AircraftOutputs& outputs);
+
+// The first bound of the request that `condition` breaks with the wing at
+// `sweep_deg` (the report's prompts, TrimLimits, and the steady-motion
+// limits), or none: field is the TrimCondition member ("sweep_deg" for
+// the wing), value its value in that member's unit, allowed the range, and
+// problem the message trim() reports with kOutOfRange. A NaN is out of
+// every range. Lets a host refuse bad input before trimming, with the
+// trim's own limits (the Python binding raises InputError from it).
+std::optional<InputErrorDetail> trim_condition_out_of_range(const TrimCondition& condition,
+                                                            double sweep_deg);
+
+// The rates the trimmed motion keeps by design, for linearize()'s
+// steady_rates: a climb's altitude rate V sin γ, a pull-up's θ̇ = γ̇w = q;
+// every other rate zero.
+AircraftState steady_rates(const TrimSummary& trim);
 
 // Trims `model` at `condition`. Never throws for a condition that cannot be
 // trimmed: the summary says why. Throws InputError only for options that
