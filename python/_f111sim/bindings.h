@@ -17,6 +17,7 @@ namespace py = pybind11;
 
 void bind_errors(py::module_& module);
 void bind_trim(py::module_& module);
+void bind_linearize(py::module_& module);
 void bind_run(py::module_& module);
 void bind_batch(py::module_& module);
 void bind_flight(py::module_& module);

@@ -53,13 +53,60 @@ class TrimResult(Fields):
         self._native = native
 
     def brief_report(self):
+        """The report's Appendix E trim block (`f111sim trim`)."""
         return self._native.brief_report()
 
     def full_report(self):
+        """The brief report with the iterations and residuals (`f111sim trim --full`)."""
         return self._native.full_report()
 
     def to_dict(self):
+        """The `f111sim trim --json` object as a plain dict."""
         return dict(self._values)
+
+
+class LinearModel:
+    """The linear model about a trim (f111sim.linearize; docs/linearize.md):
+    x' = A x + B u, y = C x + D u.
+
+    A, B, C, D are read-only float64 NumPy arrays (rows x columns as in
+    `f111sim linearize --json`); state_names, input_names, output_names and
+    state_units, input_units, output_units label their rows and columns;
+    states_set is the state set; modes the classical modes (one dict each:
+    name, found, real, imag, wn_radps, zeta, period_s,
+    time_to_half_or_double_s); flying_qualities the MIL-F-8785C assessment
+    (specification, class, category, n_alpha_g_per_rad, cap_per_g_s2,
+    checks); trim the TrimResult it was linearised about.
+    """
+
+    def __init__(self, native):
+        self.A = native["A"]
+        self.B = native["B"]
+        self.C = native["C"]
+        self.D = native["D"]
+        self.states_set = native["states_set"]
+        self.state_names = [s["name"] for s in native["states"]]
+        self.state_units = [s["unit"] for s in native["states"]]
+        self.input_names = [s["name"] for s in native["inputs"]]
+        self.input_units = [s["unit"] for s in native["inputs"]]
+        self.output_names = [s["name"] for s in native["outputs"]]
+        self.output_units = [s["unit"] for s in native["outputs"]]
+        self.modes = native["modes"]
+        self.flying_qualities = native["flying_qualities"]
+        self.trim = TrimResult(native["trim"])
+
+    def mode(self, name):
+        """The mode named `name` (short_period, phugoid, dutch_roll, roll,
+        spiral); a KeyError naming the known ones otherwise."""
+        for mode in self.modes:
+            if mode["name"] == name:
+                return mode
+        raise KeyError(f"unknown mode {name!r} (known: "
+                       f"{', '.join(m['name'] for m in self.modes)})")
+
+    def __repr__(self):
+        return (f"LinearModel({self.states_set}: {len(self.state_names)} states, "
+                f"{len(self.input_names)} inputs, {len(self.output_names)} outputs)")
 
 
 def _dataframe(columns, order):
@@ -87,6 +134,7 @@ class RunResult:
 
     @property
     def ok(self):
+        """True when the flight completed (status "ok")."""
         return self.summary["status"] == "ok"
 
     @property
@@ -101,6 +149,7 @@ class RunResult:
         return [m["end_state"] for m in self.summary["manoeuvres"]]
 
     def to_pandas(self):
+        """The columns as a pandas.DataFrame in all.csv's order."""
         return _dataframe(self.columns, self._order)
 
     def __repr__(self):
@@ -122,10 +171,12 @@ class BatchResult:
         self.index = _structured(columns)
 
     def to_pandas(self):
+        """The index as a pandas.DataFrame with index.csv's columns."""
         return _dataframe(self.columns, list(self.columns))
 
     @property
     def ok(self):
+        """True when every case flew to the end (status "ok")."""
         return all(status == "ok" for status in self.columns["status"])
 
     def __repr__(self):
