@@ -30,6 +30,9 @@ class ColumnCollector {
     }
     return arrays;
   }
+  void clear() {
+    for (std::vector<double>& values : values_) values.clear();
+  }
   // Read-only copies, the collector keeps its values; needs the GIL.
   py::dict copy_arrays() const {
     py::dict arrays;

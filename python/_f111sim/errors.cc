@@ -79,12 +79,20 @@ void bind_problem(py::module_& module) {
   py::class_<ProblemRecord>(module, "Problem",
                             "One problem of a scenario or matrix: its JSON pointer, what is "
                             "wrong, what is allowed; str() is the line `f111sim validate` prints.")
-      .def_property_readonly("pointer", [](const ProblemRecord& r) { return r.problem.path; })
-      .def_property_readonly("message", [](const ProblemRecord& r) { return r.problem.message; })
-      .def_property_readonly("allowed", [](const ProblemRecord& r) { return r.problem.allowed; })
-      .def_property_readonly("line", [](const ProblemRecord& r) { return r.problem.line; })
-      .def_property_readonly("column", [](const ProblemRecord& r) { return r.problem.column; })
-      .def_readonly("file", &ProblemRecord::file)
+      .def_property_readonly(
+          "pointer", [](const ProblemRecord& r) { return r.problem.path; },
+          "The JSON pointer of the value (\"/manoeuvres/1/normal_accel_g\").")
+      .def_property_readonly(
+          "message", [](const ProblemRecord& r) { return r.problem.message; }, "What is wrong.")
+      .def_property_readonly(
+          "allowed", [](const ProblemRecord& r) { return r.problem.allowed; }, "What is allowed.")
+      .def_property_readonly(
+          "line", [](const ProblemRecord& r) { return r.problem.line; },
+          "The line of a syntax error (0 otherwise).")
+      .def_property_readonly(
+          "column", [](const ProblemRecord& r) { return r.problem.column; },
+          "The column of a syntax error (0 otherwise).")
+      .def_readonly("file", &ProblemRecord::file, "The file, or \"<dict>\".")
       .def("__str__",
            [](const ProblemRecord& r) { return format_scenario_problem(r.file, r.problem); })
       .def("__repr__", [](const ProblemRecord& r) {
@@ -117,6 +125,12 @@ void bind_errors(py::module_& module) {
                               "The trim found no equilibrium: attributes status (TrimStatus "
                               "name), message (why) and summary (the trim --json object).");
   bind_problem(module);
+  module.def(
+      "_argument_error",
+      [](const std::string& function, const std::string& argument, const std::string& value,
+         const std::string& allowed) { throw_argument_error(function, argument, value, allowed); },
+      py::arg("function"), py::arg("argument"), py::arg("value"), py::arg("allowed"),
+      "Raises InputError for a bad argument of f111sim.<function> (the package's Python checks).");
   py::register_exception_translator(translate);
 }
 
