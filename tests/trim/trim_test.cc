@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <iostream>
+#include <vector>
 
 #include "f111/common/error.h"
 #include "f111/common/units.h"
@@ -152,6 +153,54 @@ TEST_CASE("conditions outside the report's limits are refused with the numbers")
   CHECK_THROWS_AS(AircraftModel(test::shipped_database("windtunnel"), config), InputError);
   CHECK_THROWS_WITH(AircraftModel(test::shipped_database("windtunnel"), config),
                     Catch::Contains("sweep_deg = 80"));
+}
+
+TEST_CASE("trim_condition_out_of_range names the field trim() reports as out of range") {
+  const AircraftModel model = make_model("windtunnel", 26.0);
+  TrimCondition in_range;
+  in_range.mass_kg = 30000.0;
+  in_range.mach = 0.7;
+  in_range.altitude_ft = 400.0;
+  CHECK_FALSE(trim_condition_out_of_range(in_range, 26.0).has_value());
+  struct Case {
+    const char* field;
+    TrimCondition condition;
+    double sweep_deg = 26.0;
+  };
+  std::vector<Case> cases;
+  auto with = [&](const char* field, auto change, double sweep_deg = 26.0) {
+    TrimCondition c = in_range;
+    change(c);
+    cases.push_back({field, c, sweep_deg});
+  };
+  with("mass_kg", [](TrimCondition& c) { c.mass_kg = 41000.0; });
+  with("altitude_ft", [](TrimCondition& c) { c.altitude_ft = 70000.0; });
+  with("altitude_ft", [](TrimCondition& c) { c.altitude_ft = 5.0; });
+  with("mach", [](TrimCondition& c) { c.mach = std::nan(""); });
+  with("tas_mps", [](TrimCondition& c) {
+    c.mach.reset();
+    c.tas_mps = 1000.0;
+  });
+  with(
+      "sweep_deg", [](TrimCondition&) {}, 10.0);
+  with("gamma_rad", [](TrimCondition& c) { c.gamma_rad = deg_to_rad(61.0); });
+  with("turn_load_factor", [](TrimCondition& c) { c.turn_load_factor = 0.9; });
+  with("turn_rate_radps", [](TrimCondition& c) { c.turn_rate_radps = 1.1; });
+  with("bank_rad", [](TrimCondition& c) { c.bank_rad = deg_to_rad(85.0); });
+  with("pullup_load_factor", [](TrimCondition& c) { c.pullup_load_factor = 11.0; });
+  with("sideslip_rad", [](TrimCondition& c) { c.sideslip_rad = deg_to_rad(-21.0); });
+  for (const Case& c : cases) {
+    INFO(c.field);
+    const auto problem = trim_condition_out_of_range(c.condition, c.sweep_deg);
+    REQUIRE(problem.has_value());
+    CHECK(problem->field == c.field);
+    CHECK_FALSE(problem->allowed.empty());
+    if (c.sweep_deg == 26.0) {  // another sweep is refused by the model first
+      const TrimSummary summary = trim(model, c.condition);
+      CHECK(summary.status == TrimStatus::kOutOfRange);
+      CHECK(summary.message == problem->problem);
+    }
+  }
 }
 
 TEST_CASE("too much drag for maximum afterburner is reported as insufficient thrust") {
