@@ -293,6 +293,18 @@ py::dict inputs_dict(const PilotInputs& inputs) {
   return out;
 }
 
+// A number of from_state's state or inputs; anything else is a TypeError
+// naming it.
+double number(py::handle value, const std::string& name) {
+  if (py::isinstance<py::bool_>(value) ||
+      !(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) ||
+        py::hasattr(value, "__float__"))) {
+    throw py::type_error("f111sim.Flight.from_state(): " + name + " must be a number, got " +
+                         std::string(py::repr(value)));
+  }
+  return py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
+}
+
 // A state given as a mapping of every name of Flight.state, or as a
 // sequence in its order (Flight.state_vector).
 AircraftState state_argument(py::handle state) {
@@ -315,11 +327,18 @@ AircraftState state_argument(py::handle state) {
         throw_argument_error(function, "state", "no " + name, "every name of Flight.state");
       }
       vector(static_cast<Eigen::Index>(i)) =
-          finite_argument(function, name.c_str(), given[name.c_str()].cast<double>());
+          finite_argument(function, name.c_str(), number(given[name.c_str()], name));
     }
     return unpack(vector);
   }
-  const auto values = state.cast<std::vector<double>>();
+  if (!py::isinstance<py::sequence>(state) && !py::hasattr(state, "__array__")) {
+    throw py::type_error(
+        "f111sim.Flight.from_state(): state must be a mapping or a sequence of "
+        "numbers, got " +
+        std::string(py::repr(state)));
+  }
+  std::vector<double> values;
+  for (py::handle value : state) values.push_back(number(value, "state"));
   if (values.size() != kAircraftStateCount) {
     throw_argument_error(
         function, "state", fmt::format("{} values", values.size()),
@@ -346,7 +365,7 @@ PilotInputs inputs_argument(const py::dict& inputs) {
       throw_argument_error(function, "inputs", std::string("no ") + name,
                            "stick_lon, stick_lat, pedal and throttle, each given");
     }
-    return inputs[name].cast<double>();
+    return number(inputs[name], name);
   };
   PilotInputs out;
   out.stick_lon = get("stick_lon");

@@ -278,6 +278,9 @@ class FromStateAndResetTest(unittest.TestCase):
         refused("sweep_deg", sweep_deg=90)
         refused("drag_index", drag_index=-1)
         refused("rate_hz", rate_hz=NAN)
+        for state_argument in (5, dict(state, alpha_rad="high")):
+            with self.assertRaises(TypeError):
+                f111sim.Flight.from_state(state_argument, inputs, sweep_deg=26)
 
     def test_reset_replays_bit_identically(self):
         flight = f111sim.Flight(appendix_e_trim())
