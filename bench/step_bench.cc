@@ -216,7 +216,8 @@ class FlightRun {
 
  private:
   static f111::FlightOptions options() {
-    f111::FlightOptions o;
+    // Appendix E as the app flies it (the report's held controls).
+    f111::FlightOptions o = f111::report_flight_options();
     o.output_rate_hz = 1.0;
     return o;
   }

@@ -129,7 +129,9 @@ typedef struct f111sim_flight_options {
   size_t struct_size;        /* sizeof(f111sim_flight_options), set by _init */
   double simulation_rate_hz; /* 60 .. 1000 */
   double output_rate_hz;     /* simulation_rate_hz / output_rate_hz whole */
-  int hold_wings_and_speed;  /* 0: unflown axes keep their controls (the report) */
+  int hold_wings_and_speed;  /* 1 (the default): the axes a commanded manoeuvre does not fly
+                                are held wings level and at its start speed; 0: they keep
+                                their controls (the report; needed to serialize snapshots) */
   double transfer_time_constant_s;
 } f111sim_flight_options;
 

@@ -22,11 +22,16 @@ class Flight:
     gusts, turbulence; docs/scenarios.md); None is the report's still air.
     gains is the controller gain schedule: "report" (Table 6, the default,
     as in C++), "tuned" (the shipped schedule for the trim's database) or a
-    schedule file (docs/gain_schedules.md).
+    schedule file (docs/gain_schedules.md). unflown_axes: the axes a
+    commanded manoeuvre does not fly are held wings level and at the start
+    speed ("hold_wings_and_speed", the default, as in C++: a pull-up out of
+    a turn rolls out), or keep their controls as the report's scenarios do
+    ("held_controls").
     """
 
-    def __init__(self, trim, *, rate_hz=60.0, output_rate_hz=10.0, unflown_axes="held_controls",
-                 transfer_time_constant_s=1.0, record=True, environment=None, gains="report"):
+    def __init__(self, trim, *, rate_hz=60.0, output_rate_hz=10.0,
+                 unflown_axes="hold_wings_and_speed", transfer_time_constant_s=1.0, record=True,
+                 environment=None, gains="report"):
         if not isinstance(trim, TrimResult):
             raise TypeError(f"Flight needs an f111sim.trim(...) result, got {type(trim).__name__}")
         self._native = _f111sim._Flight(trim._native, rate_hz=rate_hz,

@@ -71,12 +71,12 @@ f111sim_snapshot::Plain plain_from(const double* values) {
 }
 
 // A flight whose whole state is its aircraft, controls and time: no
-// manoeuvre or hold with controller states inside, still air, flying.
+// manoeuvre or hold with controller states inside (holds that wait for the
+// next automatic step carry none), still air, flying.
 bool plain_expressible(const f111sim_flight& f) {
   const Flight& flight = *f.flight;
-  return !f.manoeuvre_commanded && !f.sequence_active &&
-         flight.options().unflown_axes == UnflownAxes::kHeldControls && flight.air_mass().still() &&
-         flight.status() == FlightStatus::kFlying;
+  return !f.manoeuvre_commanded && !f.sequence_active && flight.holds_at_rest() &&
+         flight.air_mass().still() && flight.status() == FlightStatus::kFlying;
 }
 
 std::string not_serializable_reason(const f111sim_snapshot& s) {

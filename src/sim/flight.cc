@@ -265,6 +265,12 @@ bool FlightOptions::IsValid(std::string* why) const {
   return true;
 }
 
+FlightOptions report_flight_options() {
+  FlightOptions options;
+  options.unflown_axes = UnflownAxes::kHeldControls;
+  return options;
+}
+
 FlightSnapshot::FlightSnapshot() : data_(std::make_unique<Data>()) {}
 FlightSnapshot::FlightSnapshot(const FlightSnapshot& other)
     : data_(std::make_unique<Data>(Data{
@@ -325,7 +331,7 @@ void Flight::reset(const AircraftState& state, const PilotInputs& inputs,
   }
   p_ = std::move(fresh);
   manoeuvre_.reset();
-  start_holds(ManoeuvreAxes{false, false, false});
+  defer_holds();
 }
 
 ControllerGains Flight::gains_here() const {
@@ -349,6 +355,24 @@ void Flight::start_holds(const ManoeuvreAxes& flown) {
   }
   p_.holds.start(ManoeuvreStart{*model_, p_.state, p_.derivative(), p_.inputs, gains_here(), dt_s_},
                  flown);
+}
+
+void Flight::defer_holds() {
+  if (options_.unflown_axes != UnflownAxes::kHoldWingsAndSpeed) {
+    return;
+  }
+  p_.holds = AxisHold{};
+  p_.transfer = Transfer{};
+  p_.holds_pending = true;
+}
+
+// The holds take over from the controls in force (the reset's, or the
+// pilot's last) as smoothly as a commanded manoeuvre would.
+void Flight::start_pending_holds() {
+  p_.holds_pending = false;
+  start_holds(ManoeuvreAxes{false, false, false});
+  p_.transfer = Transfer{};
+  p_.transfer.pending = options_.transfer_time_constant_s > 0.0;
 }
 
 FlightStatus Flight::command(const ManoeuvreSpec& spec, bool bumpless) {
@@ -405,6 +429,7 @@ FlightStatus Flight::start_manoeuvre(std::unique_ptr<Manoeuvre> manoeuvre, bool 
   // sample is the next one's first: the report's manoeuvres end at
   // t0 + t_d − Δt (Appendix E: 29.9833 s and 79.9667 s).
   p_.manoeuvre_steps = std::max<std::int64_t>(0, static_cast<std::int64_t>(steps) - 1);
+  p_.holds_pending = false;
   start_holds(manoeuvre_->flown_axes());
   p_.transfer = Transfer{};
   p_.transfer.pending = bumpless && options_.transfer_time_constant_s > 0.0;
@@ -468,6 +493,8 @@ ManoeuvreCommand Flight::decide_controls() {
   ManoeuvreCommand command{p_.inputs, {}};
   if (p_.manoeuvre_active) {
     command = manoeuvre_->step(context());
+  } else if (p_.holds_pending) {
+    start_pending_holds();
   }
   if (options_.unflown_axes == UnflownAxes::kHoldWingsAndSpeed) {
     p_.holds.apply(context(), command);
@@ -496,6 +523,8 @@ FlightStatus Flight::step(const PilotInputs& pilot) {
   if (p_.manoeuvre_active) {
     end_manoeuvre();  // the pilot took over
   }
+  // The holds wait for the pilot to let go.
+  defer_holds();
   return integrate(ManoeuvreCommand{clamp_pilot_inputs(pilot), {}});
 }
 

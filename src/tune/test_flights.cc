@@ -44,7 +44,9 @@ class TraceRecorder : public FlightObserver {
 };
 
 FlightOptions test_options(const std::shared_ptr<const GainSchedule>& gains, bool turbulent) {
-  FlightOptions options;
+  // The report's controllers as the report flies them: the axes a test
+  // manoeuvre does not fly keep their trimmed controls (Table 7).
+  FlightOptions options = report_flight_options();
   options.simulation_rate_hz = kTestRate_hz;
   options.output_rate_hz = kTestRate_hz;
   options.gain_schedule = gains;

@@ -138,7 +138,7 @@ struct GustResponse {
 GustResponse updraft_response(double gust_length_m) {
   const auto model = model_at_26_deg();
   const TrimSummary trim = test::trimmed(*model, 30000.0, 0.7, 2000.0);
-  FlightOptions options;
+  FlightOptions options = report_flight_options();  // the aircraft's own response
   options.simulation_rate_hz = 600.0;
   options.output_rate_hz = 600.0;
   const double amplitude_mps = -3.0;  // w < 0: the air moves up

@@ -202,6 +202,79 @@ TEST_CASE("axes a manoeuvre does not fly: held controls (report) or held wings a
   CHECK(levelled.end_lever > levelled.start_lever + 5.0);
 }
 
+TEST_CASE("a climb commanded out of a 3 g turn rolls out by default (issue 28)") {
+  // The issue: a host commands a climb out of a banked turn with default
+  // FlightOptions. The climb flies the stick's pitch axis and the lever;
+  // the lateral stick is not its to fly.
+  const auto model = appendix_e_model();
+  const TrimSummary trimmed = appendix_e_trim(*model);
+  struct Outcome {
+    FlightStatus status = FlightStatus::kFlying;
+    double bank_at_switch_deg = 0.0;
+    double switch_time_s = 0.0;
+    double end_time_s = 0.0;
+    AirframeState end;
+  };
+  auto turn_then_climb = [&](const FlightOptions& options) {
+    Flight flight(model, trimmed, options);
+    flight.command(three_g_turn());
+    REQUIRE(flight.advance_to(8.0) == FlightStatus::kFlying);
+    Outcome outcome;
+    outcome.bank_at_switch_deg = rad_to_deg(flight.state().airframe.phi_rad);
+    outcome.switch_time_s = flight.time_s();
+    flight.command(climb_2000_ft());
+    while (!flight.done() && flight.step() == FlightStatus::kFlying) {
+    }
+    outcome.status = flight.status();
+    outcome.end_time_s = flight.time_s();
+    outcome.end = flight.state().airframe;
+    return outcome;
+  };
+  const Outcome by_default = turn_then_climb(FlightOptions{});
+  const Outcome report = turn_then_climb(report_flight_options());
+  INFO("switch at " << by_default.bank_at_switch_deg
+                    << " deg of bank; default: " << to_string(by_default.status) << " at "
+                    << by_default.end_time_s << " s, bank " << rad_to_deg(by_default.end.phi_rad)
+                    << " deg, h " << m_to_ft(by_default.end.altitude_m) << " ft; held controls: "
+                    << to_string(report.status) << " at " << report.end_time_s << " s");
+  CHECK(by_default.bank_at_switch_deg > 65.0);
+  // Default: wings level, the 2000 ft gained, still flying.
+  CHECK(by_default.status == FlightStatus::kFlying);
+  CHECK(std::abs(rad_to_deg(by_default.end.phi_rad)) < 2.0);
+  CHECK(m_to_ft(by_default.end.altitude_m) == Approx(2400.0).margin(100.0));
+  // The report's held controls keep the turn's lateral stick: the climb
+  // is flown in a spiral into the ground, which is why hosts do not get it
+  // unless they ask.
+  CHECK(report.status == FlightStatus::kGroundContact);
+  CHECK(report.end_time_s < report.switch_time_s + climb_2000_ft().duration_s);
+}
+
+TEST_CASE("the default holds start when the pilot lets go: until then the flight is its state") {
+  const auto model = appendix_e_model();
+  const TrimSummary trimmed = appendix_e_trim(*model);
+  Flight flown(model, trimmed);  // default options: hold wings and speed
+  CHECK(flown.holds_at_rest());
+  PilotInputs roll = trimmed.inputs;
+  roll.stick_lat += 0.15;
+  for (int k = 0; k < 60; ++k) REQUIRE(flown.step(roll) == FlightStatus::kFlying);
+  CHECK(flown.holds_at_rest());
+  REQUIRE(std::abs(rad_to_deg(flown.state().airframe.phi_rad)) > 5.0);
+  // A flight started afresh at that state, controls and time is the same
+  // flight from here on, holds included.
+  Flight restarted(model, flown.state(), flown.inputs());
+  restarted.reset(flown.state(), flown.inputs(), flown.time_s());
+  for (int k = 0; k < 600; ++k) {
+    REQUIRE(flown.step() == FlightStatus::kFlying);
+    REQUIRE(restarted.step() == FlightStatus::kFlying);
+  }
+  CHECK_FALSE(flown.holds_at_rest());
+  CHECK(same_bits(flown.state(), restarted.state()));
+  // And the holds level the wings the pilot left banked.
+  CHECK(std::abs(rad_to_deg(flown.state().airframe.phi_rad)) < 2.0);
+  CHECK(report_flight_options().unflown_axes == UnflownAxes::kHeldControls);
+  CHECK(Flight(model, trimmed, report_flight_options()).holds_at_rest());
+}
+
 TEST_CASE("hitting the ground is a status with time, position and sink rate") {
   const auto model = appendix_e_model();
   Flight flight(model, appendix_e_trim(*model));

@@ -14,3 +14,21 @@ if(TARGET f111sim_app)
         ${cli_case})
   endforeach()
 endif()
+
+# The README's host snippet ("A host steps the flight itself ..."), compiled
+# as written into test_sim (tests/sim/readme_snippet_test.cc) so that the
+# README cannot promise what the library does not do.
+set(f111_readme ${PROJECT_SOURCE_DIR}/README.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f111_readme})
+file(READ ${f111_readme} f111_readme_text)
+string(REGEX MATCH "A host steps the flight itself with `f111::Flight`[^\n]*\n\n```cpp\n([^`]*)```"
+  f111_readme_match "${f111_readme_text}")
+if(NOT f111_readme_match)
+  message(FATAL_ERROR "${f111_readme}: the C++ block after \"A host steps the flight itself with "
+    "`f111::Flight`\" is missing (tests/sim/readme_snippet_test.cc compiles it)")
+endif()
+set(f111_snippet_dir ${CMAKE_BINARY_DIR}/generated/readme)
+file(WRITE ${f111_snippet_dir}/readme_host_snippet.inc.new "${CMAKE_MATCH_1}")
+configure_file(${f111_snippet_dir}/readme_host_snippet.inc.new
+  ${f111_snippet_dir}/readme_host_snippet.inc COPYONLY)
+target_include_directories(test_sim PRIVATE ${f111_snippet_dir})

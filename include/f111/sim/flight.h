@@ -59,15 +59,21 @@ inline constexpr std::int64_t kMaxManoeuvreSteps = 1'000'000'000;
 // What holds the controls a manoeuvre does not fly (Table 7: "held at
 // their start values").
 enum class UnflownAxes {
-  kHeldControls,      // the report: the stick or lever stays where it was
-  kHoldWingsAndSpeed  // a host's choice: φ controller to wings level, V controller to the start
-                      // speed
+  kHeldControls,      // the report: the stick or lever stays where it was (fly(), scenarios)
+  kHoldWingsAndSpeed  // a host's default: φ controller to wings level, V controller to the
+                      // start speed, and with no manoeuvre the altitude too
 };
 
 struct FlightOptions {
   double simulation_rate_hz = 60.0;
   double output_rate_hz = 10.0;  // simulation_rate_hz / output_rate_hz must be whole
-  UnflownAxes unflown_axes = UnflownAxes::kHeldControls;
+  // A host that commands a pull-up out of a 70° turn means the pull-up, not
+  // a spiral: with the report's held controls the lateral stick of the turn
+  // stays in and the aircraft meets the ground within seconds
+  // (docs/embedding.md). So a Flight holds wings and speed unless told
+  // otherwise; fly() and scenario runs (FlightPlan) keep the report's
+  // held controls.
+  UnflownAxes unflown_axes = UnflownAxes::kHoldWingsAndSpeed;
   // A manoeuvre commanded by a host (Flight::command) starts from the
   // controls in force: the difference between them and the new manoeuvre's
   // first command decays with this time constant, so stick, pedal and lever
@@ -84,6 +90,10 @@ struct FlightOptions {
   EnvironmentOptions environment;
   bool IsValid(std::string* why) const;
 };
+
+// FlightOptions as the report's program flies: unflown axes keep their
+// controls (UnflownAxes::kHeldControls), everything else the default.
+FlightOptions report_flight_options();
 
 // How a flight stands. Everything but kFlying ends it; each end other
 // than a completed plan is reported as a FlightFailure, not thrown.
@@ -179,7 +189,9 @@ class Flight {
   void set_observer(FlightObserver* observer) { observer_ = observer; }
 
   // Starts a manoeuvre now from the current state with the gains scheduled
-  // at this condition (§3.3). Ends the active one. With `bumpless` the
+  // at this condition (§3.3). Ends the active one. The axes it does not fly
+  // are held as FlightOptions::unflown_axes says (by default wings level and
+  // the speed at this instant). With `bumpless` the
   // controls stay continuous (FlightOptions::transfer_time_constant_s);
   // without it the manoeuvre's own start applies (the report's sequencing).
   // A design that cannot fly from here (e.g. an altitude band already
@@ -224,6 +236,12 @@ class Flight {
   // the Dryden parameters in use are air_mass_state().dryden.
   const AirMass& air_mass() const { return air_mass_; }
   const AirMassState& air_mass_state() const { return p_.air_mass; }
+  // True when no hold of an unflown axis carries state: held controls, or
+  // holds that start only at the next step() (after reset() or the pilot's
+  // steps). Such a flight is its state, controls and time alone.
+  bool holds_at_rest() const {
+    return options_.unflown_axes == UnflownAxes::kHeldControls || p_.holds_pending;
+  }
 
   // Publishes the current instant to the observer unless this step's
   // sample went out already (the last row of a run).
@@ -270,6 +288,10 @@ class Flight {
     bool manoeuvre_active = false;
     std::vector<ManoeuvreRecord> records;
     AxisHold holds;
+    // With UnflownAxes::kHoldWingsAndSpeed after reset() or the pilot's
+    // steps: the holds start at the next step(), from the state and
+    // controls then, so that they carry nothing of an earlier instant.
+    bool holds_pending = false;
     Transfer transfer;
     FlightStatus status = FlightStatus::kFlying;
     std::optional<FlightFailure> failure;
@@ -285,6 +307,8 @@ class Flight {
   FlightStatus classify_step_failure(const AircraftState& from, const std::string& what);
   ControllerGains gains_here() const;
   void start_holds(const ManoeuvreAxes& flown);
+  void defer_holds();
+  void start_pending_holds();
   ManoeuvreContext context() const;
   bool should_output() const { return p_.step % output_every_ == 0; }
 
@@ -313,7 +337,9 @@ struct FlightPlan {
   TrimCondition trim;
   ControllerGainOverrides gain_overrides;
   std::vector<std::unique_ptr<Manoeuvre>> manoeuvres;
-  FlightOptions options;
+  // The report's sequencing keeps the controls a manoeuvre does not fly
+  // (Table 7), which the report's tables were flown with.
+  FlightOptions options = report_flight_options();
 };
 
 struct FlightSummary {
