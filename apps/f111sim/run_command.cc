@@ -1,7 +1,10 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +107,46 @@ std::unique_ptr<FlightGearStream> open_flightgear(const std::string& option,
   const double reference_time_s = parse_utc_time_s(scenario.reference_time).value_or(0.0);
   return std::make_unique<FlightGearStream>(address.host, address.port, scenario.origin,
                                             reference_time_s);
+}
+
+// The samples fly() publishes for a plan flown to its end: the report's
+// sequencing makes a manoeuvre of t_d·rate steps end one step early (its
+// last sample is the next one's first), a sample goes out every
+// rate/output-rate steps, and the last instant is published too.
+struct PlannedOutput {
+  std::int64_t samples = 0;
+  double duration_s = 0.0;
+};
+PlannedOutput planned_output(const FlightPlan& plan) {
+  const double dt_s = 1.0 / plan.options.simulation_rate_hz;
+  std::int64_t steps = 0;
+  for (const std::unique_ptr<Manoeuvre>& manoeuvre : plan.manoeuvres) {
+    steps += std::max<std::int64_t>(0, std::llround(manoeuvre->duration_s() / dt_s) - 1);
+  }
+  const std::int64_t every =
+      std::llround(plan.options.simulation_rate_hz / plan.options.output_rate_hz);
+  return {steps / every + 1 + (steps % every != 0 ? 1 : 0), static_cast<double>(steps) * dt_s};
+}
+
+// Unpaced, the packets leave as fast as the flight is computed (Appendix E's
+// 801 in a few hundredths of a second): one burst. A receiver with a
+// default buffer keeps what it holds plus what it reads meanwhile, and
+// nothing tells either side what was lost; so say it once, before flying.
+void warn_unpaced_flightgear(const FlightPlan& plan, const std::string& address) {
+  const PlannedOutput planned = planned_output(plan);
+  if (planned.samples <= kFgDefaultReceiveBufferPackets || planned.duration_s <= 0.0) {
+    return;
+  }
+  fmt::print(stderr,
+             "f111sim run: warning: --flightgear {} without --realtime sends the flight's {} "
+             "packets ({:g} Hz output over {:.4g} s) as fast as it is computed; a receiver with "
+             "the default UDP buffer ({} bytes on Linux) holds {} of them and loses those it "
+             "does not read in time, unseen by either side. Pace the run with "
+             "--realtime[=FACTOR], lower the scenario's output_rate_hz to {:.3g} Hz or less, "
+             "or give the receiver a larger buffer (docs/visualisation.md)\n",
+             address, planned.samples, plan.options.output_rate_hz, planned.duration_s,
+             kFgDefaultReceiveBuffer_bytes, kFgDefaultReceiveBufferPackets,
+             static_cast<double>(kFgDefaultReceiveBufferPackets - 1) / planned.duration_s);
 }
 
 // The --acmi file's folder must exist, and the file must not be one the
@@ -271,6 +314,9 @@ int run(const RunOptions& options) {
     pacer.emplace(*options.realtime);
   }
   check_output_dir("--out", out_dir);  // after the plan: bad input creates no output
+  if (flightgear && !pacer) {
+    warn_unpaced_flightgear(plan, options.flightgear);
+  }
   std::vector<std::string> outputs = run_output_files();
   if (const std::optional<std::string> acmi = acmi_in_folder(options.acmi, out_dir)) {
     outputs.push_back(*acmi);

@@ -136,18 +136,22 @@ void set_rates_and_velocities(const Sample& sample, const Eigen::Matrix3d& origi
   f.thetadot_radps = static_cast<float>(a.q_radps * cf - a.r_radps * sf);
   f.psidot_radps = static_cast<float>((a.q_radps * sf + a.r_radps * cf) / std::cos(a.theta_rad));
   // Ground velocity: north-east-down at the origin, re-expressed at the
-  // aircraft for FlightGear; in body axes it is the same in either frame.
+  // aircraft for FlightGear.
   const Eigen::Vector3d origin_ned(rates.xe_m, rates.ye_m, -rates.altitude_m);
   const Eigen::Vector3d ned = origin_to_local * origin_ned;
-  const Eigen::Vector3d body =
-      body_to_ned({a.phi_rad, a.theta_rad, a.psi_rad}).transpose() * origin_ned;
   f.v_north_fps = fps(ned.x());
   f.v_east_fps = fps(ned.y());
   f.v_down_fps = fps(ned.z());
   f.climb_rate_fps = fps(-ned.z());
-  f.v_body_u_fps = fps(body.x());
-  f.v_body_v_fps = fps(body.y());
-  f.v_body_w_fps = fps(body.z());
+  // The body-axis velocity is the one relative to the air (FlightGear's
+  // uBody/vBody/wBody, JSBSim's AeroUVW, the v_wind_body_* of older
+  // net_fdm.hxx): V (cos α cos β, sin β, sin α cos β), the states V, α, β
+  // being air-relative (docs/environment.md). In wind it differs from the
+  // ground velocity above by the wind.
+  const double cb = std::cos(a.beta_rad);
+  f.v_body_u_fps = fps(a.tas_mps * std::cos(a.alpha_rad) * cb);
+  f.v_body_v_fps = fps(a.tas_mps * std::sin(a.beta_rad));
+  f.v_body_w_fps = fps(a.tas_mps * std::sin(a.alpha_rad) * cb);
   f.a_y_pilot_fps2 = fps(sample.outputs.airframe.lateral_accel_g * kGravity_mps2);
   f.a_z_pilot_fps2 = fps(-sample.outputs.airframe.normal_accel_g * kGravity_mps2);
 }

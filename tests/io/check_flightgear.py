@@ -186,6 +186,68 @@ def check_appendix_e():
         check(result.returncode == 2 and "--realtime" in result.stderr, f"--realtime={bad}: {result}")
 
 
+def check_wind():
+    """Issue 28: in a 20 m/s westerly the body-axis velocity is the one
+    relative to the air, |v_body| = TAS (FlightGear's uBody, JSBSim's
+    AeroUVW), its direction α and β; the NED velocity stays the ground
+    velocity, which the wind adds to."""
+    document = json.load(open(os.path.join(SOURCE, "data", "scenarios", "appendix_e.json")))
+    document["environment"] = {"wind": {"speed_mps": 20, "from_deg": 270}}
+    windy = os.path.join(WORK, "westerly.json")
+    json.dump(document, open(windy, "w"))
+    packets, table = fly(windy, os.path.join(WORK, "westerly"), "--realtime=40")
+    check(len(packets) == len(table), f"wind: {len(packets)} packets for {len(table)} rows")
+    worst = {"tas_mps": 0.0, "alpha_rad": 0.0, "beta_rad": 0.0, "ground_minus_tas_mps": 0.0}
+    for (_, data), (_, row) in zip(packets, table.iterrows()):
+        p = dict(zip(NAMES, struct.unpack(LAYOUT, data)))
+        u, v, w = (p[name] * FT for name in ("v_body_u", "v_body_v", "v_body_w"))
+        speed = math.sqrt(u * u + v * v + w * w)
+        worst["tas_mps"] = max(worst["tas_mps"], abs(speed - row.tas_mps))
+        worst["alpha_rad"] = max(worst["alpha_rad"],
+                                 abs(math.atan2(w, u) - math.radians(row.alpha_deg)))
+        worst["beta_rad"] = max(worst["beta_rad"],
+                                abs(math.asin(v / speed) - math.radians(row.beta_deg)))
+        ground = math.sqrt(p["v_north"] ** 2 + p["v_east"] ** 2 + p["v_down"] ** 2) * FT
+        worst["ground_minus_tas_mps"] = max(worst["ground_minus_tas_mps"],
+                                            abs(ground - row.tas_mps))
+    print("wind: worst differences:", worst)
+    check(worst["tas_mps"] < 0.1, f"wind: |v_body| off TAS by {worst['tas_mps']} m/s")
+    check(worst["alpha_rad"] < 1e-5 and worst["beta_rad"] < 1e-5,
+          f"wind: v_body's direction off alpha/beta by {worst}")
+    # The first packet, heading north wings level: the westerly blows east.
+    first = dict(zip(NAMES, struct.unpack(LAYOUT, packets[0][1])))
+    check(abs(first["v_east"] * FT - table.wind_e_mps.iloc[0]) < 0.1
+          and abs(table.wind_e_mps.iloc[0] - 20.0) < 1e-6,
+          f"wind: v_east {first['v_east'] * FT} m/s, wind {table.wind_e_mps.iloc[0]} m/s")
+    # Over the turns the ground speed differs from TAS by up to the wind.
+    check(worst["ground_minus_tas_mps"] > 15.0, f"wind: ground speed {worst}")
+
+
+def check_unpaced_warning():
+    """Issue 28: unpaced, the packets leave as fast as the flight is
+    computed; above what a default receive buffer holds the run warns once
+    on stderr, and not below or when paced."""
+    scenario = os.path.join(SOURCE, "data", "scenarios", "appendix_e.json")
+
+    def stderr_of(path, *extra):
+        result = subprocess.run([APP, "run", path, "--out", os.path.join(WORK, "warned"),
+                                 "--flightgear", "127.0.0.1:9", *extra],
+                                capture_output=True, text=True)
+        check(result.returncode == 0, f"unpaced: exit {result.returncode}: {result.stderr}")
+        return result.stderr
+
+    warned = stderr_of(scenario)
+    check(warned.count("warning:") == 1 and "--realtime" in warned and "166" in warned
+          and "801 packets" in warned, f"unpaced Appendix E (801 packets): {warned!r}")
+    check("warning" not in stderr_of(scenario, "--realtime=1000"), "paced: a warning")
+    document = json.load(open(scenario))
+    document["output_rate_hz"] = 2
+    slow = os.path.join(WORK, "two_hz.json")
+    json.dump(document, open(slow, "w"))
+    quiet = stderr_of(slow)  # 161 packets: a default buffer holds them
+    check("warning" not in quiet, f"2 Hz output, 161 packets: {quiet!r}")
+
+
 def check_pace(scenario, factor, label):
     extra = ["--realtime"] if factor == 1 else [f"--realtime={factor:g}"]
     packets, table = fly(scenario, os.path.join(WORK, label), *extra)
@@ -225,6 +287,8 @@ def main():
         check_pacing()
     else:
         check_appendix_e()
+        check_wind()
+        check_unpaced_warning()
     for failure in FAILURES[:20]:
         print("FAIL:", failure)
     print(f"{len(FAILURES)} failures")

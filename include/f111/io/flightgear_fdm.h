@@ -22,6 +22,13 @@ inline constexpr std::size_t kFgNetFdmSize = 408;
 inline constexpr int kFgMaxEngines = 4;
 inline constexpr int kFgMaxWheels = 3;
 inline constexpr int kFgMaxTanks = 4;
+// What a receiver's default UDP buffer holds of these datagrams: Linux's
+// net.core.rmem_default, 212 992 bytes, takes 166 of them (the kernel
+// charges each 408-byte datagram about 1.28 kB; measured on loopback,
+// docs/visualisation.md). A burst larger than this is lost in part unless
+// the receiver reads as fast as the sender writes.
+inline constexpr std::int64_t kFgDefaultReceiveBufferPackets = 166;
+inline constexpr std::int64_t kFgDefaultReceiveBuffer_bytes = 212992;
 
 // The packet's fields in FlightGear's units (its comments in net_fdm.hxx):
 // radians, metres, feet per second, knots, US gallons per hour.
@@ -44,6 +51,8 @@ struct FgNetFdm {
   float v_north_fps = 0.0F;
   float v_east_fps = 0.0F;
   float v_down_fps = 0.0F;
+  // Velocity relative to the air mass, body axes (FlightGear's get_uBody();
+  // v_wind_body_* before version 24): |v_body| is the true airspeed.
   float v_body_u_fps = 0.0F;
   float v_body_v_fps = 0.0F;
   float v_body_w_fps = 0.0F;
