@@ -90,6 +90,9 @@ int fly_the_sequence(const std::filesystem::path& data_dir) {
     return 1;
   }
   FlightOptions options;
+  // The default since issue 28, spelled out: the axes a commanded manoeuvre
+  // does not fly are held (wings level, the speed at the switch), not left
+  // at the controls the previous manoeuvre set (kHeldControls, the report's).
   options.unflown_axes = UnflownAxes::kHoldWingsAndSpeed;
   Flight flight(model, trimmed, options);
   const double start_ft = m_to_ft(flight.state().airframe.altitude_m);
