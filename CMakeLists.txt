@@ -210,3 +210,6 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/f111simConfigVersion.cmak
 install(FILES ${PROJECT_BINARY_DIR}/f111simConfig.cmake ${PROJECT_BINARY_DIR}/f111simConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/f111sim)
 include(cmake/pkgconfig.cmake)
+
+# Installed documentation, the man page and the paths --help names (issue 28).
+include(cmake/docs.cmake)

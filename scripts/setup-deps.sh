@@ -31,6 +31,9 @@ packages=(
   libclang-rt-14-dev        # libFuzzer and the sanitizer runtimes for clang-14
   libomp-14-dev             # OpenMP (src/batch) when building with clang-14
   clang-format              # tests/format (skipped, not passed, without it)
+  groff-base                # tests/docs: the man page f111sim.1 rendered with warnings on
+  man-db                    # tests/docs: the same through man -l
+  bsdextrautils             # tests/docs: col -b, man's output as plain text
 )
 
 missing=()

@@ -228,9 +228,11 @@ int run_batch_command(const BatchCommandOptions& options) {
 void add_batch_command(CLI::App& parent, int* exit_status, const std::string& command_line) {
   const auto [cmd, options] = add_command<BatchCommandOptions>(
       parent, exit_status, "batch",
-      "Run a scenario matrix (docs/batch.md): every case an independent flight, in parallel,\n"
-      "into --out/<case id>/, and an index CSV of the cases, their status and figures.\n"
-      "Exit status 2 for a bad matrix (every problem listed), 1 if any case failed.",
+      "Run a scenario matrix: every case an independent flight, in parallel, into\n"
+      "--out/<case id>/, and an index CSV of the cases, their status and figures.\n"
+      "Exit status 2 for a bad matrix (every problem listed), 1 if any case failed.\n"
+      "See " +
+          doc_reference("batch.md") + ".",
       run_batch_command);
   options->command_line = command_line;
   cmd->add_option("matrix", options->matrix, "Matrix file (JSON)")->required();

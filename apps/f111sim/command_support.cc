@@ -4,14 +4,19 @@
 #include <stdio_ext.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <system_error>
 
+#include "f111/build_config.h"
 #include "f111/common/output_file.h"
+#include "f111sim_doc_paths.h"
 
 namespace f111::app {
 namespace {
@@ -30,7 +35,38 @@ extern "C" void on_stop_signal(int signal) {
   g_stop_signal = signal;
 }
 
+std::filesystem::path existing_or_empty(const std::filesystem::path& path) {
+  std::error_code error;
+  return std::filesystem::exists(path, error) ? path.lexically_normal() : std::filesystem::path{};
+}
+
+bool inside(const std::filesystem::path& file, const std::filesystem::path& folder) {
+  const auto [folder_end, file_it] =
+      std::mismatch(folder.begin(), folder.end(), file.begin(), file.end());
+  return !folder.empty() && folder_end == folder.end();
+}
+
 }  // namespace
+
+std::string doc_reference(const std::string& name) {
+  std::error_code error;
+  const std::filesystem::path executable = std::filesystem::canonical("/proc/self/exe", error);
+  if (!error) {
+    const std::filesystem::path installed =
+        existing_or_empty(executable.parent_path() / doc_paths::kRelativeToBinDir / name);
+    if (!installed.empty()) {
+      return installed.string();
+    }
+    if (inside(executable, build_config::kBuildDir)) {
+      const std::filesystem::path checkout =
+          existing_or_empty(std::filesystem::path(doc_paths::kSourceDocDir) / name);
+      if (!checkout.empty()) {
+        return checkout.string();
+      }
+    }
+  }
+  return "share/doc/f111sim/" + name + " of the f111sim installation; man f111sim";
+}
 
 void watch_stop_signals() {
   struct sigaction action {};

@@ -70,6 +70,13 @@ InputError option_error(std::string option, std::string value, std::string allow
 // lets NaN through, since every comparison with it is false).
 CLI::Validator finite_range(double min, double max);
 
+// Where the documentation file `name` ("scenarios.md", "scenario.schema.json")
+// is for whoever runs this executable, for help texts and messages: the
+// installed share/doc/f111sim beside it (found relative to the executable,
+// so a moved prefix keeps it), the checkout's docs/ for a binary in the
+// build tree, else the installed layout in words and `man f111sim`.
+std::string doc_reference(const std::string& name);
+
 // Creates an --out folder: an existing non-directory or a folder that
 // cannot be created (read-only file system) is bad usage (exit 2), found
 // before anything runs, not a filesystem exception later.

@@ -201,7 +201,8 @@ void add_export_command(CLI::App& parent, int* exit_status) {
   const auto [cmd, options] = add_command<ExportOptions>(
       *group, exit_status, "acmi",
       "Write a Tacview ACMI 2.2 file of a run folder (all.csv, summary.json): the aircraft, the\n"
-      "manoeuvre's reference position, a bookmark at each manoeuvre start (docs/visualisation.md)",
+      "manoeuvre's reference position, a bookmark at each manoeuvre start.\nSee " +
+          doc_reference("visualisation.md") + ".",
       export_acmi);
   cmd->add_option("run_dir", options->run_dir, "Run folder (f111sim run --out)")
       ->required()

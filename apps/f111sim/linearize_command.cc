@@ -216,8 +216,9 @@ void add_linearize_command(CLI::App& parent, int* exit_status) {
   const auto [cmd, options] = add_command<LinearizeOptionsCli>(
       parent, exit_status, "linearize",
       "Trim (the options of trim), linearise about the trim and print A, B, C, D, the modes\n"
-      "and the MIL-F-8785C flying-quality levels (docs/linearize.md).\n"
-      "Exit status 2 when the condition cannot be trimmed.",
+      "and the MIL-F-8785C flying-quality levels.\n"
+      "Exit status 2 when the condition cannot be trimmed.\nSee " +
+          doc_reference("linearize.md") + ".",
       run_linearize);
   add_trim_condition_options(*cmd, options->condition);
   cmd->add_flag("--json", options->json,

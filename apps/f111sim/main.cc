@@ -54,7 +54,9 @@ int main(int argc, char** argv) {
   using namespace f111::app;
   CLI::App app{
       "f111sim: F-111C flight dynamics and manoeuvre controller (after DSTO-RR-0129).\n"
-      "Exit status: 0 success, 2 bad usage or input, 1 failure during a run."};
+      "Exit status: 0 success, 2 bad usage or input, 1 failure during a run.\n"
+      "Documentation: " +
+      doc_reference("") + " (scenarios.md, embedding.md, ...) and man f111sim."};
   app.set_version_flag("--version", std::string("f111sim ") + f111::build_config::kVersion);
   app.require_subcommand(1);
 

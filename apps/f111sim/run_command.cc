@@ -143,10 +143,11 @@ void warn_unpaced_flightgear(const FlightPlan& plan, const std::string& address)
              "the default UDP buffer ({} bytes on Linux) holds {} of them and loses those it "
              "does not read in time, unseen by either side. Pace the run with "
              "--realtime[=FACTOR], lower the scenario's output_rate_hz to {:.3g} Hz or less, "
-             "or give the receiver a larger buffer (docs/visualisation.md)\n",
+             "or give the receiver a larger buffer ({})\n",
              address, planned.samples, plan.options.output_rate_hz, planned.duration_s,
              kFgDefaultReceiveBuffer_bytes, kFgDefaultReceiveBufferPackets,
-             static_cast<double>(kFgDefaultReceiveBufferPackets - 1) / planned.duration_s);
+             static_cast<double>(kFgDefaultReceiveBufferPackets - 1) / planned.duration_s,
+             doc_reference("visualisation.md"));
 }
 
 // The --acmi file's folder must exist, and the file must not be one the
@@ -363,7 +364,8 @@ void add_run_commands(CLI::App& parent, int* exit_status, const std::string& com
       parent, exit_status, "run",
       "Trim the aircraft and fly the scenario's manoeuvres; write time histories (all.csv and\n"
       "the report's long/lat/xyz/mass/drag subsets) and summary.json into --out.\n"
-      "Exit status 1 if the trim or the flight fails (the outputs so far are kept).",
+      "Exit status 1 if the trim or the flight fails (the outputs so far are kept).\nSee " +
+          doc_reference("scenarios.md") + ".",
       run);
   options->command_line = command_line;
   cmd->add_option("scenario", options->scenario, "Scenario file (JSON)")->required();
@@ -384,7 +386,8 @@ void add_run_commands(CLI::App& parent, int* exit_status, const std::string& com
   cmd->add_option("--gains", options->gains,
                   "Controller gain schedule: report (Table 6 as printed), tuned (f111sim tune's\n"
                   "for the database) or a schedule file; replaces the scenario's "
-                  "controller_gains\n(docs/gain_schedules.md)");
+                  "controller_gains\n(" +
+                      doc_reference("gain_schedules.md") + ")");
   cmd->add_option("--acmi", options->acmi,
                   "Also write a Tacview ACMI 2.2 file of the run (as f111sim export acmi)");
 }

@@ -102,8 +102,9 @@ void add_track_command(CLI::App& parent, int* exit_status) {
       "Make or check a reference track for a general manoeuvre (report §5): from an earlier\n"
       "run's all.csv (--from-run), from sparse waypoints smoothed by a quintic spline\n"
       "(--from-waypoints, --rate-hz), or check a track file (--check). Formats: the report's\n"
-      "four-column free format (dat) or CSV with a header. See docs/tracks.md.\n"
-      "Exit status 2 for a bad file or option, with the file and line in the message.",
+      "four-column free format (dat) or CSV with a header.\n"
+      "Exit status 2 for a bad file or option, with the file and line in the message.\nSee " +
+          doc_reference("tracks.md") + ".",
       run_track);
   auto* from_run =
       cmd->add_option("--from-run", options->from_run, "all.csv of an earlier f111sim run");

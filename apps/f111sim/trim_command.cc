@@ -111,8 +111,9 @@ void add_trim_command(CLI::App& parent, int* exit_status) {
   const auto [cmd, options] = add_command<TrimOptionsCli>(
       parent, exit_status, "trim",
       "Trim the aircraft in steady flight (report §2.4): wings level, or a coordinated turn,\n"
-      "pull-up, climb or sideslip (docs/trim.md), and print the result.\n"
-      "Exit status 2 when the condition cannot be trimmed; the message says why.",
+      "pull-up, climb or sideslip, and print the result.\n"
+      "Exit status 2 when the condition cannot be trimmed; the message says why.\nSee " +
+          doc_reference("trim.md") + ".",
       run_trim);
   add_trim_condition_options(*cmd, options->condition);
   cmd->add_flag("--json", options->json,

@@ -334,7 +334,8 @@ void add_tune_command(CLI::App& parent, int* exit_status) {
       "Tune the bank, airspeed and altitude controllers on this database by the report's\n"
       "method (§3.3): reaction curves with Ziegler-Nichols estimates, then gains fitted by\n"
       "flying manoeuvres at a grid of conditions; writes the tuned schedule\n"
-      "(tuned_<database>.json) and its report into --out (docs/tuning.md).",
+      "(tuned_<database>.json) and its report into --out.\nSee " +
+          doc_reference("tuning.md") + ".",
       run_tune);
   cmd->add_option("--database", options->database, "Database variant (default windtunnel)")
       ->check(CLI::IsMember({"windtunnel", "flighttest"}));

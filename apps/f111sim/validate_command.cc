@@ -47,12 +47,13 @@ void add_validate_command(CLI::App& parent, int* exit_status) {
       "Check a scenario file without flying it. Every problem is reported at once, one per line\n"
       "on stderr as 'FILE: /json/pointer: message; allowed: ...' (syntax errors as\n"
       "'FILE:LINE:COLUMN: ...'), with exit status 2; a valid file prints\n"
-      "'FILE: valid (N manoeuvres)' and exits 0. See docs/scenarios.md.",
+      "'FILE: valid (N manoeuvres)' and exits 0.\nSee " +
+          doc_reference("scenarios.md") + ".",
       run_validate);
   auto* file = cmd->add_option("scenario", options->scenario, "Scenario file (JSON)");
-  auto* schema = cmd->add_flag(
-      "--schema", options->schema,
-      "Print the JSON Schema of scenario files (the copy in docs/scenario.schema.json)");
+  auto* schema = cmd->add_flag("--schema", options->schema,
+                               "Print the JSON Schema of scenario files (the copy in\n" +
+                                   doc_reference("scenario.schema.json") + ")");
   file->excludes(schema);
 }
 

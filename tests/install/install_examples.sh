@@ -27,7 +27,7 @@ echo "installed to $work/staging, moved to $work/prefix"
 
 # Everything the hidden run needs is copied out of the trees first.
 cp -r "$source_dir/examples" "$work/examples"
-cp "$here/run_installed.sh" "$here/pkgconfig_consumer.cc" "$work/"
+cp "$here/run_installed.sh" "$here/pkgconfig_consumer.cc" "$here/check_installed_docs.sh" "$work/"
 
 # F111_INSTALL_TEST_HIDE=strace forces the fallback (to test it where
 # unshare works).

@@ -93,6 +93,7 @@ if [ -x "$prefix/bin/f111sim" ]; then
 else
   echo "== no installed app (F111_BUILD_APP=OFF): app checks skipped"
 fi
+[ ! -x "$prefix/bin/f111sim" ] || bash "$work/check_installed_docs.sh" "$prefix" || fail "installed docs"
 
 # pkg-config, relocatable through ${pcfiledir}: the full library, then the core.
 echo "== pkg-config"
