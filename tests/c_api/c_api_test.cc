@@ -288,3 +288,48 @@ TEST_CASE("a scenario file's flight flies its manoeuvres as f111sim run does") {
         F111SIM_ERROR_INPUT);
   CHECK(std::string(f111sim_last_error()).find("/no/such/scenario.json") != std::string::npos);
 }
+
+TEST_CASE("a pull-up commanded out of a turn rolls out by default (issue 28)") {
+  Handles h;
+  // options NULL: the defaults, as f111sim_flight_options_init gives them.
+  f111sim_flight_options defaults;
+  f111sim_flight_options_init(&defaults);
+  CHECK(defaults.hold_wings_and_speed == 1);
+  f111sim_flight_options report = defaults;
+  report.hold_wings_and_speed = 0;
+  f111sim_flight* held = nullptr;
+  REQUIRE(f111sim_flight_from_trim(h.trim, &report, &held) == F111SIM_OK);
+  const char* turn =
+      R"({"type": "level_turn", "direction": "right", "termination": "heading_change",
+          "heading_change_deg": 90, "specification": "normal_accel", "normal_accel_g": 3,
+          "delay_s": 0, "duration_s": 40})";
+  const char* pullup =
+      R"({"type": "pullup", "specification": "alpha_change", "alpha_change_deg": 2,
+          "alpha_rate_degps": 2, "hold_s": 0, "delay_s": 0, "duration_s": 20,
+          "throttle": {"mode": "constant_speed"}})";
+  int end_status[2] = {-1, -1};
+  double end_phi_deg[2] = {99.0, 99.0};
+  int i = 0;
+  for (f111sim_flight* flight : {h.flight, held}) {
+    int status = -1;
+    const int commanded = f111sim_flight_command_json(flight, turn, 1, &status);
+    INFO(f111sim_last_error());
+    REQUIRE(commanded == F111SIM_OK);
+    REQUIRE(f111sim_flight_step(flight, 600, &status) == F111SIM_OK);
+    double phi_deg = 0.0;
+    REQUIRE(f111sim_flight_column_by_name(flight, "phi_deg", &phi_deg) == F111SIM_OK);
+    CHECK(phi_deg > 60.0);
+    REQUIRE(f111sim_flight_command_json(flight, pullup, 1, &status) == F111SIM_OK);
+    REQUIRE(f111sim_flight_step(flight, 1200, &end_status[i]) == F111SIM_OK);
+    REQUIRE(f111sim_flight_column_by_name(flight, "phi_deg", &end_phi_deg[i]) == F111SIM_OK);
+    ++i;
+  }
+  INFO("bank at the end: " << end_phi_deg[0] << " deg by default, " << end_phi_deg[1]
+                           << " deg with held controls");
+  CHECK(end_status[0] == F111SIM_FLYING);
+  CHECK(std::abs(end_phi_deg[0]) < 2.0);
+  // hold_wings_and_speed = 0, the report's held controls: the turn's
+  // lateral stick stays in and the pull-up ends in the ground.
+  CHECK(end_status[1] == F111SIM_GROUND_CONTACT);
+  f111sim_flight_free(held);
+}

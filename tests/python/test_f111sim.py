@@ -596,6 +596,29 @@ class FlightTest(unittest.TestCase):
         self.assertFalse(history["t_s"].flags.writeable)
         self.assertEqual(len(flight.to_pandas()), len(history["t_s"]))
 
+    def test_a_pullup_commanded_out_of_a_turn_rolls_out_by_default(self):
+        """Issue 28: the axes a commanded manoeuvre does not fly are held
+        (wings level, speed) unless the host asks for the report's held
+        controls, with which the turn's lateral stick stays in."""
+        turn = {"type": "level_turn", "direction": "right", "termination": "heading_change",
+                "heading_change_deg": 90, "specification": "normal_accel",
+                "normal_accel_g": 3, "delay_s": 0, "duration_s": 40}
+        pullup = {"type": "pullup", "specification": "alpha_change", "alpha_change_deg": 2,
+                  "alpha_rate_degps": 2, "hold_s": 0, "delay_s": 0, "duration_s": 20,
+                  "throttle": {"mode": "constant_speed"}}
+        outcomes = {}
+        for axes in (None, "held_controls"):
+            flight = (f111sim.Flight(appendix_e_trim()) if axes is None
+                      else f111sim.Flight(appendix_e_trim(), unflown_axes=axes))
+            flight.command(turn)
+            flight.advance_to(10.0)
+            self.assertGreater(flight.sample["phi_deg"], 60.0)
+            flight.command(pullup)
+            outcomes[axes] = (flight.advance_to(30.0), flight.sample["phi_deg"])
+        self.assertEqual(outcomes[None][0], "flying")
+        self.assertLess(abs(outcomes[None][1]), 2.0)
+        self.assertEqual(outcomes["held_controls"][0], "ground_contact")
+
     def test_host_driven_history_is_the_cli_all_csv_bit_for_bit(self):
         """The same trim and level turn flown by a host stepping a Flight and by
         `f111sim run`: every value of every row, printed as all.csv prints it
