@@ -254,7 +254,11 @@ TEST_CASE("the default holds start when the pilot lets go: until then the flight
   const TrimSummary trimmed = appendix_e_trim(*model);
   Flight flown(model, trimmed);  // default options: hold wings and speed
   CHECK(flown.holds_at_rest());
-  PilotInputs roll = trimmed.inputs;
+  // A turn, then the pilot takes over from it.
+  flown.command(three_g_turn());
+  REQUIRE(flown.advance_to(2.0) == FlightStatus::kFlying);
+  CHECK_FALSE(flown.holds_at_rest());
+  PilotInputs roll = flown.inputs();
   roll.stick_lat += 0.15;
   for (int k = 0; k < 60; ++k) REQUIRE(flown.step(roll) == FlightStatus::kFlying);
   CHECK(flown.holds_at_rest());
@@ -263,7 +267,7 @@ TEST_CASE("the default holds start when the pilot lets go: until then the flight
   // flight from here on, holds included.
   Flight restarted(model, flown.state(), flown.inputs());
   restarted.reset(flown.state(), flown.inputs(), flown.time_s());
-  for (int k = 0; k < 600; ++k) {
+  for (int k = 0; k < 1200; ++k) {
     REQUIRE(flown.step() == FlightStatus::kFlying);
     REQUIRE(restarted.step() == FlightStatus::kFlying);
   }
