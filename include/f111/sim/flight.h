@@ -191,9 +191,9 @@ class Flight {
   // Starts a manoeuvre now from the current state with the gains scheduled
   // at this condition (§3.3). Ends the active one. The axes it does not fly
   // are held as FlightOptions::unflown_axes says (by default wings level and
-  // the speed at this instant). With `bumpless` the
-  // controls stay continuous (FlightOptions::transfer_time_constant_s);
-  // without it the manoeuvre's own start applies (the report's sequencing).
+  // the speed at this instant). With `bumpless` the controls stay
+  // continuous (FlightOptions::transfer_time_constant_s); without it the
+  // manoeuvre's own start applies (the report's sequencing).
   // A design that cannot fly from here (e.g. an altitude band already
   // passed) ends the flight with kManoeuvreRejected; an invalid spec throws
   // InputError. Returns the status.
