@@ -298,8 +298,10 @@ class FromStateAndResetTest(unittest.TestCase):
 
     def test_reset_clears_a_failure(self):
         start = dict(f111sim.Flight(appendix_e_trim()).state)
+        # The controls held as given (the default would hold wings and speed).
         flight = f111sim.Flight.from_state(start, {"stick_lon": 0.64, "stick_lat": 0, "pedal": 0,
-                                                   "throttle": 5}, sweep_deg=26)
+                                                   "throttle": 5}, sweep_deg=26,
+                                           unflown_axes="held_controls")
         flight.advance_to(60.0)  # full forward stick: the flight ends (alpha leaves the tables)
         self.assertNotEqual(flight.status, "flying")
         self.assertIsNotNone(flight.failure)
