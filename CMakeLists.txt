@@ -18,13 +18,23 @@ option(F111_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(F111_BUILD_TESTS "Build the test suite" ON)
 option(F111_BUILD_BENCHMARKS "Build bench/ (needs Google Benchmark)" ON)
 option(F111_BUILD_APP "Build the f111sim command-line app" ON)
+# BUILD_SHARED_LIBS (default OFF: static libraries) builds libf111sim_core,
+# libf111sim and libf111sim_tune as versioned shared libraries
+# (docs/embedding.md, "Shared libraries").
+option(BUILD_SHARED_LIBS "Build the f111sim libraries as shared libraries" OFF)
 
 include(GNUInstallDirs)
 include(cmake/CompilerWarnings.cmake)
 
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+# No source or build path in what is compiled (__FILE__, debug information),
+# so that installed files are the same whichever folders they were built in
+# (tests/install/check_no_tree_paths.py).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options("-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=" "-ffile-prefix-map=${PROJECT_BINARY_DIR}/=")
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -81,29 +91,62 @@ endforeach()
 
 # The shipped data folder. The library looks for it relative to itself and
 # to the running executable (F111_DATA_RELATIVE_TO_*), so a moved prefix
-# keeps working; the source tree's copy only for binaries in the build tree
-# (src/common/data_path.cc).
+# keeps working (src/common/data_path.cc). The build tree is laid out as an
+# install is: bin/, lib/ and share/f111sim, a link to the source tree's
+# data/, so that its binaries find the data the same way and nothing
+# compiled names the source or build tree.
 set(F111_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/f111sim)
 file(RELATIVE_PATH F111_DATA_RELATIVE_TO_BINDIR /prefix/${CMAKE_INSTALL_BINDIR}
   /prefix/${F111_INSTALL_DATADIR})
 file(RELATIVE_PATH F111_DATA_RELATIVE_TO_LIBDIR /prefix/${CMAKE_INSTALL_LIBDIR}
   /prefix/${F111_INSTALL_DATADIR})
-# Build-tree facts (not installed) and the installed version header.
-file(REAL_PATH ${PROJECT_BINARY_DIR} F111_REAL_BINARY_DIR)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${PROJECT_BINARY_DIR}/${F111_INSTALL_DATADIR} SYMBOLIC)
+# Its bin/ holds the plot scripts, as an install's does (batch runs look for
+# them beside the executable: src/batch/plots.cc).
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+foreach(f111_plot_entry f111sim-plot f111sim-plot-study f111sim-plot-turbulence)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/${f111_plot_entry}
+    ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/${f111_plot_entry} SYMBOLIC)
+endforeach()
+# The install layout and the version (no path: not installed, but compiled
+# into installed binaries), and the installed version header.
 configure_file(cmake/build_config.h.in ${PROJECT_BINARY_DIR}/include/f111/build_config.h @ONLY)
 configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/include/f111/version.h @ONLY)
 
+# The shipped database compiled into the core (AircraftDatabase::builtin).
+include(cmake/builtin_database.cmake)
+if("${PROJECT_SOURCE_DIR}/src/database/builtin_database.cc" IN_LIST F111_CORE_SOURCES)
+  list(APPEND F111_CORE_SOURCES ${F111_BUILTIN_DATABASE_SOURCE})
+endif()
+
+# A shared library is versioned (0.x: the ABI may change with the minor
+# version, so the SONAME is libf111sim_core.so.0.1) and finds the f111sim
+# libraries it needs beside itself, wherever the prefix is moved.
+set(F111_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+if(PROJECT_VERSION_MAJOR GREATER 0)
+  set(F111_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+function(f111_library_properties target)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON
+    VERSION ${PROJECT_VERSION} SOVERSION ${F111_SOVERSION} INSTALL_RPATH "$ORIGIN")
+endfunction()
+
 add_library(f111sim_core ${F111_CORE_SOURCES})
 add_library(f111sim::core ALIAS f111sim_core)
-set_target_properties(f111sim_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+set_target_properties(f111sim_core PROPERTIES EXPORT_NAME core)
+f111_library_properties(f111sim_core)
 target_include_directories(f111sim_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(f111sim_core PUBLIC Eigen3::Eigen)
-# PRIVATE: a static core carries them as $<LINK_ONLY:...> only, so no include
-# path or define (FMT_SHARED) reaches a consumer.
-target_link_libraries(f111sim_core PRIVATE fmt::fmt nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# PRIVATE: a static core carries fmt as $<LINK_ONLY:fmt::fmt> only, so no
+# include path or define (FMT_SHARED) reaches a consumer, and a shared core
+# carries nothing. nlohmann_json is header-only: nothing to link, so it is
+# not exported at all and a core consumer need not have it.
+target_link_libraries(f111sim_core PRIVATE fmt::fmt $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+  ${CMAKE_DL_LIBS})
 target_compile_features(f111sim_core PUBLIC cxx_std_20)
 f111_set_warnings(f111sim_core)
 
@@ -115,7 +158,7 @@ if(NOT F111_FULL_SOURCES)
 endif()
 add_library(f111sim ${F111_FULL_SOURCES})
 add_library(f111sim::f111sim ALIAS f111sim)
-set_target_properties(f111sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+f111_library_properties(f111sim)
 target_link_libraries(f111sim PUBLIC f111sim_core nlohmann_json::nlohmann_json)
 # Batch runs fly their cases in parallel (src/batch, docs/batch.md).
 target_link_libraries(f111sim PRIVATE fmt::fmt OpenMP::OpenMP_CXX)
@@ -149,6 +192,10 @@ foreach(tool_source ${F111_TOOL_SOURCES})
   target_link_libraries(${tool_name} PRIVATE f111sim fmt::fmt)
   f111_set_warnings(${tool_name})
 endforeach()
+if(TARGET gen_database)
+  # A developer tool, never installed: it writes the source tree's data by default.
+  target_compile_definitions(gen_database PRIVATE F111_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()
 
 # The C API (f111sim::c, include/f111sim.h) and the FMI 2.0 co-simulation
 # FMU written on it (docs/c_api.md, docs/fmu.md).
@@ -173,11 +220,8 @@ if(F111_BUILD_BENCHMARKS)
   endif()
 endif()
 
-# Installation and the find_package(f111sim) config.
-install(TARGETS f111sim_core f111sim f111sim_tune ${F111_C_API_TARGETS} EXPORT f111simTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Installation; the find_package(f111sim) package, one export set per
+# component (cmake/package.cmake).
 install(DIRECTORY include/f111 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(F111_C_API_TARGETS)
   install(FILES include/f111sim.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -189,24 +233,5 @@ include(cmake/plot.cmake)
 if(F111_BUILD_APP)
   install(TARGETS f111sim_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
-install(EXPORT f111simTargets NAMESPACE f111sim::
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/f111sim)
-
-include(CMakePackageConfigHelpers)
-# f111sim_DATA_DIR is computed from the config file's own location
-# (PACKAGE_PREFIX_DIR), so it follows a moved prefix.
-configure_package_config_file(cmake/f111simConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/f111simConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/f111sim
-  PATH_VARS F111_INSTALL_DATADIR)
-# A 0.x minor release may change the API (semantic versioning's 0.y rule).
-if(PROJECT_VERSION_MAJOR EQUAL 0)
-  set(F111_VERSION_COMPATIBILITY SameMinorVersion)
-else()
-  set(F111_VERSION_COMPATIBILITY SameMajorVersion)
-endif()
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/f111simConfigVersion.cmake
-  COMPATIBILITY ${F111_VERSION_COMPATIBILITY})
-install(FILES ${PROJECT_BINARY_DIR}/f111simConfig.cmake ${PROJECT_BINARY_DIR}/f111simConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/f111sim)
+include(cmake/package.cmake)
 include(cmake/pkgconfig.cmake)

@@ -16,7 +16,6 @@
 #include <utility>
 #include <vector>
 
-#include "f111/build_config.h"
 #include "f111/common/error.h"
 #include "f111/database/table_binary.h"
 #include "f111/database/table_io.h"
@@ -122,8 +121,7 @@ int main(int argc, char** argv) {
     if (args.size() == 2 && args[0] == "--check") {
       return check(generate(cal), args[1]);
     }
-    std::filesystem::path directory =
-        std::filesystem::path(f111::build_config::kSourceDataDir) / "database";
+    std::filesystem::path directory = std::filesystem::path(F111_SOURCE_DATA_DIR) / "database";
     if (args.size() == 2 && args[0] == "--output-dir") {
       directory = args[1];
     } else if (!args.empty()) {

@@ -9,7 +9,6 @@
 #include <system_error>
 
 #include "f111/batch/report.h"
-#include "f111/build_config.h"
 
 extern char** environ;
 
@@ -89,8 +88,6 @@ std::vector<std::filesystem::path> plot_script_candidates(const std::string& scr
   if (const std::filesystem::path dir = executable_dir(); !dir.empty()) {
     candidates.push_back(dir / script);
   }
-  candidates.push_back(std::filesystem::path(build_config::kSourceDataDir).parent_path() /
-                       "scripts" / script);
   return candidates;
 }
 

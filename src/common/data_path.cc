@@ -46,13 +46,6 @@ std::vector<std::filesystem::path> anchor_files() {
   return anchors;
 }
 
-bool is_inside(const std::filesystem::path& file, const std::filesystem::path& folder) {
-  if (folder.empty()) return false;
-  const auto [folder_end, file_it] =
-      std::mismatch(folder.begin(), folder.end(), file.begin(), file.end());
-  return folder_end == folder.end();
-}
-
 void add_unique(std::vector<std::filesystem::path>& paths, std::filesystem::path path) {
   path = path.lexically_normal();
   if (std::find(paths.begin(), paths.end(), path) == paths.end()) paths.push_back(std::move(path));
@@ -79,35 +72,35 @@ std::filesystem::path data_dir_from_environment(const char* value) {
 }  // namespace
 
 std::vector<std::filesystem::path> data_dir_candidates() {
+  // The build tree is laid out as an install is (bin/, lib/, share/f111sim
+  // linked to the source tree's data/), so that no source or build path is
+  // compiled into anything that may be installed.
   std::vector<std::filesystem::path> candidates;
-  const std::vector<std::filesystem::path> anchors = anchor_files();
-  for (const std::filesystem::path& anchor : anchors) {
+  for (const std::filesystem::path& anchor : anchor_files()) {
     add_unique(candidates, anchor.parent_path() / build_config::kDataRelativeToLibDir);
     add_unique(candidates, anchor.parent_path() / build_config::kDataRelativeToBinDir);
-  }
-  // Compared lexically: an installed binary must not touch the build tree,
-  // not even to resolve its path (install_examples.sh checks with strace).
-  const std::filesystem::path build_dir = build_config::kBuildDir;
-  if (std::any_of(anchors.begin(), anchors.end(),
-                  [&](const auto& anchor) { return is_inside(anchor, build_dir); })) {
-    add_unique(candidates, build_config::kSourceDataDir);
   }
   return candidates;
 }
 
-std::filesystem::path default_data_dir() {
+std::optional<std::filesystem::path> find_data_dir() {
   if (const char* from_env = std::getenv(kDataDirVariable); from_env != nullptr && *from_env) {
     return data_dir_from_environment(from_env);
   }
-  const std::vector<std::filesystem::path> candidates = data_dir_candidates();
-  for (const std::filesystem::path& candidate : candidates) {
+  for (const std::filesystem::path& candidate : data_dir_candidates()) {
     if (std::filesystem::is_directory(candidate / "database")) return candidate;
   }
-  throw InputError(
-      InputErrorDetail{"f111sim data look-up", kDataDirVariable, "(not set)",
-                       "set F111_DATA_DIR, or pass a data folder explicitly (e.g. --data-dir, "
-                       "AircraftDatabase::load(folder / \"database\", variant))",
-                       "no data folder holding database/ was found; tried " + joined(candidates)});
+  return std::nullopt;
+}
+
+std::filesystem::path default_data_dir() {
+  if (std::optional<std::filesystem::path> found = find_data_dir()) return *found;
+  throw InputError(InputErrorDetail{
+      "f111sim data look-up", kDataDirVariable, "(not set)",
+      "set F111_DATA_DIR, or pass a data folder explicitly (e.g. --data-dir, "
+      "AircraftDatabase::load(folder / \"database\", variant)), or use the built-in database "
+      "(AircraftDatabase::builtin)",
+      "no data folder holding database/ was found; tried " + joined(data_dir_candidates())});
 }
 
 }  // namespace f111

@@ -476,6 +476,7 @@ AircraftDatabase::AircraftDatabase(TableSet aerodynamics, TableSet propulsion,
   validate_mass(mass_properties_);
   moment_reference_ = read_moment_reference(aerodynamics_);
   empty_mass_kg_ = read_empty_mass(mass_properties_);
+  source_ = aerodynamics_.source();
 }
 
 AircraftDatabase AircraftDatabase::load(const DatabaseFiles& files) {
@@ -485,7 +486,16 @@ AircraftDatabase AircraftDatabase::load(const DatabaseFiles& files) {
 
 AircraftDatabase AircraftDatabase::load(const std::filesystem::path& directory,
                                         std::string_view variant) {
-  return load(database_files(directory, variant));
+  AircraftDatabase database = load(database_files(directory, variant));
+  database.source_ = directory.string();
+  return database;
+}
+
+AircraftDatabase load_default_database(std::string_view variant) {
+  if (const std::optional<std::filesystem::path> data_dir = find_data_dir()) {
+    return AircraftDatabase::load(*data_dir / "database", variant);
+  }
+  return AircraftDatabase::builtin(variant);
 }
 
 SweptDatabase AircraftDatabase::prepare(double sweep_deg) const {

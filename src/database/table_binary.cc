@@ -157,7 +157,9 @@ Table read_table(Reader& in) {
                std::move(description));
 }
 
-void check_header(Reader& in, std::string_view json_text) {
+// json_text null: the bytes were embedded at build time (the built-in
+// database), so the JSON they were made from is not at hand to compare.
+void check_header(Reader& in, const std::string_view* json_text) {
   std::array<char, 8> magic{};
   for (char& c : magic) {
     c = static_cast<char>(in.u8());
@@ -172,7 +174,8 @@ void check_header(Reader& in, std::string_view json_text) {
   }
   const std::uint64_t size = in.u64();
   const std::uint64_t checksum = in.u64();
-  if (size != json_text.size() || checksum != table_text_checksum(json_text)) {
+  if (json_text != nullptr &&
+      (size != json_text->size() || checksum != table_text_checksum(*json_text))) {
     throw BinaryTableRefused("stale: made from a different JSON file (size or checksum differs)");
   }
 }
@@ -229,8 +232,10 @@ std::string encode_binary_table_set(const TableSet& set, std::string_view json_t
   return body + trailer.take();
 }
 
-TableSet decode_binary_table_set(std::string_view bytes, std::string_view json_text,
-                                 const std::string& source) {
+namespace {
+
+TableSet decode_table_set(std::string_view bytes, const std::string_view* json_text,
+                          const std::string& source) {
   if (bytes.size() < kMagic.size() || !std::equal(kMagic.begin(), kMagic.end(), bytes.begin())) {
     throw BinaryTableRefused("not an f111sim binary table file");
   }
@@ -257,6 +262,17 @@ TableSet decode_binary_table_set(std::string_view bytes, std::string_view json_t
     throw BinaryTableRefused("trailing bytes after the last table");
   }
   return set;
+}
+
+}  // namespace
+
+TableSet decode_binary_table_set(std::string_view bytes, std::string_view json_text,
+                                 const std::string& source) {
+  return decode_table_set(bytes, &json_text, source);
+}
+
+TableSet decode_embedded_table_set(std::string_view bytes, const std::string& source) {
+  return decode_table_set(bytes, nullptr, source);
 }
 
 }  // namespace f111

@@ -169,11 +169,14 @@ TEST_CASE("an index of another matrix is refused", "[batch]") {
   CHECK_THROWS_AS(read_index_file(out / "index.csv", matrix), InputError);
 }
 
-TEST_CASE("plot scripts are looked for beside the executable, then in scripts/", "[batch]") {
+TEST_CASE("plot scripts are looked for beside the executable, as in an install", "[batch]") {
   const auto candidates = plot_script_candidates("f111sim-plot-study");
-  REQUIRE(candidates.size() == 2);
-  CHECK(candidates[1] == kSourceDir / "scripts/f111sim-plot-study");
-  CHECK(std::filesystem::is_regular_file(candidates[1]));
+  REQUIRE(candidates.size() == 1);
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe");
+  CHECK(candidates[0] == exe.parent_path() / "f111sim-plot-study");
+  // The build tree's bin/ links the source tree's script, as an install copies it.
+  REQUIRE(std::filesystem::is_regular_file(candidates[0]));
+  CHECK(std::filesystem::equivalent(candidates[0], kSourceDir / "scripts/f111sim-plot-study"));
 }
 
 }  // namespace

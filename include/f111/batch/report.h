@@ -50,8 +50,8 @@ std::string table_markdown(const Matrix& matrix, const MatrixTable& table,
 std::vector<std::filesystem::path> write_tables(const Matrix& matrix,
                                                 const std::filesystem::path& out_dir);
 
-// Where a plot script is looked for, in order: beside the running
-// executable (an installed f111sim), then the source tree's scripts/.
+// Where a plot script is looked for: beside the running executable (an
+// installed f111sim's bin/; the build tree's bin/ links the scripts there).
 std::vector<std::filesystem::path> plot_script_candidates(const std::string& script);
 
 // The Python that runs the scripts: $F111_PYTHON if set, else Debian's

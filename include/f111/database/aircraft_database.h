@@ -33,6 +33,9 @@ namespace f111 {
 // (DSTO/ARDU flight-identified data).
 inline constexpr std::array<std::string_view, 2> kAeroVariants = {"windtunnel", "flighttest"};
 
+// AircraftDatabase::source() of the built-in database.
+inline constexpr std::string_view kBuiltinDatabaseSource = "built-in";
+
 struct DatabaseFiles {
   std::filesystem::path aerodynamics;
   std::filesystem::path propulsion;
@@ -283,6 +286,13 @@ class AircraftDatabase {
   static AircraftDatabase load(const DatabaseFiles& files);
   // database_files(directory, variant), then load.
   static AircraftDatabase load(const std::filesystem::path& directory, std::string_view variant);
+  // The shipped database compiled into the library (docs/embedding.md, "The
+  // built-in database"): "windtunnel" or "flighttest" (kAeroVariants), the
+  // tables of data/database as they were when the library was built, so that
+  // a host trims with no data folder at all. Equal, table for table, to
+  // load(<shipped data>/database, name). Throws InputError naming the
+  // allowed names for any other name.
+  static AircraftDatabase builtin(std::string_view name);
 
   const TableSet& aerodynamics() const { return aerodynamics_; }
   const TableSet& propulsion() const { return propulsion_; }
@@ -293,6 +303,11 @@ class AircraftDatabase {
   double empty_mass_kg() const { return empty_mass_kg_; }
   // The aerodynamics file's "variant" ("windtunnel", "flighttest" or a user's name).
   const std::string& variant() const { return aerodynamics_.variant(); }
+  // Where the tables came from, for notes and summaries: kBuiltinDatabaseSource
+  // for builtin(), the folder for load(directory, variant), else the
+  // aerodynamics file.
+  const std::string& source() const { return source_; }
+  bool is_builtin() const { return source_ == kBuiltinDatabaseSource; }
 
   // Slices every table at the sweep. Throws InputError if the sweep lies
   // outside a table's sweep axis.
@@ -304,6 +319,13 @@ class AircraftDatabase {
   TableSet mass_properties_;
   MomentReference moment_reference_;
   double empty_mass_kg_ = 0.0;
+  std::string source_;
 };
+
+// `variant` where the caller names no folder: from default_database_directory()
+// when a data folder is found (F111_DATA_DIR, the installed share/f111sim),
+// else the built-in copy, AircraftDatabase::builtin(variant); source() says
+// which. An F111_DATA_DIR naming no folder is still an InputError.
+AircraftDatabase load_default_database(std::string_view variant);
 
 }  // namespace f111

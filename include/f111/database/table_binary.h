@@ -43,4 +43,10 @@ class BinaryTableRefused : public std::runtime_error {
 TableSet decode_binary_table_set(std::string_view bytes, std::string_view json_text,
                                  const std::string& source);
 
+// The same for bytes embedded in the library at build time (the built-in
+// database, AircraftDatabase::builtin): the JSON they were made from is not
+// at hand, so the size and checksum recorded for it are not compared; the
+// magic, the version and the bytes' own checksum are.
+TableSet decode_embedded_table_set(std::string_view bytes, const std::string& source);
+
 }  // namespace f111
