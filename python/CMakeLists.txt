@@ -65,6 +65,13 @@ file(RELATIVE_PATH f111_python_data_relative
 file(WRITE ${PROJECT_BINARY_DIR}/python/install/_installed.py
   "# Installed with the package (python/CMakeLists.txt): the shipped data relative to it.\n"
   "DATA_DIR_RELATIVE = \"${f111_python_data_relative}\"\n")
+# The build tree's package finds the build tree's share/f111sim the same way
+# (no absolute path in either).
+file(RELATIVE_PATH f111_python_build_data_relative ${f111_python_build_dir}
+  ${PROJECT_BINARY_DIR}/${F111_INSTALL_DATADIR})
+file(WRITE ${f111_python_build_dir}/_installed.py
+  "# Written by python/CMakeLists.txt for the build tree: its data relative to the package.\n"
+  "DATA_DIR_RELATIVE = \"${f111_python_build_data_relative}\"\n")
 
 # With BUILD_SHARED_LIBS the module finds libf111sim relative to itself.
 file(RELATIVE_PATH f111_python_to_libdir

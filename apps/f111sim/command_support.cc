@@ -11,6 +11,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "f111/common/data_path.h"
 #include "f111/common/output_file.h"
 
 namespace f111::app {
@@ -97,6 +98,28 @@ std::string join_command_line(int argc, char** argv) {
 }
 
 int stop_signal() { return g_stop_signal; }
+
+AircraftDatabase load_database_for(const std::string& command, const std::string& data_dir,
+                                   const std::string& variant) {
+  if (!data_dir.empty()) {
+    return AircraftDatabase::load(std::filesystem::path(data_dir) / "database", variant);
+  }
+  AircraftDatabase database = load_default_database(variant);
+  note_database_source(command, database);
+  return database;
+}
+
+void note_database_source(const std::string& command, const AircraftDatabase& database) {
+  if (!database.is_builtin()) return;
+  std::string tried;
+  for (const std::filesystem::path& candidate : data_dir_candidates()) {
+    tried += (tried.empty() ? "" : ", ") + candidate.string();
+  }
+  fmt::print(stderr,
+             "f111sim {}: no data folder found (tried {}); using the built-in database \"{}\" "
+             "(set F111_DATA_DIR or --data-dir to use files)\n",
+             command, tried.empty() ? "(none)" : tried, database.variant());
+}
 
 CLI::Option* add_data_dir_option(CLI::App& app, std::string& data_dir, const std::string& help) {
   return app.add_option("--data-dir", data_dir, help);

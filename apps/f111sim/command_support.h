@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "f111/common/error.h"
+#include "f111/database/aircraft_database.h"
 #include "f111/io/run_folder.h"
 
 // What every f111sim subcommand does the same way: owning its options,
@@ -55,7 +56,16 @@ Command<Options> add_command(CLI::App& parent, int* exit_status, std::string nam
 }
 
 inline constexpr const char* kShippedDataDirHelp =
-    "Folder holding database/ (default: the shipped data)";
+    "Folder holding database/ (default: the shipped data, else the built-in database)";
+
+// With no --data-dir: `variant` from the shipped data folder if one is found,
+// else the built-in database, with a note on stderr saying so (and where the
+// data was looked for); with one: its files.
+AircraftDatabase load_database_for(const std::string& command, const std::string& data_dir,
+                                   const std::string& variant);
+
+// The note above, for a database loaded elsewhere (a scenario's plan).
+void note_database_source(const std::string& command, const AircraftDatabase& database);
 
 // --data-dir: where database/ is; the string stays empty unless given.
 CLI::Option* add_data_dir_option(CLI::App& app, std::string& data_dir,

@@ -160,7 +160,7 @@ AircraftState steady_rates(const TrimSummary& trim) {
 
 int run_linearize(const LinearizeOptionsCli& cli) {
   const TrimCondition condition = make_trim_condition(cli.condition, "linearize");
-  const AircraftModel model = make_trim_model(cli.condition);
+  const AircraftModel model = make_trim_model(cli.condition, "linearize");
   const TrimSummary trim = f111::trim(model, condition);
   if (!trim.converged()) {
     if (cli.json) {

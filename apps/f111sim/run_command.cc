@@ -263,6 +263,7 @@ int run(const RunOptions& options) {
   apply_gains_option(options.gains, scenario);
   const std::filesystem::path out_dir = options.out_dir;
   FlightPlan plan = make_flight_plan(scenario, options.data_dir);
+  note_database_source("run", *plan.database);
   check_acmi_option(options.acmi, out_dir, options.scenario);
   const std::unique_ptr<FlightGearStream> flightgear =
       open_flightgear(options.flightgear, scenario);
@@ -288,6 +289,8 @@ int run(const RunOptions& options) {
         nlohmann::json extra =
             viewer_json(pacer ? &*pacer : nullptr, flightgear.get(), options.flightgear);
         extra["command"] = options.command_line;
+        // The folder the tables were read from, or "built-in" (docs/cli.md).
+        extra["database_source"] = plan.database->source();
         if (!console.lost().empty()) extra["console_lost"] = console.lost();
         write_summary(out_dir / "summary.json", flown, scenario.raw, extra);
         return flown;

@@ -26,7 +26,7 @@ struct TrimOptionsCli {
 
 int run_trim(const TrimOptionsCli& cli) {
   const TrimCondition condition = make_trim_condition(cli.condition, "trim");
-  const AircraftModel model = make_trim_model(cli.condition);
+  const AircraftModel model = make_trim_model(cli.condition, "trim");
   const TrimSummary summary = trim(model, condition);
 
   if (cli.json) {
@@ -75,11 +75,9 @@ void add_trim_condition_options(CLI::App& cmd, TrimConditionCli& cli) {
   pullup->excludes(sideslip)->excludes(gamma);
 }
 
-AircraftModel make_trim_model(const TrimConditionCli& cli) {
-  const std::filesystem::path data_dir =
-      cli.data_dir.empty() ? default_data_dir() : std::filesystem::path(cli.data_dir);
+AircraftModel make_trim_model(const TrimConditionCli& cli, const std::string& command) {
   auto database = std::make_shared<const AircraftDatabase>(
-      AircraftDatabase::load(data_dir / "database", cli.database));
+      load_database_for(command, cli.data_dir, cli.database));
   AircraftConfig config;
   config.sweep_deg = cli.sweep_deg;
   config.weapons_drag_index = cli.drag_index;

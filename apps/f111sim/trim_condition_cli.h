@@ -31,8 +31,9 @@ struct TrimConditionCli {
 
 void add_trim_condition_options(CLI::App& cmd, TrimConditionCli& cli);
 
-// The model the options describe (database loaded, sweep and drag set).
-AircraftModel make_trim_model(const TrimConditionCli& cli);
+// The model the options describe (database loaded, sweep and drag set);
+// `command` names the subcommand in the note on the built-in database.
+AircraftModel make_trim_model(const TrimConditionCli& cli, const std::string& command);
 
 // The trim condition; throws CLI::ValidationError when the speed is missing.
 TrimCondition make_trim_condition(const TrimConditionCli& cli, const std::string& command);

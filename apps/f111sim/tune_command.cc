@@ -283,8 +283,6 @@ std::vector<ConditionResult> read_shards(const std::filesystem::path& dir,
 
 int run_tune(const TuneCommandOptions& c) {
   const TuneOptions options = tune_options(c);
-  const std::filesystem::path data =
-      c.data_dir.empty() ? default_data_dir() : std::filesystem::path(c.data_dir);
   const std::filesystem::path out = c.out_dir;
   const std::string command =
       fmt::format("f111sim tune --database {} --grid {} --evaluations {} --activity-limit {:g}",
@@ -294,8 +292,8 @@ int run_tune(const TuneCommandOptions& c) {
   if (c.merge) {
     summary.conditions = read_shards(out, options);
   } else {
-    const auto database = std::make_shared<const AircraftDatabase>(
-        AircraftDatabase::load(data / "database", c.database));
+    const auto database =
+        std::make_shared<const AircraftDatabase>(load_database_for("tune", c.data_dir, c.database));
     check_output_dir("--out", out);
     summary = tune_gains(database, options, c.quiet ? TuneProgress{} : TuneProgress(progress_bar));
     if (options.shard_count > 1) {

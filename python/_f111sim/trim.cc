@@ -95,18 +95,25 @@ void bind_database(py::module_& module) {
       .def_readonly("variant", &LoadedDatabase::variant)
       .def_property_readonly("data_dir",
                              [](const LoadedDatabase& d) { return d.data_dir.string(); })
+      .def_property_readonly(
+          "source", [](const LoadedDatabase& d) { return d.database->source(); },
+          "The folder the tables were read from, or \"built-in\" (no data folder found).")
       .def("__repr__", [](const LoadedDatabase& d) {
         return "f111sim.Database(" + std::string(py::repr(py::str(d.variant))) +
-               ", data_dir=" + std::string(py::repr(py::str(d.data_dir.string()))) + ")";
+               ", data_dir=" + std::string(py::repr(py::str(d.data_dir.string()))) +
+               ", source=" + std::string(py::repr(py::str(d.database->source()))) + ")";
       });
 }
 
 }  // namespace
 
 LoadedDatabase load_database(const std::string& variant, const std::filesystem::path& data_dir) {
-  const std::filesystem::path folder = data_dir.empty() ? default_data_dir() : data_dir;
+  // No folder named or found: the built-in database (Database.source says so).
+  const std::filesystem::path folder =
+      data_dir.empty() ? find_data_dir().value_or(std::filesystem::path{}) : data_dir;
   auto database = std::make_shared<const AircraftDatabase>(
-      AircraftDatabase::load(folder / "database", variant));
+      folder.empty() ? AircraftDatabase::builtin(variant)
+                     : AircraftDatabase::load(folder / "database", variant));
   return {std::move(database), variant, folder};
 }
 

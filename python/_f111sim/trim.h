@@ -17,10 +17,11 @@ namespace f111::python {
 struct LoadedDatabase {
   std::shared_ptr<const AircraftDatabase> database;
   std::string variant;
-  std::filesystem::path data_dir;  // the folder holding database/
+  std::filesystem::path data_dir;  // the folder holding database/; empty: built-in
 };
 
-// Loads `variant` from data_dir/database (default_data_dir() when empty).
+// Loads `variant` from data_dir/database; when empty, from the shipped data
+// folder if one is found (find_data_dir), else the built-in database.
 LoadedDatabase load_database(const std::string& variant, const std::filesystem::path& data_dir);
 
 struct TrimmedAircraft {

@@ -42,9 +42,11 @@ struct PreparedCase {
   DatabaseKey database;
 };
 
+// Empty: no data folder named or found, the built-in database is flown.
 std::filesystem::path data_folder(const Scenario& scenario, const BatchOptions& options) {
   if (!options.data_dir.empty()) return options.data_dir;
-  return scenario.aircraft.data_dir.empty() ? default_data_dir() : scenario.aircraft.data_dir;
+  if (!scenario.aircraft.data_dir.empty()) return scenario.aircraft.data_dir;
+  return find_data_dir().value_or(std::filesystem::path{});
 }
 
 PreparedCase prepare(const BatchCase& c, const Matrix& matrix, const BatchOptions& options) {
@@ -67,8 +69,11 @@ Databases load_databases(const std::vector<PreparedCase>& prepared,
   for (const PreparedCase& p : prepared) {
     if (!p.scenario || databases.count(p.database) || load_errors.count(p.database)) continue;
     try {
-      databases[p.database] = std::make_shared<const AircraftDatabase>(AircraftDatabase::load(
-          std::filesystem::path(p.database.first) / "database", p.database.second));
+      const auto& [folder, variant] = p.database;
+      databases[p.database] = std::make_shared<const AircraftDatabase>(
+          folder.empty()
+              ? AircraftDatabase::builtin(variant)
+              : AircraftDatabase::load(std::filesystem::path(folder) / "database", variant));
     } catch (const std::exception& error) {
       load_errors[p.database] = fmt::format("database not loaded: {}", error.what());
     }

@@ -1,5 +1,7 @@
 #include "f111/scenario/scenario_flight.h"
 
+#include <optional>
+
 #include "f111/common/data_path.h"
 #include "f111/common/error.h"
 #include "f111/database/aircraft_database.h"
@@ -9,20 +11,26 @@ namespace f111 {
 
 namespace {
 
-// The command line's folder, else the scenario's, else the shipped data.
-std::filesystem::path data_folder(const Scenario& scenario, const std::filesystem::path& data_dir) {
+// The command line's folder, else the scenario's, else the shipped data if a
+// data folder is found (nullopt: none is, and the built-in database is flown).
+std::optional<std::filesystem::path> data_folder(const Scenario& scenario,
+                                                 const std::filesystem::path& data_dir) {
   if (!data_dir.empty()) {
     return data_dir;
   }
-  return scenario.aircraft.data_dir.empty() ? default_data_dir() : scenario.aircraft.data_dir;
+  if (!scenario.aircraft.data_dir.empty()) {
+    return scenario.aircraft.data_dir;
+  }
+  return find_data_dir();
 }
 
-// The same where a database came loaded: no data folder found is no
-// folder (the gain schedule then resolves without one).
+// The same where a database came loaded: no data folder found (or an
+// F111_DATA_DIR naming none) is no folder; the gain schedule then resolves
+// without one.
 std::filesystem::path data_folder_if_any(const Scenario& scenario,
                                          const std::filesystem::path& data_dir) {
   try {
-    return data_folder(scenario, data_dir);
+    return data_folder(scenario, data_dir).value_or(std::filesystem::path{});
   } catch (const InputError&) {
     return {};
   }
@@ -31,11 +39,13 @@ std::filesystem::path data_folder_if_any(const Scenario& scenario,
 }  // namespace
 
 FlightPlan make_flight_plan(const Scenario& scenario, const std::filesystem::path& data_dir) {
-  const std::filesystem::path folder = data_folder(scenario, data_dir);
+  const std::optional<std::filesystem::path> folder = data_folder(scenario, data_dir);
+  const std::string& variant = scenario.aircraft.database;
   return make_flight_plan(scenario,
-                          std::make_shared<const AircraftDatabase>(AircraftDatabase::load(
-                              folder / "database", scenario.aircraft.database)),
-                          folder);
+                          std::make_shared<const AircraftDatabase>(
+                              folder ? AircraftDatabase::load(*folder / "database", variant)
+                                     : AircraftDatabase::builtin(variant)),
+                          folder.value_or(std::filesystem::path{}));
 }
 
 FlightPlan make_flight_plan(const Scenario& scenario,

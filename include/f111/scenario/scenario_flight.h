@@ -13,9 +13,11 @@
 namespace f111 {
 
 // `data_dir` holds database/ (and gains/, for the scenario's
-// "controller_gains"); when empty, the scenario's data_dir, else
-// default_data_dir(). Throws InputError for an unknown database variant,
-// unreadable files or a gain schedule that cannot be read.
+// "controller_gains"); when empty, the scenario's data_dir, else the shipped
+// data folder if one is found (find_data_dir), else the built-in database
+// (AircraftDatabase::builtin; plan.database->is_builtin() says so). Throws
+// InputError for an unknown database variant, unreadable files or a gain
+// schedule that cannot be read.
 FlightPlan make_flight_plan(const Scenario& scenario, const std::filesystem::path& data_dir = {});
 
 // The same with a database already loaded (shared read-only, e.g. by the
