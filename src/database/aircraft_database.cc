@@ -491,13 +491,6 @@ AircraftDatabase AircraftDatabase::load(const std::filesystem::path& directory,
   return database;
 }
 
-AircraftDatabase load_default_database(std::string_view variant) {
-  if (const std::optional<std::filesystem::path> data_dir = find_data_dir()) {
-    return AircraftDatabase::load(*data_dir / "database", variant);
-  }
-  return AircraftDatabase::builtin(variant);
-}
-
 SweptDatabase AircraftDatabase::prepare(double sweep_deg) const {
   SweptDatabase view;
   view.sweep_deg_ = sweep_deg;

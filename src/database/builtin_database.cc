@@ -1,10 +1,15 @@
 // AircraftDatabase::builtin: the shipped tables embedded in the library at
 // build time (cmake/builtin_database.cmake), decoded as the binary files
-// beside the JSON are (table_binary.h).
+// beside the JSON are (table_binary.h). Everything that refers to the blobs
+// is in this file, so that a static program that never asks for the
+// built-in database does not link their 4.4 MB.
 #include <algorithm>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
+#include "f111/common/data_path.h"
 #include "f111/common/error.h"
 #include "f111/database/aircraft_database.h"
 #include "f111/database/table_binary.h"
@@ -54,6 +59,13 @@ AircraftDatabase AircraftDatabase::builtin(std::string_view name) {
              "mass_properties.json"));
   database.source_ = std::string(kBuiltinDatabaseSource);
   return database;
+}
+
+AircraftDatabase load_default_database(std::string_view variant) {
+  if (const std::optional<std::filesystem::path> data_dir = find_data_dir()) {
+    return AircraftDatabase::load(*data_dir / "database", variant);
+  }
+  return AircraftDatabase::builtin(variant);
 }
 
 }  // namespace f111
