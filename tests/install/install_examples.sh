@@ -2,8 +2,9 @@
 # Installs the build to a temporary prefix, MOVES the prefix, then - with the
 # source and build trees out of reach - builds every CMake project in
 # examples/ against the moved prefix and runs it, runs the installed app,
-# checks the data look-up error of a binary outside any prefix, and builds a
-# one-file consumer with pkg-config. Any failing step fails the test (set -e,
+# checks that no installed file names either tree, that a binary outside any
+# prefix falls back to the built-in database (and that a bad F111_DATA_DIR is
+# an error), and builds one-file consumers with pkg-config. Any failing step fails the test (set -e,
 # and every program's exit status is checked).
 #   install_examples.sh <build dir> <source dir>
 # The trees are hidden with `unshare -m` and a tmpfs mounted over each (needs
@@ -27,7 +28,7 @@ echo "installed to $work/staging, moved to $work/prefix"
 
 # Everything the hidden run needs is copied out of the trees first.
 cp -r "$source_dir/examples" "$work/examples"
-cp "$here/run_installed.sh" "$here/pkgconfig_consumer.cc" "$work/"
+cp "$here/run_installed.sh" "$here/pkgconfig_consumer.cc" "$here/check_no_tree_paths.py" "$work/"
 
 # F111_INSTALL_TEST_HIDE=strace forces the fallback (to test it where
 # unshare works).

@@ -40,6 +40,10 @@ for item in ${core_links//;/ }; do
     fail "$item is a usage requirement of f111sim::core" ;; esac
 done
 
+echo "== no installed file names the source or the build tree"
+python3 "$work/check_no_tree_paths.py" "$prefix" "$source_dir" "$build_dir" ||
+  fail "an installed file names the source or the build tree"
+
 check_app() {
   echo "== installed app"
   run "$prefix/bin/f111sim" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 ||
@@ -51,14 +55,26 @@ check_app() {
   mkdir -p "$work/elsewhere/bin" "$work/elsewhere/lib"
   cp "$prefix/bin/f111sim" "$work/elsewhere/bin/"
   cp -P "$prefix"/lib/libf111sim*.so* "$work/elsewhere/lib/" 2> /dev/null || true
-  status=0
+  # No data folder: the built-in database, said on stderr with the paths tried.
   run "$work/elsewhere/bin/f111sim" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 \
-    --altitude-ft 400 || status=$?
-  [ "$status" = 2 ] || fail "expected exit status 2 without data, got $status"
+    --altitude-ft 400 || fail "the app without data exited with status $?"
+  grep -q 'using the built-in database "windtunnel"' "$work/run.log" ||
+    fail "the app did not say it used the built-in database"
+  grep -q "$work/elsewhere/share/f111sim" "$work/run.log" || fail "the note does not list the paths tried"
+  grep "Alpha (deg)" "$work/run.log" > "$work/alpha-builtin.txt"
+  # ... the same trim as the prefix's files give.
+  run "$prefix/bin/f111sim" trim --mass-kg 30000 --sweep-deg 26 --mach 0.7 --altitude-ft 400 > /dev/null
+  grep "Alpha (deg)" "$work/run.log" | cmp -s - "$work/alpha-builtin.txt" ||
+    fail "the built-in database trims differently from the installed files"
+  # A bad F111_DATA_DIR is an error naming it, not a silent fallback.
+  status=0
+  F111_DATA_DIR="$work/nonexistent" run "$work/elsewhere/bin/f111sim" trim --mass-kg 30000 \
+    --sweep-deg 26 --mach 0.7 --altitude-ft 400 || status=$?
+  [ "$status" = 2 ] || fail "expected exit status 2 with a bad F111_DATA_DIR, got $status"
   grep -q "F111_DATA_DIR" "$work/run.log" || fail "the message does not name F111_DATA_DIR"
-  grep -q "$work/elsewhere/share/f111sim" "$work/run.log" || fail "the message does not list the paths tried"
   F111_DATA_DIR="$prefix/share/f111sim" run "$work/elsewhere/bin/f111sim" trim --mass-kg 30000 \
     --sweep-deg 26 --mach 0.7 --altitude-ft 400 || fail "F111_DATA_DIR was not honoured"
+  grep -q "built-in" "$work/run.log" && fail "F111_DATA_DIR given, yet the built-in database was used"
   # A shared library finds the data relative to itself (dladdr), whichever
   # executable loads it.
   if compgen -G "$prefix/lib/libf111sim_core.so*" > /dev/null; then
@@ -84,10 +100,19 @@ for project in "$work"/examples/*/CMakeLists.txt; do
   examples=$((examples + 1))
 done
 [ "$examples" -ge 3 ] || fail "only $examples example projects found"
+# A static program links the built-in database's 4.4 MB only if it asks for it.
+if [ -f "$prefix/lib/libf111sim_core.a" ]; then
+  nm "$work/build-builtin_database/builtin_database" | grep -q f111_builtin_aero_windtunnel_begin ||
+    fail "builtin_database does not hold the built-in database"
+  ! nm "$work/build-trim_and_print/trim_and_print" | grep -q f111_builtin_ ||
+    fail "trim_and_print, which loads files, links the built-in database"
+  echo "the built-in database is linked into builtin_database only, not into trim_and_print"
+fi
 
 # The installed app (if built) finds the data relative to itself; a copy
-# outside any prefix gets an InputError listing the paths tried (exit 2, no
-# abort), and then F111_DATA_DIR names the data.
+# outside any prefix uses the built-in database and says so, listing the
+# paths tried; a bad F111_DATA_DIR is an InputError (exit 2, no abort), a
+# good one names the data.
 if [ -x "$prefix/bin/f111sim" ]; then
   check_app
 else
