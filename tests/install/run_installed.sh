@@ -9,6 +9,12 @@ unset F111_DATA_DIR
 
 fail() { echo "FAILED: $*"; exit 1; }
 
+# The working folder may lie in a hidden tree; Debian's python3 (a pyenv shim
+# on PATH would look for its settings there).
+cd "$work"
+python=python3
+[ -x /usr/bin/python3 ] && python=/usr/bin/python3
+
 if [ "$mode" = hidden ]; then
   [ -z "$(ls -A "$source_dir")" ] || fail "$source_dir is still visible"
   [ ! -d "$build_dir" ] || [ -z "$(ls -A "$build_dir")" ] || fail "$build_dir is still visible"
@@ -29,19 +35,21 @@ run() {
   return "$status"
 }
 
-# The core's link interface: Eigen, and fmt/nlohmann_json as link-only
-# dependencies of the static library; never OpenMP.
-core_links="$(grep -A3 'set_target_properties(f111sim::core' "$prefix"/lib*/cmake/f111sim/f111simTargets.cmake |
+# The core's link interface: Eigen, and fmt as a link-only dependency of
+# the static library; never OpenMP, never nlohmann_json (header-only, so a
+# core consumer need not have it).
+core_links="$(grep -A3 'set_target_properties(f111sim::core' "$prefix"/lib*/cmake/f111sim/f111sim-core-targets.cmake |
   sed -n 's/.*INTERFACE_LINK_LIBRARIES "\(.*\)".*/\1/p')"
 echo "f111sim::core INTERFACE_LINK_LIBRARIES: $core_links"
 case "$core_links" in *OpenMP*) fail "OpenMP is in f111sim::core's link interface" ;; esac
+case "$core_links" in *nlohmann*) fail "nlohmann_json is in f111sim::core's link interface" ;; esac
 for item in ${core_links//;/ }; do
   case "$item" in *fmt* | *nlohmann*) [[ "$item" == '\$<LINK_ONLY:'* || "$item" == '$<LINK_ONLY:'* ]] ||
     fail "$item is a usage requirement of f111sim::core" ;; esac
 done
 
 echo "== no installed file names the source or the build tree"
-python3 "$work/check_no_tree_paths.py" "$prefix" "$source_dir" "$build_dir" ||
+"$python" "$work/check_no_tree_paths.py" "$prefix" "$source_dir" "$build_dir" ||
   fail "an installed file names the source or the build tree"
 
 check_app() {
@@ -102,9 +110,12 @@ done
 [ "$examples" -ge 3 ] || fail "only $examples example projects found"
 # A static program links the built-in database's 4.4 MB only if it asks for it.
 if [ -f "$prefix/lib/libf111sim_core.a" ]; then
-  nm "$work/build-builtin_database/builtin_database" | grep -q f111_builtin_aero_windtunnel_begin ||
+  # (nm's output saved first: grep -q would end the pipe early under pipefail)
+  nm "$work/build-builtin_database/builtin_database" > "$work/nm-builtin.txt"
+  nm "$work/build-trim_and_print/trim_and_print" > "$work/nm-trim.txt"
+  grep -q f111_builtin_aero_windtunnel_begin "$work/nm-builtin.txt" ||
     fail "builtin_database does not hold the built-in database"
-  ! nm "$work/build-trim_and_print/trim_and_print" | grep -q f111_builtin_ ||
+  ! grep -q f111_builtin_ "$work/nm-trim.txt" ||
     fail "trim_and_print, which loads files, links the built-in database"
   echo "the built-in database is linked into builtin_database only, not into trim_and_print"
 fi

@@ -8,6 +8,12 @@ unset F111_DATA_DIR LD_LIBRARY_PATH
 
 fail() { echo "FAILED: $*"; exit 1; }
 
+# The working folder may lie in a hidden tree; Debian's python3 (a pyenv shim
+# on PATH would look for its settings there).
+cd "$work"
+python=python3
+[ -x /usr/bin/python3 ] && python=/usr/bin/python3
+
 if [ "$mode" = hidden ]; then
   for tree in "$source_dir" "$main_build" "$shared_build"; do
     [ ! -d "$tree" ] || [ -z "$(ls -A "$tree")" ] || fail "$tree is still visible"
@@ -33,7 +39,10 @@ run() {
 # Whether a log holds the text, CMake's line wrapping undone.
 log_has() { tr -s ' \n' '  ' < "$1" | grep -qF -- "$2"; }
 
-dynamic() { readelf -d "$1" | sed -n "s/.*($2) *[^[]*\[\(.*\)\]/\1/p"; }
+dynamic() {
+  readelf -d "$1" > "$work/readelf.txt"
+  sed -n "s/.*($2) *[^[]*\[\(.*\)\]/\1/p" "$work/readelf.txt"
+}
 
 echo "== SONAMEs and RUNPATHs"
 version="$(sed -n 's/^set(PACKAGE_VERSION "\(.*\)")$/\1/p' "$prefix"/lib/cmake/f111sim/f111simConfigVersion.cmake)"
@@ -57,7 +66,7 @@ dynamic "$prefix/bin/f111sim" NEEDED | grep -qx "libf111sim.so.$soversion" ||
   fail "bin/f111sim does not need libf111sim.so.$soversion"
 
 echo "== no installed file names a tree"
-python3 "$work/check_no_tree_paths.py" "$prefix" "$source_dir" "$main_build" "$shared_build" ||
+"$python" "$work/check_no_tree_paths.py" "$prefix" "$source_dir" "$main_build" "$shared_build" ||
   fail "an installed file names the source or a build tree"
 
 echo "== pkg-config: a shared core needs no -lfmt"
