@@ -115,6 +115,8 @@ FlownRun fly_scenario(const RunArguments& arguments, InterruptPoll& poll) {
   const FlightSummary summary = fly(plan, *observer);
   nlohmann::json summary_json = to_json(summary, scenario.raw);
   summary_json["command"] = kPythonCommand;
+  // As the CLI's: the folder the tables were read from, or "built-in".
+  summary_json["database_source"] = plan.database->source();
   if (!arguments.out_dir.empty()) write_summary(arguments.out_dir / "summary.json", summary_json);
   return {std::move(summary_json), std::move(observer)};
 }

@@ -47,9 +47,10 @@ struct DatabaseFiles {
 // allowed variants for any other name.
 DatabaseFiles database_files(const std::filesystem::path& directory, std::string_view variant);
 
-// default_data_dir() / "database" (common/data_path.h: F111_DATA_DIR, the
-// installed copy relative to the library, the source tree for build-tree
-// binaries); throws InputError listing the paths tried if none is found.
+// default_data_dir() / "database" (common/data_path.h: F111_DATA_DIR, else
+// share/f111sim relative to the library or the executable, as laid out in an
+// install and in the build tree); throws InputError listing the paths tried
+// if none is found (load_default_database falls back to builtin instead).
 std::filesystem::path default_database_directory();
 
 // The point the aerodynamic moments are referred to, from Table 2's datum
