@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <system_error>
 
-#include "f111/build_config.h"
+#include "f111/common/data_path.h"
 #include "f111/common/output_file.h"
 #include "f111sim_doc_paths.h"
 
@@ -40,12 +40,6 @@ std::filesystem::path existing_or_empty(const std::filesystem::path& path) {
   return std::filesystem::exists(path, error) ? path.lexically_normal() : std::filesystem::path{};
 }
 
-bool inside(const std::filesystem::path& file, const std::filesystem::path& folder) {
-  const auto [folder_end, file_it] =
-      std::mismatch(folder.begin(), folder.end(), file.begin(), file.end());
-  return !folder.empty() && folder_end == folder.end();
-}
-
 }  // namespace
 
 std::string doc_reference(const std::string& name) {
@@ -54,15 +48,11 @@ std::string doc_reference(const std::string& name) {
   if (!error) {
     const std::filesystem::path installed =
         existing_or_empty(executable.parent_path() / doc_paths::kRelativeToBinDir / name);
+    // The build tree is laid out as an install (share/doc/f111sim links to
+    // the checkout's docs/, cmake/docs.cmake), so one look-up serves both
+    // and no tree path is compiled in.
     if (!installed.empty()) {
       return installed.string();
-    }
-    if (inside(executable, build_config::kBuildDir)) {
-      const std::filesystem::path checkout =
-          existing_or_empty(std::filesystem::path(doc_paths::kSourceDocDir) / name);
-      if (!checkout.empty()) {
-        return checkout.string();
-      }
     }
   }
   return "share/doc/f111sim/" + name + " of the f111sim installation; man f111sim";
@@ -133,6 +123,28 @@ std::string join_command_line(int argc, char** argv) {
 }
 
 int stop_signal() { return g_stop_signal; }
+
+AircraftDatabase load_database_for(const std::string& command, const std::string& data_dir,
+                                   const std::string& variant) {
+  if (!data_dir.empty()) {
+    return AircraftDatabase::load(std::filesystem::path(data_dir) / "database", variant);
+  }
+  AircraftDatabase database = load_default_database(variant);
+  note_database_source(command, database);
+  return database;
+}
+
+void note_database_source(const std::string& command, const AircraftDatabase& database) {
+  if (!database.is_builtin()) return;
+  std::string tried;
+  for (const std::filesystem::path& candidate : data_dir_candidates()) {
+    tried += (tried.empty() ? "" : ", ") + candidate.string();
+  }
+  fmt::print(stderr,
+             "f111sim {}: no data folder found (tried {}); using the built-in database \"{}\" "
+             "(set F111_DATA_DIR or --data-dir to use files)\n",
+             command, tried.empty() ? "(none)" : tried, database.variant());
+}
 
 CLI::Option* add_data_dir_option(CLI::App& app, std::string& data_dir, const std::string& help) {
   return app.add_option("--data-dir", data_dir, help);

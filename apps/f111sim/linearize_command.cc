@@ -69,7 +69,7 @@ std::string modes_text(const std::vector<ModeSummary>& modes, const FlyingQualit
 
 int run_linearize(const LinearizeOptionsCli& cli) {
   const TrimCondition condition = make_trim_condition(cli.condition, "linearize");
-  const AircraftModel model = make_trim_model(cli.condition);
+  const AircraftModel model = make_trim_model(cli.condition, "linearize");
   const TrimSummary trim = f111::trim(model, condition);
   if (!trim.converged()) {
     if (cli.json) {

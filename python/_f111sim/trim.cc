@@ -147,15 +147,20 @@ void bind_database(py::module_& module) {
              return load_database(variant, folder);
            }),
            py::arg("variant") = "windtunnel", py::arg("data_dir") = py::none(),
-           "Loads database/<variant> tables from data_dir (default: the shipped data).")
+           "Loads database/<variant> tables from data_dir (default: the shipped data, or the "
+           "built-in copy when no data folder is found).")
       .def_readonly("variant", &LoadedDatabase::variant,
                     "The variant name (\"windtunnel\", \"flighttest\").")
       .def_property_readonly(
           "data_dir", [](const LoadedDatabase& d) { return d.data_dir.string(); },
-          "The folder holding database/ it was read from.")
+          "The folder holding database/ it was read from (empty for the built-in copy).")
+      .def_property_readonly(
+          "source", [](const LoadedDatabase& d) { return d.database->source(); },
+          "The folder the tables were read from, or \"built-in\" (no data folder found).")
       .def("__repr__", [](const LoadedDatabase& d) {
         return "f111sim.Database(" + std::string(py::repr(py::str(d.variant))) +
-               ", data_dir=" + std::string(py::repr(py::str(d.data_dir.string()))) + ")";
+               ", data_dir=" + std::string(py::repr(py::str(d.data_dir.string()))) +
+               ", source=" + std::string(py::repr(py::str(d.database->source()))) + ")";
       });
 }
 
@@ -197,9 +202,12 @@ TrimArguments read_trim_arguments(const std::string& function, const py::dict& a
 }
 
 LoadedDatabase load_database(const std::string& variant, const std::filesystem::path& data_dir) {
-  const std::filesystem::path folder = data_dir.empty() ? default_data_dir() : data_dir;
+  // No folder named or found: the built-in database (Database.source says so).
+  const std::filesystem::path folder =
+      data_dir.empty() ? find_data_dir().value_or(std::filesystem::path{}) : data_dir;
   auto database = std::make_shared<const AircraftDatabase>(
-      AircraftDatabase::load(folder / "database", variant));
+      folder.empty() ? AircraftDatabase::builtin(variant)
+                     : AircraftDatabase::load(folder / "database", variant));
   return {std::move(database), variant, folder};
 }
 
