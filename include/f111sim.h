@@ -152,7 +152,8 @@ F111SIM_API const char* f111sim_trim_status_name(int status);
 
 /* The aircraft database: variant ("windtunnel", "flighttest") from
  * data_dir/database/. data_dir NULL or "" means the library's look-up
- * (F111_DATA_DIR, then the installed share/f111sim; docs/embedding.md). */
+ * (F111_DATA_DIR, then the installed share/f111sim; docs/embedding.md),
+ * and the copy built into the library when no data folder is found. */
 F111SIM_API int f111sim_database_load(const char* data_dir, const char* variant,
                                       f111sim_database** out);
 F111SIM_API void f111sim_database_free(f111sim_database* database);

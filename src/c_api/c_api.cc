@@ -10,7 +10,6 @@
 #include <utility>
 
 #include "c_api_internal.h"
-#include "f111/common/data_path.h"
 #include "f111/common/units.h"
 #include "f111/scenario/scenario.h"
 #include "f111/scenario/scenario_flight.h"
@@ -268,12 +267,12 @@ int f111sim_database_load(const char* data_dir, const char* variant, f111sim_dat
     require(out, "f111sim_database_load", "out");
     *out = nullptr;
     require(variant, "f111sim_database_load", "variant");
-    const std::filesystem::path folder = (data_dir == nullptr || *data_dir == '\0')
-                                             ? f111::default_data_dir()
-                                             : std::filesystem::path(data_dir);
+    const bool named = data_dir != nullptr && *data_dir != '\0';
     auto handle = std::make_unique<f111sim_database>();
+    // No folder named: the look-up, else the built-in copy (issue 28).
     handle->database = std::make_shared<const f111::AircraftDatabase>(
-        f111::AircraftDatabase::load(folder / "database", variant));
+        named ? f111::AircraftDatabase::load(std::filesystem::path(data_dir) / "database", variant)
+              : f111::load_default_database(variant));
     handle->variant = variant;
     *out = handle.release();
     return F111SIM_OK;

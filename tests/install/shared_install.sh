@@ -30,7 +30,7 @@ cmake -S "$source_dir" -B "$shared_build" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHA
   -DF111_WERROR=ON -DF111_BUILD_TESTS=OFF -DF111_BUILD_BENCHMARKS=OFF -DF111_BUILD_PYTHON=OFF \
   "${launcher_option[@]}" > "$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
 cmake --build "$shared_build" -j "${F111_JOBS:-$(nproc)}" --target f111sim_core f111sim f111sim_tune \
-  f111sim_app f111sim_c f111sim_c_static f111sim_fmu_archive > "$work/build.log" 2>&1 ||
+  f111sim_app f111sim_manpage f111sim_c f111sim_c_static f111sim_fmu_archive > "$work/build.log" 2>&1 ||
   { tail -50 "$work/build.log"; exit 1; }
 echo "shared tree configured and built in $((SECONDS - started)) s"
 
