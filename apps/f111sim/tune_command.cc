@@ -182,24 +182,15 @@ ConditionResult condition_from(const json& j) {
 }
 
 json options_json(const TuneOptions& o) {
-  return {
-      {"database", o.database},
-      {"sweeps_deg", o.sweeps_deg},
-      {"machs", o.machs},
-      {"altitudes_ft", o.altitudes_ft},
-      {"masses_kg", o.masses_kg},
-      {"max_evaluations", o.max_evaluations},
-      {"turbulence_activity_limit", o.turbulence_activity_limit},
-      {"smoothing", o.smoothing},
-      {"structure",
-       {{"turn_stick_feedforward", o.structure.turn_stick_feedforward},
-        {"turn_feedforward_lead_s", o.structure.turn_feedforward_lead_s},
-        {"turn_normal_accel_margin_g", o.structure.turn_normal_accel_margin_g},
-        {"climb_feedforward", o.structure.climb_feedforward},
-        {"climb_angle_reference", o.structure.climb_angle_reference},
-        {"normal_accel_limit_feedback", o.structure.normal_accel_limit_feedback},
-        {"climb_thrust_feedforward", o.structure.climb_thrust_feedforward},
-        {"bank_integrate_near_reference_only", o.structure.bank_integrate_near_reference_only}}}};
+  return {{"database", o.database},
+          {"sweeps_deg", o.sweeps_deg},
+          {"machs", o.machs},
+          {"altitudes_ft", o.altitudes_ft},
+          {"masses_kg", o.masses_kg},
+          {"max_evaluations", o.max_evaluations},
+          {"turbulence_activity_limit", o.turbulence_activity_limit},
+          {"smoothing", o.smoothing},
+          {"structure", gain_schedule_structure_json(o.structure)}};
 }
 
 std::string gains_csv(const std::vector<ConditionResult>& results) {

@@ -215,6 +215,17 @@ GainSchedule load_gain_schedule(const std::filesystem::path& file) {
   return parse_gain_schedule(text, file.string());
 }
 
+json gain_schedule_structure_json(const GainScheduleStructure& structure) {
+  json out = json::object();
+  for (const StructureKey& key : kStructureKeys) {
+    out[std::string(key.key)] = structure.*(key.member);
+  }
+  for (const NumberKey& key : kNumberKeys) {
+    out[std::string(key.key)] = structure.*(key.member);
+  }
+  return out;
+}
+
 TableSet gain_schedule_tables(const GainSchedule& schedule, const json& tuning) {
   TableSet set;
   set.set_variant(schedule.identity.name);
@@ -224,15 +235,9 @@ TableSet gain_schedule_tables(const GainSchedule& schedule, const json& tuning) 
                          : "f111sim tune (docs/gain_schedules.md)");
   json metadata = {{"gain_schedule", kGainScheduleFileVersion},
                    {"form", schedule.form == GainScheduleForm::kTable6 ? kTable6Form : kGridForm},
-                   {"structure", json::object()}};
+                   {"structure", gain_schedule_structure_json(schedule.structure)}};
   if (!schedule.plant.empty()) {
     metadata["plant"] = schedule.plant;
-  }
-  for (const StructureKey& key : kStructureKeys) {
-    metadata["structure"][std::string(key.key)] = schedule.structure.*(key.member);
-  }
-  for (const NumberKey& key : kNumberKeys) {
-    metadata["structure"][std::string(key.key)] = schedule.structure.*(key.member);
   }
   if (!tuning.empty()) {
     metadata["tuning"] = tuning;

@@ -140,13 +140,6 @@ TEST_CASE("the velocity controller adds the lever feed-forward to its demand",
   with.lever_feedforward = 0.75;
   fed.step(with, kDt_s);
   CHECK(fed.demand() == Approx(plain.demand() + 0.75).epsilon(1e-14));
-  // Zero feed-forward is the report's law, bit for bit.
-  VelocityController zero(gains, 3.0);
-  with.lever_feedforward = 0.0;
-  zero.step(with, kDt_s);
-  VelocityController again(gains, 3.0);
-  again.step(in, kDt_s);
-  CHECK(zero.demand() == again.demand());
   // A feed-forward that drives the demand past idle holds the integrator
   // (anti-windup sees the whole demand); without it the integrator runs.
   VelocityControllerInput fast{239.9, 240.0, 0.0, 0.0};

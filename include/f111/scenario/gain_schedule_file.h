@@ -40,6 +40,10 @@ GainSchedule parse_gain_schedule(std::string_view text, const std::string& sourc
 // Reads a file (its name, path and FNV-1a hash become the identity).
 GainSchedule load_gain_schedule(const std::filesystem::path& file);
 
+// metadata.structure of a schedule file: every structural option by its
+// key (the reader's keys), a switch as true/false, a number as itself.
+nlohmann::json gain_schedule_structure_json(const GainScheduleStructure& structure);
+
 // The file's content for a schedule, with `tuning` (the tuner's record:
 // command, conditions, metrics) in its metadata.
 TableSet gain_schedule_tables(const GainSchedule& schedule,
