@@ -34,6 +34,9 @@ struct TuneCommandOptions {
   std::vector<double> sweeps_deg, machs, altitudes_ft, masses_kg;
   int evaluations = 40;
   double activity_limit = 1.5;
+  double min_gain_margin_db = 6.0;
+  double min_phase_margin_deg = 30.0;
+  double min_cell_bank_gain_margin_db = 2.0;
   int jobs = 1;
   std::string shard;
   bool merge = false;
@@ -61,6 +64,9 @@ TuneOptions tune_options(const TuneCommandOptions& c) {
   o.database = c.database;
   o.max_evaluations = c.evaluations;
   o.turbulence_activity_limit = c.activity_limit;
+  o.min_gain_margin_db = c.min_gain_margin_db;
+  o.min_phase_margin_deg = c.min_phase_margin_deg;
+  o.min_cell_bank_gain_margin_db = c.min_cell_bank_gain_margin_db;
   o.jobs = c.jobs;
   if (!c.shard.empty()) {
     const std::size_t slash = c.shard.find('/');
@@ -80,6 +86,25 @@ TuneOptions tune_options(const TuneCommandOptions& c) {
   return o;
 }
 
+json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+double number_from(const json& j) {
+  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+}
+
+// A margin: its value; "no crossing" for +inf (nothing to cross, so no
+// limit); null for a loop not analysed (NaN).
+constexpr const char* kNoCrossing = "no crossing";
+json margin_json(double x) {
+  if (std::isinf(x)) return kNoCrossing;
+  return number_or_null(x);
+}
+double margin_from(const json& j) {
+  if (j.is_string() && j.get<std::string>() == kNoCrossing) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return number_from(j);
+}
+
 json metrics_json(const LoopMetrics& m) {
   return {{"cost", m.cost},
           {"overshoot", m.overshoot},
@@ -87,6 +112,9 @@ json metrics_json(const LoopMetrics& m) {
           {"held_std", m.held_std},
           {"normal_accel_excess_g", m.normal_accel_excess_g},
           {"turbulence_activity", m.turbulence_activity},
+          {"gain_margin_db", margin_json(m.gain_margin_db)},
+          {"phase_margin_deg", margin_json(m.phase_margin_deg)},
+          {"cell_gain_margin_db", margin_json(m.cell_gain_margin_db)},
           {"failed", m.failed}};
 }
 
@@ -98,13 +126,11 @@ LoopMetrics metrics_from(const json& j) {
   m.held_std = j.at("held_std");
   m.normal_accel_excess_g = j.at("normal_accel_excess_g");
   m.turbulence_activity = j.at("turbulence_activity");
+  m.gain_margin_db = margin_from(j.at("gain_margin_db"));
+  m.phase_margin_deg = margin_from(j.at("phase_margin_deg"));
+  m.cell_gain_margin_db = margin_from(j.at("cell_gain_margin_db"));
   m.failed = j.at("failed");
   return m;
-}
-
-json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-double number_from(const json& j) {
-  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
 }
 
 json condition_json(const ConditionResult& r) {
@@ -189,6 +215,9 @@ json options_json(const TuneOptions& o) {
           {"masses_kg", o.masses_kg},
           {"max_evaluations", o.max_evaluations},
           {"turbulence_activity_limit", o.turbulence_activity_limit},
+          {"min_gain_margin_db", o.min_gain_margin_db},
+          {"min_phase_margin_deg", o.min_phase_margin_deg},
+          {"min_cell_bank_gain_margin_db", o.min_cell_bank_gain_margin_db},
           {"smoothing", o.smoothing},
           {"structure", gain_schedule_structure_json(o.structure)}};
 }
@@ -211,14 +240,17 @@ std::string report_markdown(const TuneSummary& summary, const std::string& comma
   out += fmt::format("Command: `{}`\n\n{}\n", command, summary.BriefReport());
   out +=
       "Each loop at each condition: Table 6's gains and cost, the Ziegler–Nichols estimates of "
-      "the reaction curve (Table 5's method), and the tuned gains and cost (docs/tuning.md).\n\n";
+      "the reaction curve (Table 5's method), and the tuned gains and cost; the loop's smallest "
+      "linearised gain and phase margins, loop at a time, over the lateral stick's amplitudes "
+      "(docs/tuning.md, \"Margins\"; ∞: no crossing).\n\n";
   out +=
       "| Λ deg | M | h ft | loop | Table 6 gains | cost | Z-N | tuned gains | cost | "
-      "overshoot before → after | error before → after |\n";
-  out += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "overshoot before → after | error before → after | GM dB before → after | "
+      "PM deg before → after |\n";
+  out += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ConditionResult& c : summary.conditions) {
     if (!c.trimmed) {
-      out += fmt::format("| {:g} | {:g} | {:g} | – | {} | | | | | | |\n", c.condition.sweep_deg,
+      out += fmt::format("| {:g} | {:g} | {:g} | – | {} | | | | | | | | |\n", c.condition.sweep_deg,
                          c.condition.mach, c.condition.altitude_ft, c.reason);
       continue;
     }
@@ -226,11 +258,13 @@ std::string report_markdown(const TuneSummary& summary, const std::string& comma
       const auto& zn = l.reaction.ziegler_nichols;
       out += fmt::format(
           "| {:g} | {:g} | {:g} | {} | {:.4g}, {:.4g}, {:.4g} | {:.3g} | {:.3g}, {:.3g}, {:.3g} | "
-          "{:.4g}, {:.4g}, {:.4g} | {:.3g} | {:.2f} → {:.2f} | {:.2f} → {:.2f} |\n",
+          "{:.4g}, {:.4g}, {:.4g} | {:.3g} | {:.2f} → {:.2f} | {:.2f} → {:.2f} | {:.1f} → {:.1f} | "
+          "{:.0f} → {:.0f} |\n",
           c.condition.sweep_deg, c.condition.mach, c.condition.altitude_ft, to_string(l.loop),
           l.table6[0], l.table6[1], l.table6[2], l.before.cost, zn[0], zn[1], zn[2], l.tuned[0],
           l.tuned[1], l.tuned[2], l.after.cost, l.before.overshoot, l.after.overshoot,
-          l.before.tracking_error, l.after.tracking_error);
+          l.before.tracking_error, l.after.tracking_error, l.before.gain_margin_db,
+          l.after.gain_margin_db, l.before.phase_margin_deg, l.after.phase_margin_deg);
     }
   }
   return out;
@@ -347,6 +381,18 @@ void add_tune_command(CLI::App& parent, int* exit_status) {
                   "Bound on control activity in moderate turbulence, x Table 6's (default 1.5; "
                   "0 = off)")
       ->check(finite_range(0.0, 100.0));
+  cmd->add_option("--min-gain-margin-db", options->min_gain_margin_db,
+                  "Gain margin the bank, airspeed and altitude loops must keep, dB (default 6; 0 = "
+                  "off)")
+      ->check(finite_range(0.0, 40.0));
+  cmd->add_option("--min-phase-margin-deg", options->min_phase_margin_deg,
+                  "Phase margin the bank, airspeed and altitude loops must keep, deg (default 30; 0 "
+                  "= off)")
+      ->check(finite_range(0.0, 90.0));
+  cmd->add_option("--min-cell-bank-gain-margin-db", options->min_cell_bank_gain_margin_db,
+                  "Bank loop gain margin half-way to the neighbouring nodes and at mass +-15 %, "
+                  "dB (default 2; 0 = off)")
+      ->check(finite_range(0.0, 40.0));
   cmd->add_option("--jobs", options->jobs, "Conditions tuned in parallel (default 1)")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--shard", options->shard, "Tune shard K/N of the grid only");

@@ -19,6 +19,10 @@ constexpr double kG_mps2 = 9.80665;
 // The bank captures (§4.5 level turn by bank angle, held for t_ss).
 constexpr double kBankHold_s = 10.0;
 constexpr double kBankTestDuration_s = 22.0;
+// The steepest capture (issue 26's 30/60/75°), flown where the condition
+// holds the level turn's 1/cos 75° = 3.86 g.
+constexpr double kSteepestBank_deg = 75.0;
+constexpr double kSteepestBankMinG = 4.0;
 // The speed changes (§4.2, one way): ±5 % over 10 s.
 constexpr double kSpeedChange_pct = 5.0;
 constexpr double kSpeedChangeTime_s = 10.0;
@@ -34,6 +38,19 @@ constexpr double kAltitudeChangeDuration_s = 60.0;
 constexpr double kClimbSpeedErrorScale_mps = 1.5;
 // Its altitude tracking, on a reference that moves 2000 ft in about 30 s.
 constexpr double kClimbAltitudeErrorScale_ft = 60.0;
+// The α loop's tests (§4.3, Table 10; §4.4, Table 11): a push-over/pull-up
+// doublet of ±3° at 3 deg/s held 3 s, and a pull-up to a_n,max (at most 3 g)
+// at 2 g/s held 3 s.
+constexpr double kAlphaTestChange_deg = 3.0;
+constexpr double kAlphaTestRate_degps = 3.0;
+constexpr double kPitchTestHold_s = 3.0;
+constexpr double kPullUpTestMaxG = 3.0;
+constexpr double kPullUpTestRate_gps = 2.0;
+constexpr double kPitchTestDuration_s = 16.0;
+// The γ loop's tests (§4.8, Table 15): a climb at 10° to 2000 ft above the
+// trim and back to level, and the dive as deep where there is room.
+constexpr double kClimbAngleTest_deg = 10.0;
+constexpr double kClimbAngleTestDuration_s = 50.0;
 // No descent is flown from below this (the ground is 2000 ft down).
 constexpr double kLowestTestAltitude_ft = 1000.0;
 // The window a held bank's limit cycle is measured over.
@@ -54,7 +71,24 @@ constexpr double kAltitudeErrorScale_ft = 20.0;
 constexpr double kLevelAltitudeErrorScale_ft = 5.0;
 constexpr double kNormalAccelFree_g = 0.05;
 constexpr double kNormalAccelScale_g = 0.05;
+// The α and γ tests: tracking of their references and overshoot past a
+// held value, and a_n past the manoeuvre's limit.
+constexpr double kAlphaErrorScale_deg = 0.5;
+constexpr double kAlphaOvershootScale_deg = 0.25;
+constexpr double kClimbAngleErrorScale_deg = 1.0;
+constexpr double kClimbAngleOvershootScale_deg = 0.5;
+constexpr double kPitchNormalAccelScale_g = 0.1;
+// Longitudinal stick travel per second (the α and γ loops fly the stick
+// directly: a chattering loop is a bad loop even when it tracks).
+constexpr double kStickTravelScale_per_s = 0.15;
 constexpr double kTurbulencePenaltyWeight = 50.0;
+// A margin short of the required by this much costs 1: half the 6 dB
+// gain margin, half the 30° phase margin.
+constexpr double kGainMarginScale_db = 3.0;
+constexpr double kPhaseMarginScale_deg = 15.0;
+// A predicted limit cycle between the nodes costs as much as a held bank
+// swinging by 1°: 2 dB short costs 16.
+constexpr double kCellGainMarginScale_db = 0.5;
 
 double sq(double x) { return x * x; }
 
@@ -99,6 +133,56 @@ AltitudeChangeSpec altitude_change(double change_ft, double max_g) {
   return s;
 }
 
+// The doublet's Δα: 3°, or less where that would pull past the condition's
+// load factor or push below 0 g (a_n ∝ α − α_zl, eq. 21).
+double alpha_test_change_deg(const TestCondition& c) {
+  const double lift_alpha_deg = rad_to_deg(c.trim.state.airframe.alpha_rad) - kDefaultZeroLiftAlpha_deg;
+  const double headroom_g = std::min(1.0, c.max_turn_g.value_or(1.0) - 1.0);
+  return std::min(kAlphaTestChange_deg, std::max(0.0, lift_alpha_deg * headroom_g));
+}
+
+PushOverPullUpSpec alpha_doublet(double change_deg) {
+  PushOverPullUpSpec s;
+  s.throttle.mode = ThrottleMode::kConstantSpeed;
+  s.specification = PitchSpecification::kAlphaChange;
+  s.alpha_change_deg = change_deg;
+  s.alpha_rate_degps = kAlphaTestRate_degps;
+  s.hold_s = kPitchTestHold_s;
+  s.delay_s = kTestDelay_s;
+  s.duration_s = kPitchTestDuration_s;
+  return s;
+}
+
+PullUpSpec normal_accel_pullup(double max_g) {
+  PullUpSpec s;
+  s.throttle.mode = ThrottleMode::kConstantSpeed;
+  s.specification = PitchSpecification::kNormalAccel;
+  s.normal_accel_limit_g = std::min(kPullUpTestMaxG, max_g);
+  s.normal_accel_rate_gps = kPullUpTestRate_gps;
+  s.hold_s = kPitchTestHold_s;
+  s.delay_s = kTestDelay_s;
+  s.duration_s = kPitchTestDuration_s;
+  return s;
+}
+
+DiveClimbSpec climb_angle_test(double h0_ft, double max_g, bool climb) {
+  DiveClimbSpec s;
+  s.throttle.mode = ThrottleMode::kConstantSpeed;
+  s.sequence = climb ? DiveClimbSequence::kClimb : DiveClimbSequence::kDive;
+  if (climb) {
+    s.gamma_max_deg = kClimbAngleTest_deg;
+    s.altitude_max_ft = h0_ft + kAltitudeChange_ft;
+  } else {
+    s.gamma_min_deg = -kClimbAngleTest_deg;
+    s.altitude_min_ft = h0_ft - kAltitudeChange_ft;
+  }
+  s.normal_accel_max_g = std::min(kAltitudeChangeMaxG, max_g);
+  s.normal_accel_min_g = kAltitudeChangeMinG;
+  s.delay_s = kTestDelay_s;
+  s.duration_s = kClimbAngleTestDuration_s;
+  return s;
+}
+
 AccelDecelSpec speed_change(double pct) {
   AccelDecelSpec s;
   s.profile = SpeedChangeProfile::kOneWay;
@@ -109,11 +193,6 @@ AccelDecelSpec speed_change(double pct) {
   return s;
 }
 
-double bank_test_angle(const TestCondition& c, bool steep) {
-  const double n = c.max_turn_g.value_or(1.0);
-  if (!steep) return n >= 1.2 ? 30.0 : 15.0;
-  return n >= 2.0 ? 60.0 : (n >= 1.5 ? 45.0 : 30.0);
-}
 
 double max_abs_error(const std::vector<double>& x, const std::vector<double>& ref, double fallback,
                      std::size_t from = 0) {
@@ -199,8 +278,9 @@ double bank_cost(const BankScore& s) {
 
 void score_bank(const TestCondition& c, const std::shared_ptr<const GainSchedule>& gains,
                 LoopMetrics& m) {
-  for (const bool steep : {false, true}) {
-    const double bank = bank_test_angle(c, steep);
+  std::vector<double> banks = {bank_test_angle(c, false), bank_test_angle(c, true)};
+  if (c.max_turn_g.value_or(1.0) >= kSteepestBankMinG) banks.push_back(kSteepestBank_deg);
+  for (const double bank : banks) {
     const TestFlight f = fly_test(c.model, c.trim, bank_capture(bank), gains, false);
     if (!flew(f, m)) continue;
     const BankScore s = score_bank_capture(f.trace, bank);
@@ -286,6 +366,74 @@ void score_altitude(const TestCondition& c, const std::shared_ptr<const GainSche
   }
 }
 
+// Tracking, overshoot past the reference's extremes and stick travel of a
+// longitudinal test: α or γ against its reference, a_n against `limit_g`.
+struct PitchScore {
+  double error = 0.0, overshoot = 0.0, an_excess = 0.0, travel_per_s = 0.0;
+};
+
+PitchScore score_pitch(const std::vector<double>& x, const std::vector<double>& ref,
+                       const Trace& t, double limit_g) {
+  PitchScore s;
+  double ref_max = -std::numeric_limits<double>::infinity();
+  double ref_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!finite(ref[i])) continue;
+    s.error = std::max(s.error, std::abs(x[i] - ref[i]));
+    ref_max = std::max(ref_max, ref[i]);
+    ref_min = std::min(ref_min, ref[i]);
+  }
+  for (std::size_t i = 0; i < x.size() && finite(ref_max); ++i) {
+    s.overshoot = std::max({s.overshoot, x[i] - ref_max, ref_min - x[i]});
+  }
+  for (const double an : t.an_g) s.an_excess = std::max(s.an_excess, an - limit_g);
+  const double duration_s = t.t_s.back() - t.t_s.front();
+  s.travel_per_s = duration_s > 0.0 ? total_variation(t.stick_lon) / duration_s : 0.0;
+  return s;
+}
+
+void add_pitch(const PitchScore& s, double error_scale, double overshoot_scale, LoopMetrics& m) {
+  m.tracking_error = std::max(m.tracking_error, s.error);
+  m.overshoot = std::max(m.overshoot, s.overshoot);
+  m.normal_accel_excess_g = std::max(m.normal_accel_excess_g, s.an_excess);
+  m.cost += sq(s.error / error_scale) + sq(s.overshoot / overshoot_scale) +
+            sq(std::max(0.0, s.an_excess) / kPitchNormalAccelScale_g) +
+            sq(s.travel_per_s / kStickTravelScale_per_s);
+}
+
+void score_alpha(const TestCondition& c, const std::shared_ptr<const GainSchedule>& gains,
+                 LoopMetrics& m) {
+  if (!c.max_turn_g) return;
+  const TestFlight doublet =
+      fly_test(c.model, c.trim, alpha_doublet(alpha_test_change_deg(c)), gains, false);
+  if (flew(doublet, m)) {
+    const Trace& t = doublet.trace;
+    add_pitch(score_pitch(t.alpha_deg, t.alpha_ref_deg, t, std::numeric_limits<double>::infinity()),
+              kAlphaErrorScale_deg, kAlphaOvershootScale_deg, m);
+  }
+  const PullUpSpec spec = normal_accel_pullup(*c.max_turn_g);
+  const TestFlight pull = fly_test(c.model, c.trim, spec, gains, false);
+  if (!flew(pull, m)) return;
+  const Trace& t = pull.trace;
+  add_pitch(score_pitch(t.alpha_deg, t.alpha_ref_deg, t, *spec.normal_accel_limit_g),
+            kAlphaErrorScale_deg, kAlphaOvershootScale_deg, m);
+}
+
+void score_climb_angle(const TestCondition& c, const std::shared_ptr<const GainSchedule>& gains,
+                       LoopMetrics& m) {
+  if (!c.max_turn_g) return;
+  const double h0 = m_to_ft(c.trim.state.airframe.altitude_m);
+  for (const bool climb : {true, false}) {
+    if (!climb && h0 - kAltitudeChange_ft < kLowestTestAltitude_ft) continue;
+    const DiveClimbSpec spec = climb_angle_test(h0, *c.max_turn_g, climb);
+    const TestFlight f = fly_test(c.model, c.trim, spec, gains, false);
+    if (!flew(f, m)) continue;
+    const Trace& t = f.trace;
+    add_pitch(score_pitch(t.gamma_deg, t.gamma_ref_deg, t, spec.normal_accel_max_g),
+              kClimbAngleErrorScale_deg, kClimbAngleOvershootScale_deg, m);
+  }
+}
+
 // A loop's control and the response its reaction curve reads.
 struct LoopSignals {
   const std::vector<double>* control;
@@ -298,19 +446,77 @@ LoopSignals loop_signals(const Trace& t, TunedLoop loop) {
       return {&t.throttle, &t.tas_mps};
     case TunedLoop::kAltitude:
       return {&t.stick_lon, &t.h_ft};
+    case TunedLoop::kAlpha:
+      return {&t.stick_lon, &t.alpha_deg};
+    case TunedLoop::kClimbAngle:
+      return {&t.stick_lon, &t.gamma_deg};
     case TunedLoop::kBank:
       break;
   }
   return {&t.stick_lat, &t.phi_deg};
 }
 
+// The loop's smallest margins over the condition's plants: the bank loop
+// about the trim and the steady steep turn, the others about the trim
+// (their tests are flown wings level, and in a turn the altitude stick is
+// bounded by eq. 67's a_n limit).
+void score_margins(const TestCondition& c, TunedLoop loop,
+                   const std::array<double, kScheduledGainCount>& gains,
+                   const TuneOptions& options, LoopMetrics& m) {
+  if (std::find(kMarginLoops.begin(), kMarginLoops.end(), loop) == kMarginLoops.end()) {
+    m.gain_margin_db = kNaN;  // not analysed (loop_margins.h)
+    m.phase_margin_deg = kNaN;
+    return;
+  }
+  m.gain_margin_db = std::numeric_limits<double>::infinity();
+  m.phase_margin_deg = std::numeric_limits<double>::infinity();
+  const std::size_t plants = loop == TunedLoop::kBank ? c.plants.size() : 1;
+  for (std::size_t k = 0; k < std::min(plants, c.plants.size()); ++k) {
+    const LoopMargin w = worst_loop_margin(c.plants[k], gains, loop);
+    m.gain_margin_db = std::min(m.gain_margin_db, w.gain_margin_db);
+    m.phase_margin_deg = std::min(m.phase_margin_deg, w.phase_margin_deg);
+  }
+  if (loop == TunedLoop::kBank && options.min_cell_bank_gain_margin_db > 0.0) {
+    double cell = std::numeric_limits<double>::infinity();
+    for (const LoopPlant& p : c.cell_plants) {
+      cell = std::min(cell, worst_loop_margin(p, gains, loop).gain_margin_db);
+    }
+    m.cell_gain_margin_db = cell;
+    m.cost += sq(std::max(0.0, options.min_cell_bank_gain_margin_db - cell) /
+                 kCellGainMarginScale_db);
+  }
+  if (options.min_gain_margin_db > 0.0) {
+    m.cost += sq(std::max(0.0, options.min_gain_margin_db - m.gain_margin_db) / kGainMarginScale_db);
+  }
+  if (options.min_phase_margin_deg > 0.0) {
+    m.cost += sq(std::max(0.0, options.min_phase_margin_deg - m.phase_margin_deg) /
+                 kPhaseMarginScale_deg);
+  }
+}
+
 }  // namespace
+
+double bank_test_angle(const TestCondition& c, bool steep) {
+  const double n = c.max_turn_g.value_or(1.0);
+  if (!steep) return n >= 1.2 ? 30.0 : 15.0;
+  return n >= 2.0 ? 60.0 : (n >= 1.5 ? 45.0 : 30.0);
+}
 
 double turbulence_activity(const TestCondition& c, TunedLoop loop,
                            const std::array<double, kScheduledGainCount>& gains,
                            const GainScheduleStructure& structure) {
-  const TestFlight f = fly_test(c.model, c.trim, bank_capture(bank_test_angle(c, false)),
-                                constant_schedule(gains, structure), true);
+  // The loop's own manoeuvre in the gusts: the bank capture flies the bank,
+  // speed and altitude loops together; the α and γ loops fly only in theirs.
+  const std::shared_ptr<const GainSchedule> schedule = constant_schedule(gains, structure);
+  const double h0 = m_to_ft(c.trim.state.airframe.altitude_m);
+  const TestFlight f =
+      loop == TunedLoop::kAlpha
+          ? fly_test(c.model, c.trim, alpha_doublet(alpha_test_change_deg(c)), schedule, true)
+          : loop == TunedLoop::kClimbAngle
+                ? fly_test(c.model, c.trim,
+                           climb_angle_test(h0, c.max_turn_g.value_or(1.0), true), schedule, true)
+                : fly_test(c.model, c.trim, bank_capture(bank_test_angle(c, false)), schedule,
+                           true);
   if (f.trace.t_s.size() < 2) return kNaN;
   const double dt = f.trace.t_s[1] - f.trace.t_s[0];
   return rms_rate(*loop_signals(f.trace, loop).control, dt);
@@ -318,9 +524,10 @@ double turbulence_activity(const TestCondition& c, TunedLoop loop,
 
 LoopMetrics score_loop(const TestCondition& c, TunedLoop loop,
                        const std::array<double, kScheduledGainCount>& gains,
-                       const GainScheduleStructure& structure, double table6_activity,
-                       double activity_limit) {
+                       const TuneOptions& options, double table6_activity) {
   LoopMetrics m;
+  const GainScheduleStructure& structure = options.structure;
+  const double activity_limit = options.turbulence_activity_limit;
   const std::shared_ptr<const GainSchedule> schedule = constant_schedule(gains, structure);
   switch (loop) {
     case TunedLoop::kBank:
@@ -332,6 +539,12 @@ LoopMetrics score_loop(const TestCondition& c, TunedLoop loop,
     case TunedLoop::kAltitude:
       score_altitude(c, schedule, m);
       break;
+    case TunedLoop::kAlpha:
+      score_alpha(c, schedule, m);
+      break;
+    case TunedLoop::kClimbAngle:
+      score_climb_angle(c, schedule, m);
+      break;
   }
   if (activity_limit > 0.0 && table6_activity > 0.0) {
     m.turbulence_activity = turbulence_activity(c, loop, gains, structure);
@@ -342,6 +555,7 @@ LoopMetrics score_loop(const TestCondition& c, TunedLoop loop,
       m.cost += kTurbulencePenaltyWeight * sq(ratio - activity_limit);
     }
   }
+  score_margins(c, loop, gains, options, m);
   return m;
 }
 
@@ -362,6 +576,14 @@ ReactionCurve reaction_curve(const TestCondition& c, TunedLoop loop) {
       duration_s = 20.0;
       break;
     case TunedLoop::kAltitude:
+      input = StepInput::kStickLon;
+      r.step = -0.02;
+      duration_s = 6.0;
+      break;
+    case TunedLoop::kAlpha:
+    case TunedLoop::kClimbAngle:
+      // The same pull: its α response settles (a_m, g_m), its γ response
+      // ramps like the altitude's.
       input = StepInput::kStickLon;
       r.step = -0.02;
       duration_s = 6.0;
@@ -390,7 +612,7 @@ ReactionCurve reaction_curve(const TestCondition& c, TunedLoop loop) {
   const double t_slope = t.t_s[steepest] - 0.5 * dt;
   const double y_slope = 0.5 * (y[steepest] + y[steepest - 1]);
   r.magnitude = y.back() - y0;
-  r.gain = loop == TunedLoop::kVelocity ? r.magnitude / r.step : kNaN;
+  r.gain = loop == TunedLoop::kVelocity || loop == TunedLoop::kAlpha ? r.magnitude / r.step : kNaN;
   r.max_slope_per_s = slope;
   r.lag_s = std::max(dt, t_slope - (y_slope - y0) / slope - step_time_s);
   r.valid = f.completed && slope != 0.0 && finite(r.lag_s);

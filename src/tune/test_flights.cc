@@ -34,6 +34,10 @@ class TraceRecorder : public FlightObserver {
     trace_.tas_ref_mps.push_back(s.references.tas_mps);
     trace_.h_ft.push_back(m_to_ft(a.altitude_m));
     trace_.h_ref_ft.push_back(m_to_ft(s.references.altitude_m));
+    trace_.alpha_deg.push_back(rad_to_deg(a.alpha_rad));
+    trace_.alpha_ref_deg.push_back(rad_to_deg(s.references.alpha_rad));
+    trace_.gamma_deg.push_back(rad_to_deg(a.gammaw_rad));
+    trace_.gamma_ref_deg.push_back(rad_to_deg(s.references.gamma_rad));
     trace_.stick_lat.push_back(s.inputs.stick_lat);
     trace_.throttle.push_back(s.inputs.throttle_lever);
     trace_.stick_lon.push_back(s.inputs.stick_lon);

@@ -20,7 +20,7 @@ namespace f111::tune_detail {
 // One sample of a test flight, SI and degrees as the metrics use them.
 struct Trace {
   std::vector<double> t_s, phi_deg, phi_ref_deg, an_g, an_ref_g, tas_mps, tas_ref_mps, h_ft,
-      h_ref_ft, stick_lat, throttle, stick_lon;
+      h_ref_ft, alpha_deg, alpha_ref_deg, gamma_deg, gamma_ref_deg, stick_lat, throttle, stick_lon;
 };
 
 struct TestFlight {

@@ -14,6 +14,7 @@
 #include "f111/common/error.h"
 #include "f111/common/units.h"
 #include "f111/trim/trim.h"
+#include "f111/tune/loop_margins.h"
 #include "loop_tests.h"
 
 namespace f111 {
@@ -33,7 +34,7 @@ struct GainBox {
   double lower;
   double upper;
 };
-constexpr std::array<GainBox, 9> kGainBoxes = {{
+constexpr std::array<GainBox, 15> kGainBoxes = {{
     {"bank_proportional_per_deg", -0.10, -0.004},
     {"bank_integral_per_deg_s", -0.02, 0.0},
     {"bank_derivative_per_degps", -0.06, 0.0},
@@ -43,6 +44,15 @@ constexpr std::array<GainBox, 9> kGainBoxes = {{
     {"altitude_proportional_per_m", -0.015, -0.0005},
     {"altitude_derivative_per_mps", -0.04, -0.002},
     {"altitude_climb_angle_per_deg", 0.0, 0.06},
+    // α (Table 6: −0.306, −1.358, 0.086 everywhere) and γ (Table 6:
+    // Kγp −0.113 M, Kγi −0.014…−0.085, Kγ̇ 0.033…0.048 over the grid): about
+    // four times Table 6's at most, with the loops' signs.
+    {"alpha_proportional_per_deg", -1.2, -0.05},
+    {"alpha_integral_per_deg_s", -5.5, 0.0},
+    {"alpha_alpha_rate_per_degps", 0.0, 0.35},
+    {"climb_angle_proportional_per_deg", -0.45, -0.01},
+    {"climb_angle_integral_per_deg_s", -0.35, 0.0},
+    {"climb_angle_climb_rate_per_degps", 0.0, 0.2},
 }};
 
 // The optimiser's relative tolerance on the normalised gains (0.2 % of
@@ -88,8 +98,7 @@ double objective(unsigned /*n*/, const double* u, double* /*grad*/, void* data) 
   ++search.evaluations;
   try {
     return tune_detail::score_loop(*search.condition, search.loop, search.gains_at(u),
-                                   search.options->structure, search.table6_activity,
-                                   search.options->turbulence_activity_limit)
+                                   *search.options, search.table6_activity)
         .cost;
   } catch (const std::exception&) {
     return std::numeric_limits<double>::max();  // a candidate the model cannot fly
@@ -116,6 +125,78 @@ Gains optimise_loop(Search& search) {
   double best = 0.0;
   nlopt_optimize(opt.get(), u.data(), &best);  // any stop leaves the best point found in u
   return search.gains_at(u.data());
+}
+
+// The plants the margins are taken on: about the trim, and about the
+// steady turn at the steep bank capture's angle when it trims.
+std::vector<LoopPlant> margin_plants(const AircraftModel& model, const TrimCondition& level,
+                                     const TestCondition& c) {
+  std::vector<LoopPlant> plants;
+  try {
+    plants.push_back(loop_plant(model, c.trim));
+    TrimCondition turn = level;
+    turn.bank_rad = deg_to_rad(tune_detail::bank_test_angle(c, true));
+    const TrimSummary steady = trim(model, turn);
+    if (steady.converged()) plants.push_back(loop_plant(model, steady));
+  } catch (const ComputationError&) {
+    // the turn (or a perturbation) leaves the model's domain: the margins
+    // are judged on the plants that could be built
+  }
+  return plants;
+}
+
+// Half-way from `x` to its neighbours on `axis` (none at an end).
+std::vector<double> half_way_points(const std::vector<double>& axis, double x) {
+  std::vector<double> out;
+  const auto it = std::find(axis.begin(), axis.end(), x);
+  if (it == axis.end()) return out;
+  if (it != axis.begin()) out.push_back(0.5 * (x + *(it - 1)));
+  if (it + 1 != axis.end()) out.push_back(0.5 * (x + *(it + 1)));
+  return out;
+}
+
+// The mass spread the cell check covers (the held-out conditions fly 25 to
+// 35 t about the grid's 30 t).
+constexpr double kCellMassSpread = 0.15;
+
+// The steep turn's plants about the cell around the node: half-way to each
+// grid neighbour (one axis at a time) and the node at its mass ±15 %. A
+// point that does not trim in the steep turn is left out.
+std::vector<LoopPlant> cell_plants(const std::shared_ptr<const AircraftDatabase>& database,
+                                   const TuneOptions& options, const TuneCondition& node,
+                                   double bank_deg) {
+  std::vector<TuneCondition> points;
+  for (const double sweep : half_way_points(options.sweeps_deg, node.sweep_deg)) {
+    points.push_back({sweep, node.mach, node.altitude_ft, node.mass_kg});
+  }
+  for (const double mach : half_way_points(options.machs, node.mach)) {
+    points.push_back({node.sweep_deg, mach, node.altitude_ft, node.mass_kg});
+  }
+  for (const double altitude : half_way_points(options.altitudes_ft, node.altitude_ft)) {
+    points.push_back({node.sweep_deg, node.mach, altitude, node.mass_kg});
+  }
+  for (const double f : {1.0 - kCellMassSpread, 1.0 + kCellMassSpread}) {
+    points.push_back({node.sweep_deg, node.mach, node.altitude_ft, node.mass_kg * f});
+  }
+  std::vector<LoopPlant> plants;
+  for (const TuneCondition& p : points) {
+    AircraftConfig config;
+    config.sweep_deg = p.sweep_deg;
+    config.weapons_drag_index = options.drag_index;
+    const AircraftModel model(database, config);
+    TrimCondition turn;
+    turn.mass_kg = p.mass_kg;
+    turn.altitude_ft = p.altitude_ft;
+    turn.mach = p.mach;
+    turn.bank_rad = deg_to_rad(bank_deg);
+    try {
+      const TrimSummary steady = trim(model, turn);
+      if (steady.converged()) plants.push_back(loop_plant(model, steady));
+    } catch (const std::runtime_error&) {
+      // outside the model's domain (ComputationError) or the mass limits (InputError): not part of the cell
+    }
+  }
+  return plants;
 }
 
 Gains table6_gains(const TuneCondition& c, double dynamic_pressure_Pa) {
@@ -154,6 +235,10 @@ const char* to_string(TunedLoop loop) {
       return "velocity";
     case TunedLoop::kAltitude:
       return "altitude";
+    case TunedLoop::kAlpha:
+      return "alpha";
+    case TunedLoop::kClimbAngle:
+      return "climb_angle";
   }
   return "?";
 }
@@ -170,6 +255,12 @@ std::array<std::size_t, 3> tuned_gain_indices(TunedLoop loop) {
     case TunedLoop::kAltitude:
       return {at("altitude_proportional_per_m"), at("altitude_derivative_per_mps"),
               at("altitude_climb_angle_per_deg")};
+    case TunedLoop::kAlpha:
+      return {at("alpha_proportional_per_deg"), at("alpha_integral_per_deg_s"),
+              at("alpha_alpha_rate_per_degps")};
+    case TunedLoop::kClimbAngle:
+      return {at("climb_angle_proportional_per_deg"), at("climb_angle_integral_per_deg_s"),
+              at("climb_angle_climb_rate_per_degps")};
   }
   return {};
 }
@@ -190,6 +281,19 @@ bool TuneOptions::IsValid(std::string* why) const {
   if (!(turbulence_activity_limit >= 0.0) || !std::isfinite(turbulence_activity_limit)) {
     *out = fmt::format("turbulence_activity_limit = {:g}: finite and >= 0 (0 = no check)",
                        turbulence_activity_limit);
+    return false;
+  }
+  if (!(min_cell_bank_gain_margin_db >= 0.0 && min_cell_bank_gain_margin_db <= 40.0)) {
+    *out = fmt::format("min_cell_bank_gain_margin_db = {:g}: 0 to 40 dB (0 = no check)",
+                       min_cell_bank_gain_margin_db);
+    return false;
+  }
+  if (!(min_gain_margin_db >= 0.0 && min_gain_margin_db <= 40.0) ||
+      !(min_phase_margin_deg >= 0.0 && min_phase_margin_deg <= 90.0)) {
+    *out = fmt::format(
+        "min_gain_margin_db = {:g}, min_phase_margin_deg = {:g}: 0 to 40 dB and 0 to 90 deg "
+        "(0 = no check)",
+        min_gain_margin_db, min_phase_margin_deg);
     return false;
   }
   if (!(smoothing >= 0.0 && smoothing <= 1.0)) {
@@ -227,12 +331,12 @@ ConditionResult tune_condition(std::shared_ptr<const AircraftDatabase> database,
   AircraftConfig config;
   config.sweep_deg = condition.sweep_deg;
   config.weapons_drag_index = options.drag_index;
-  const auto model = std::make_shared<const AircraftModel>(std::move(database), config);
+  const auto model = std::make_shared<const AircraftModel>(database, config);
   TrimCondition level;
   level.mass_kg = condition.mass_kg;
   level.altitude_ft = condition.altitude_ft;
   level.mach = condition.mach;
-  TestCondition c{model, {}, std::nullopt};
+  TestCondition c{model, {}, std::nullopt, {}, {}};
   try {
     c.trim = trim(*model, level);
   } catch (const ComputationError& error) {
@@ -245,6 +349,10 @@ ConditionResult tune_condition(std::shared_ptr<const AircraftDatabase> database,
   result.trimmed = true;
   result.dynamic_pressure_Pa = c.trim.outputs.dynamic_pressure_Pa;
   c.max_turn_g = tune_detail::feasible_turn_load_factor(*model, level);
+  c.plants = margin_plants(*model, level, c);
+  if (options.min_cell_bank_gain_margin_db > 0.0) {
+    c.cell_plants = cell_plants(database, options, condition, tune_detail::bank_test_angle(c, true));
+  }
   Gains gains = table6_gains(condition, result.dynamic_pressure_Pa);
   const Gains table6 = gains;
   for (const TunedLoop loop : kTunedLoops) {
@@ -257,16 +365,13 @@ ConditionResult tune_condition(std::shared_ptr<const AircraftDatabase> database,
         options.turbulence_activity_limit > 0.0
             ? tune_detail::turbulence_activity(c, loop, table6, options.structure)
             : 0.0;
-    r.before = tune_detail::score_loop(c, loop, table6, options.structure, activity,
-                                       options.turbulence_activity_limit);
+    r.before = tune_detail::score_loop(c, loop, table6, options, activity);
     Search search{&c, loop, gains, indices, &options, activity};
     const Gains candidate = optimise_loop(search);
     r.evaluations = search.evaluations;
-    r.after = tune_detail::score_loop(c, loop, candidate, options.structure, activity,
-                                      options.turbulence_activity_limit);
+    r.after = tune_detail::score_loop(c, loop, candidate, options, activity);
     // Never worse than the gains it started from (Table 6's for this loop).
-    r.start = tune_detail::score_loop(c, loop, gains, options.structure, activity,
-                                      options.turbulence_activity_limit);
+    r.start = tune_detail::score_loop(c, loop, gains, options, activity);
     if (r.after.cost <= r.start.cost) {
       gains = candidate;
     } else {
@@ -488,11 +593,13 @@ std::string TuneSummary::FullReport() const {
     for (const LoopResult& l : c.loops) {
       out += fmt::format(
           "  {:<8} Table 6 [{:.4g} {:.4g} {:.4g}] cost {:.4g} | Z-N [{:.4g} {:.4g} {:.4g}] | "
-          "tuned [{:.4g} {:.4g} {:.4g}] cost {:.4g} ({} evaluations)\n",
+          "tuned [{:.4g} {:.4g} {:.4g}] cost {:.4g} ({} evaluations) | GM {:.1f} -> {:.1f} dB, "
+          "PM {:.0f} -> {:.0f} deg\n",
           to_string(l.loop), l.table6[0], l.table6[1], l.table6[2], l.before.cost,
           l.reaction.ziegler_nichols[0], l.reaction.ziegler_nichols[1],
           l.reaction.ziegler_nichols[2], l.tuned[0], l.tuned[1], l.tuned[2], l.after.cost,
-          l.evaluations);
+          l.evaluations, l.before.gain_margin_db, l.after.gain_margin_db,
+          l.before.phase_margin_deg, l.after.phase_margin_deg);
     }
   }
   return out;
