@@ -3,6 +3,7 @@
 import textwrap
 from pathlib import Path
 
+import matplotlib
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.transforms import blended_transform_factory
@@ -34,18 +35,23 @@ LAGGED_THROTTLE_COLOUR = "tab:orange"
 BOUNDARY_COLOUR = "0.45"
 FAILURE_COLOUR = "tab:red"
 HEADING_COLUMNS = ("heading_deg", "heading_ref_deg")
+# Matplotlib salts the SVG's clip-path and marker ids with a random UUID
+# unless svg.hashsalt is set: any constant makes them depend on the content.
+SVG_ID_SALT = "f111plot"
 
 
 def save_figure(figure, out_dir, stem, formats, dpi):
     """Writes figure as out_dir/stem.<format> for each format; returns the paths.
 
     Metadata that would change between runs (the date, the software
-    version) is left out, so that the same data give the same file."""
+    version) is left out, and the SVG's element ids are salted with a
+    constant, so that the same data give the same file."""
     written = []
     for file_format in formats:
         path = Path(out_dir) / f"{stem}.{file_format}"
         metadata = {"Date": None} if file_format in ("svg", "pdf") else {"Software": None}
-        figure.savefig(path, format=file_format, dpi=dpi, metadata=metadata)
+        with matplotlib.rc_context({"svg.hashsalt": SVG_ID_SALT}):
+            figure.savefig(path, format=file_format, dpi=dpi, metadata=metadata)
         written.append(path)
     return written
 

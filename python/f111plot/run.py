@@ -5,14 +5,15 @@ from pathlib import Path
 import matplotlib
 
 from .errors import PlotInputError
-from .figure import DEFAULT_DPI, render_figure
+from .figure import DEFAULT_DPI, SVG_ID_SALT, render_figure
 from .panels import choose_panels
 from .rundata import load_run
 
 SUPPORTED_FORMATS = ("png", "svg", "pdf")
 DEFAULT_FORMATS = ("png", "svg")
-# SVG text kept as text (editable, searchable, smaller) rather than outlines.
-SAVE_SETTINGS = {"svg.fonttype": "none"}
+# SVG text kept as text (editable, searchable, smaller) rather than outlines,
+# and its ids salted with a constant (the same run gives the same file).
+SAVE_SETTINGS = {"svg.fonttype": "none", "svg.hashsalt": SVG_ID_SALT}
 
 
 def parse_formats(text):

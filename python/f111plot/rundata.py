@@ -87,10 +87,12 @@ def read_samples(csv_path):
     if not body:
         raise PlotInputError(path, "no samples: the header is there but no data rows follow "
                              "(did the trim fail? see summary.json)")
-    return _to_arrays(path, header, body)
+    return columns_from_rows(path, header, body)
 
 
-def _to_arrays(path, header, body):
+def columns_from_rows(path, header, body):
+    """{column: array} of a CSV's data rows (lists of texts under `header`); PlotInputError
+    naming `path`, the line and the column for a row of the wrong length or a non-number."""
     values = np.empty((len(body), len(header)))
     for row_number, row in enumerate(body, start=2):
         if len(row) != len(header):

@@ -255,6 +255,14 @@ class RenderTest(TempDirTest):
                       "Aircraft control inputs and response", "Eastward coordinate Ye (m)"):
             self.assertIn(label, texts)
 
+    def test_the_same_run_gives_the_same_bytes(self):
+        folder = self.run_folder("turn", fx.level_turn(), fx.summary_of([("level_turn", 0.0,
+                                                                          20.0)]))
+        first = plot_run(folder, self.tmp / "a", ("png", "svg"), dpi=40)
+        second = plot_run(folder, self.tmp / "b", ("png", "svg"), dpi=40)
+        for a, b in zip(first, second):
+            self.assertEqual(a.read_bytes(), b.read_bytes(), a.name)
+
 
 if __name__ == "__main__":
     unittest.main()
