@@ -102,10 +102,10 @@ file(RELATIVE_PATH F111_DATA_RELATIVE_TO_LIBDIR /prefix/${CMAKE_INSTALL_LIBDIR}
   /prefix/${F111_INSTALL_DATADIR})
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR})
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${PROJECT_BINARY_DIR}/${F111_INSTALL_DATADIR} SYMBOLIC)
-# Its bin/ holds the plot scripts, as an install's does (batch runs look for
-# them beside the executable: src/batch/plots.cc).
+# Its bin/ holds the plot scripts, as an install's does (batch and tune runs
+# look for them beside the executable: src/batch/plots.cc).
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
-foreach(f111_plot_entry f111sim-plot f111sim-plot-study f111sim-plot-turbulence)
+foreach(f111_plot_entry f111sim-plot f111sim-plot-study f111sim-plot-turbulence f111sim-plot-gains)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/${f111_plot_entry}
     ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/${f111_plot_entry} SYMBOLIC)
 endforeach()

@@ -4,9 +4,10 @@
 set(F111_PLOT_PYTHON_DIR ${CMAKE_INSTALL_DATADIR}/f111sim/python)
 file(RELATIVE_PATH f111_plot_relative_dir ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
   ${CMAKE_INSTALL_PREFIX}/${F111_PLOT_PYTHON_DIR})
-# The run plot (f111sim-plot), the §7 study figures (f111sim-plot-study) and the turbulence
-# study's error spread (f111sim-plot-turbulence).
-foreach(f111_plot_entry f111sim-plot f111sim-plot-study f111sim-plot-turbulence)
+# The run plot (f111sim-plot), the §7 study figures (f111sim-plot-study), the turbulence
+# study's error spread (f111sim-plot-turbulence) and the tuner's gains against condition
+# (f111sim-plot-gains, run by f111sim tune).
+foreach(f111_plot_entry f111sim-plot f111sim-plot-study f111sim-plot-turbulence f111sim-plot-gains)
   file(READ ${PROJECT_SOURCE_DIR}/scripts/${f111_plot_entry} f111_plot_script)
   string(REGEX REPLACE "INSTALLED_PACKAGE_DIR = \"[^\"]*\""
     "INSTALLED_PACKAGE_DIR = \"${f111_plot_relative_dir}\"" f111_plot_script "${f111_plot_script}")
