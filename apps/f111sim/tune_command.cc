@@ -1,13 +1,17 @@
 // f111sim tune: the report's §3.3 tuning on this plant (docs/tuning.md).
 // Writes into --out: tuned_<database>.json (the schedule), conditions.json
-// (every condition's reaction curves, gains and metrics), gains.csv and
-// report.md; with --shard K/N only shard_K_of_N.json, merged by --merge.
+// (every condition's reaction curves, gains and metrics), gains.csv,
+// report.md and the figures of the gains (tune_figures.h); with --shard K/N
+// only shard_K_of_N.json, merged by --merge.
 
 #include <fmt/format.h>
 
+#include <array>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -20,6 +24,7 @@
 #include "f111/database/aircraft_database.h"
 #include "f111/scenario/gain_schedule_file.h"
 #include "f111/tune/tune.h"
+#include "tune_figures.h"
 
 namespace f111::app {
 namespace {
@@ -38,6 +43,7 @@ struct TuneCommandOptions {
   std::string shard;
   bool merge = false;
   bool quiet = false;
+  bool no_plots = false;
 };
 
 // The grid the CI test tunes in under two minutes.
@@ -193,14 +199,31 @@ json options_json(const TuneOptions& o) {
           {"structure", gain_schedule_structure_json(o.structure)}};
 }
 
+// Table 6's fifteen gains at a condition: the tuned loops' as their results
+// record them, the others as the condition kept them (never tuned). nan
+// where it did not trim: Table 6 needs the trim's dynamic pressure.
+std::array<double, kScheduledGainCount> table6_gains_at(const ConditionResult& r) {
+  std::array<double, kScheduledGainCount> gains = r.gains;
+  if (!r.trimmed) gains.fill(std::numeric_limits<double>::quiet_NaN());
+  for (const LoopResult& l : r.loops) {
+    const std::array<std::size_t, 3> indices = tuned_gain_indices(l.loop);
+    for (std::size_t k = 0; k < indices.size(); ++k) gains[indices[k]] = l.table6[k];
+  }
+  return gains;
+}
+
+// The condition, the gains as tuned, then Table 6's (columns "table6_<gain>"):
+// what f111sim-plot-gains draws, tuned against Table 6.
 std::string gains_csv(const std::vector<ConditionResult>& results) {
   std::string out = "sweep_deg,mach,altitude_ft,mass_kg,trimmed";
   for (const std::string_view name : scheduled_gain_names()) out += fmt::format(",{}", name);
+  for (const std::string_view name : scheduled_gain_names()) out += fmt::format(",table6_{}", name);
   out += "\n";
   for (const ConditionResult& r : results) {
     out += fmt::format("{:g},{:g},{:g},{:g},{}", r.condition.sweep_deg, r.condition.mach,
                        r.condition.altitude_ft, r.condition.mass_kg, r.trimmed ? 1 : 0);
     for (const double g : r.gains) out += fmt::format(",{:.9g}", g);
+    for (const double g : table6_gains_at(r)) out += fmt::format(",{:.9g}", g);
     out += "\n";
   }
   return out;
@@ -275,32 +298,34 @@ std::vector<ConditionResult> read_shards(const std::filesystem::path& dir,
   return all;
 }
 
-int run_tune(const TuneCommandOptions& c) {
-  const TuneOptions options = tune_options(c);
+// The grid (this shard's) tuned on the command's database into --out.
+TuneSummary tune_grid(const TuneCommandOptions& c, const TuneOptions& options) {
+  const auto database =
+      std::make_shared<const AircraftDatabase>(load_database_for("tune", c.data_dir, c.database));
+  check_output_dir("--out", c.out_dir);
+  return tune_gains(database, options, c.quiet ? TuneProgress{} : TuneProgress(progress_bar));
+}
+
+int write_shard(const TuneSummary& summary, const std::filesystem::path& out) {
+  const TuneOptions& options = summary.options;
+  json conditions = json::array();
+  for (const ConditionResult& r : summary.conditions) conditions.push_back(condition_json(r));
+  const std::filesystem::path file =
+      out / fmt::format("shard_{}_of_{}.json", options.shard_index + 1, options.shard_count);
+  write_file_atomically(
+      file, json{{"options", options_json(options)}, {"conditions", conditions}}.dump(1));
+  std::cout << summary.BriefReport() << "Shard written to " << file.string() << "\n";
+  return kExitOk;
+}
+
+// The schedule, conditions.json, gains.csv and report.md, then the figures
+// (tune_figures.h), which rewrite report.md with their section.
+int write_outputs(const TuneCommandOptions& c, const TuneSummary& summary) {
+  const TuneOptions& options = summary.options;
   const std::filesystem::path out = c.out_dir;
   const std::string command =
       fmt::format("f111sim tune --database {} --grid {} --evaluations {} --activity-limit {:g}",
                   c.database, c.grid, c.evaluations, c.activity_limit);
-  TuneSummary summary;
-  summary.options = options;
-  if (c.merge) {
-    summary.conditions = read_shards(out, options);
-  } else {
-    const auto database =
-        std::make_shared<const AircraftDatabase>(load_database_for("tune", c.data_dir, c.database));
-    check_output_dir("--out", out);
-    summary = tune_gains(database, options, c.quiet ? TuneProgress{} : TuneProgress(progress_bar));
-    if (options.shard_count > 1) {
-      json conditions = json::array();
-      for (const ConditionResult& r : summary.conditions) conditions.push_back(condition_json(r));
-      const std::filesystem::path file =
-          out / fmt::format("shard_{}_of_{}.json", options.shard_index + 1, options.shard_count);
-      write_file_atomically(
-          file, json{{"options", options_json(options)}, {"conditions", conditions}}.dump(1));
-      std::cout << summary.BriefReport() << "Shard written to " << file.string() << "\n";
-      return kExitOk;
-    }
-  }
   const GainSchedule schedule = fit_gain_schedule(options, summary.conditions);
   json conditions = json::array();
   for (const ConditionResult& r : summary.conditions) conditions.push_back(condition_json(r));
@@ -312,10 +337,24 @@ int run_tune(const TuneCommandOptions& c) {
       out / "conditions.json",
       json{{"options", options_json(options)}, {"conditions", conditions}}.dump(1));
   write_file_atomically(out / "gains.csv", gains_csv(summary.conditions));
-  write_file_atomically(out / "report.md", report_markdown(summary, command));
+  const std::string report = report_markdown(summary, command);
+  write_file_atomically(out / "report.md", report);
   std::cout << summary.BriefReport();
   fmt::print("Schedule written to {}\n", schedule_file.string());
-  return kExitOk;
+  return write_tune_figures(out, report, !c.no_plots);
+}
+
+int run_tune(const TuneCommandOptions& c) {
+  const TuneOptions options = tune_options(c);
+  TuneSummary summary;
+  if (c.merge) {
+    summary.options = options;
+    summary.conditions = read_shards(c.out_dir, options);
+  } else {
+    summary = tune_grid(c, options);
+    if (options.shard_count > 1) return write_shard(summary, c.out_dir);
+  }
+  return write_outputs(c, summary);
 }
 
 }  // namespace
@@ -352,6 +391,9 @@ void add_tune_command(CLI::App& parent, int* exit_status) {
   cmd->add_option("--shard", options->shard, "Tune shard K/N of the grid only");
   cmd->add_flag("--merge", options->merge, "Merge the shard files in --out into the schedule");
   cmd->add_flag("--quiet", options->quiet, "No progress bar");
+  cmd->add_flag("--no-plots", options->no_plots,
+                "Do not draw the gains against condition (gains_<loop>.png; the schedule and "
+                "report are still written)");
 }
 
 }  // namespace f111::app

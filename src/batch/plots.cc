@@ -100,7 +100,12 @@ std::optional<std::filesystem::path> find_python() {
 }
 
 std::vector<std::string> run_plots(const Matrix& matrix, const std::filesystem::path& out_dir) {
-  if (matrix.plots.empty()) return {};
+  return run_plot_scripts(matrix.plots, out_dir);
+}
+
+std::vector<std::string> run_plot_scripts(const std::vector<MatrixPlot>& plots,
+                                          const std::filesystem::path& out_dir) {
+  if (plots.empty()) return {};
   const std::optional<std::filesystem::path> python = find_python();
   if (!python || !is_executable(*python)) {
     return {fmt::format("Python 3 not found ({}): {}",
@@ -113,7 +118,7 @@ std::vector<std::string> run_plots(const Matrix& matrix, const std::filesystem::
                         kMatplotlibHint)};
   }
   std::vector<std::string> problems;
-  for (const MatrixPlot& plot : matrix.plots) {
+  for (const MatrixPlot& plot : plots) {
     const std::optional<std::filesystem::path> script = find_script(plot.script);
     if (!script) {
       problems.push_back(fmt::format("plot script {} not found (looked at {})", plot.script,

@@ -64,4 +64,8 @@ std::optional<std::filesystem::path> find_python();
 // plot was made.
 std::vector<std::string> run_plots(const Matrix& matrix, const std::filesystem::path& out_dir);
 
+// The same for any list of scripts (f111sim tune runs f111sim-plot-gains so).
+std::vector<std::string> run_plot_scripts(const std::vector<MatrixPlot>& plots,
+                                          const std::filesystem::path& out_dir);
+
 }  // namespace f111
