@@ -2,7 +2,8 @@
 targets at the conditions it tuned: a 60 deg bank capture (overshoot <= 2 deg, phi std over the
 held bank <= 0.5 deg), a 2 g level turn (peak a_n <= 2.25 g) and a +5 % speed change (max
 |V - V_ref| <= 1.5 m/s), each flown with the tuned schedule and with Table 6 ("report"), which
-misses the bank and a_n targets there. Standard library only.
+misses the bank and a_n targets there; and that tune drew the gains against condition
+(gains_<loop>.png) and linked them from report.md. Standard library only.
 
 Usage: check_small_tune.py F111SIM WORK_DIR
 """
@@ -17,6 +18,9 @@ import sys
 
 FAILURES = []
 CONDITIONS = [(26.0, 0.6, 5000.0), (26.0, 0.8, 5000.0)]
+FIGURES = ("gains_bank.png", "gains_velocity.png", "gains_altitude.png")
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+MIN_FIGURE_BYTES = 10000  # a figure with its panels drawn, not an empty canvas
 
 
 def check(ok, what):
@@ -65,6 +69,34 @@ def bank_metrics(rows):
     return max(phi) - 60.0, math.sqrt(sum((x - mean) ** 2 for x in tail) / len(tail))
 
 
+def check_figures(tune_dir, again):
+    """The gains against condition (f111sim-plot-gains, run by tune): a PNG per tuned loop,
+    linked from report.md's Figures section, the same bytes from both tunes."""
+    with open(os.path.join(tune_dir, "gains.csv")) as f:
+        header = f.readline().strip().split(",")
+    gains = [c for c in header[header.index("trimmed") + 1:] if not c.startswith("table6_")]
+    check(len(gains) == 15 and all("table6_" + name in header for name in gains),
+          "gains.csv has Table 6's 15 gains beside the tuned (table6_<gain>)")
+    with open(os.path.join(tune_dir, "report.md")) as f:
+        report = f.read()
+    check("\n## Figures\n" in report, "report.md has a Figures section")
+    for name in FIGURES:
+        png = read_bytes(os.path.join(tune_dir, name))
+        check(png[:8] == PNG_SIGNATURE and len(png) > MIN_FIGURE_BYTES,
+              f"tune drew {name} ({len(png)} bytes)")
+        check(f"]({name})" in report, f"report.md links {name}")
+        check(read_bytes(os.path.join(again, name)) == png,
+              f"{name} does not depend on --jobs (deterministic)")
+
+
+def read_bytes(path):
+    """The file's bytes, b"" when it is missing (a failed check, not a traceback)."""
+    if not os.path.isfile(path):
+        return b""
+    with open(path, "rb") as f:
+        return f.read()
+
+
 def main(app, work):
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
@@ -82,6 +114,7 @@ def main(app, work):
         check(a.read() == b.read(), "the schedule does not depend on --jobs (deterministic)")
     for name in ("tuned_windtunnel.json", "conditions.json", "gains.csv", "report.md"):
         check(os.path.exists(os.path.join(tune_dir, name)), f"tune wrote {name}")
+    check_figures(tune_dir, again)
     with open(schedule) as f:
         document = json.load(f)
     check(document["metadata"]["form"] == "grid" and len(document["tables"]) == 15,
