@@ -1,5 +1,6 @@
 """Drawing a FigurePlan with matplotlib (headless: the caller selects the Agg backend)."""
 
+import io
 import textwrap
 from pathlib import Path
 
@@ -40,20 +41,38 @@ HEADING_COLUMNS = ("heading_deg", "heading_ref_deg")
 SVG_ID_SALT = "f111plot"
 
 
-def save_figure(figure, out_dir, stem, formats, dpi):
+def save_figure(figure, out_dir, stem, formats, dpi, png_colours=None):
     """Writes figure as out_dir/stem.<format> for each format; returns the paths.
 
     Metadata that would change between runs (the date, the software
     version) is left out, and the SVG's element ids are salted with a
-    constant, so that the same data give the same file."""
+    constant, so that the same data give the same file. With png_colours,
+    a PNG is reduced to a palette of that many colours (at most 256): lines
+    on white lose nothing visible and the file is about a third the size."""
     written = []
     for file_format in formats:
         path = Path(out_dir) / f"{stem}.{file_format}"
         metadata = {"Date": None} if file_format in ("svg", "pdf") else {"Software": None}
         with matplotlib.rc_context({"svg.hashsalt": SVG_ID_SALT}):
-            figure.savefig(path, format=file_format, dpi=dpi, metadata=metadata)
+            if file_format == "png" and png_colours:
+                _save_palette_png(figure, path, dpi, png_colours)
+            else:
+                figure.savefig(path, format=file_format, dpi=dpi, metadata=metadata)
         written.append(path)
     return written
+
+
+def _save_palette_png(figure, path, dpi, colours):
+    # Pillow is a dependency of matplotlib; median cut is deterministic, and
+    # Pillow writes no time or software chunk.
+    from PIL import Image
+    rendered = io.BytesIO()
+    figure.savefig(rendered, format="png", dpi=dpi, metadata={"Software": None})
+    rendered.seek(0)
+    median_cut = getattr(Image, "Quantize", Image).MEDIANCUT  # Pillow < 9.1: a module constant
+    with Image.open(rendered) as image:
+        image.convert("RGB").quantize(colors=colours, method=median_cut).save(
+            path, format="png", optimize=True)
 
 
 def header_height_in(title_lines):

@@ -68,6 +68,7 @@ CAPTION_FONT_PT = 7.0
 CAPTION_LINE_IN = 0.14
 CAPTION_CHAR_IN = 0.06  # a generous mean character width of DejaVu Sans at 7 pt
 EDGE_IN = 0.08
+PANEL_SPACING = 0.12  # between panels, a fraction of a panel's width or height (room for ticks)
 # The sweeps' colours: a qualitative map while it has enough colours, else a sequential one.
 QUALITATIVE_COLOURS = "tab10"
 QUALITATIVE_COUNT = 10
@@ -76,6 +77,9 @@ TUNED_STYLE = {"linestyle": "-", "marker": "o", "markersize": 3.0, "linewidth": 
 TABLE6_STYLE = {"linestyle": "--", "marker": "+", "markersize": 4.0, "linewidth": 1.0}
 UNTRIMMED_STYLE = {"marker": "x", "markersize": 5.0, "linestyle": "none"}
 UNTRIMMED_MARK_Y = 0.04  # the crosses' height in the panel, as a fraction of it
+# A palette PNG (save_figure): the full grid's figures are 150-260 kB in full colour, under 80 kB
+# so, with no visible difference.
+PNG_COLOURS = 256
 
 
 def read_gains(out_dir):
@@ -216,7 +220,8 @@ def render(gains, loop_title, loop_gains):
     figure.subplots_adjust(left=LEFT_MARGIN_IN / page.width_in,
                            right=1.0 - RIGHT_MARGIN_IN / page.width_in,
                            top=1.0 - TITLE_IN / page.height_in,
-                           bottom=page.bottom_in / page.height_in, wspace=0.12, hspace=0.12)
+                           bottom=page.bottom_in / page.height_in, wspace=PANEL_SPACING,
+                           hspace=PANEL_SPACING)
     axes = figure.subplots(len(loop_gains), len(columns), sharex=True, sharey="row",
                            squeeze=False)
     for row, (column, symbol, units) in enumerate(loop_gains):
@@ -250,7 +255,7 @@ def plot_gains(out_dir, target_dir=None, formats=DEFAULT_FORMATS, dpi=DEFAULT_DP
     written = []
     for name, title, loop_gains in LOOPS:
         written += save_figure(render(gains, title, loop_gains), target, f"gains_{name}",
-                               formats, dpi)
+                               formats, dpi, png_colours=PNG_COLOURS)
     return written
 
 

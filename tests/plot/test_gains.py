@@ -43,6 +43,8 @@ MASS_KG = 30000.0
 FIGURES = ("gains_bank", "gains_velocity", "gains_altitude")
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 MAX_PNG_BYTES = 150_000
+PNG_COLOUR_TYPE_BYTE = 25  # in the IHDR chunk, after the signature, length, type and size
+PNG_PALETTE = 3  # save_figure's png_colours: an indexed-colour PNG
 
 
 def tuned_gain(sweep, mach, altitude, k):
@@ -93,6 +95,7 @@ class GainsTest(unittest.TestCase):
         for path in written:
             data = path.read_bytes()
             self.assertEqual(data[:8], PNG_SIGNATURE)
+            self.assertEqual(data[PNG_COLOUR_TYPE_BYTE], PNG_PALETTE, path.name)
             self.assertLess(len(data), MAX_PNG_BYTES, path.name)
 
     def test_the_same_data_give_the_same_bytes(self):
