@@ -5,7 +5,7 @@
 # docs/images/ (tune draws them; without matplotlib it fails: see
 # scripts/setup-deps.sh). Deterministic: the same build and data
 # give the same files (the figures also need the same matplotlib and
-# fonts). About five minutes per database on two cores.
+# fonts). About six (wind tunnel) and four (flight test) minutes on two cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${F111_JOBS:-$(nproc)}"
@@ -16,7 +16,7 @@ for database in windtunnel flighttest; do
   cp "build/tune_$database/tuned_$database.json" data/gains/
 done
 # The figures docs/tuning.md shows: the wind-tunnel schedule's gains against condition.
-for loop in bank velocity altitude; do
+for loop in bank velocity altitude alpha climb_angle; do
   cp "build/tune_windtunnel/gains_$loop.png" "docs/images/tuned_gains_$loop.png"
 done
 git --no-pager diff --stat -- data/gains docs/images || true

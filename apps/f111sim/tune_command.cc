@@ -41,7 +41,7 @@ struct TuneCommandOptions {
   double activity_limit = 1.5;
   double min_gain_margin_db = 6.0;
   double min_phase_margin_deg = 30.0;
-  double min_cell_bank_gain_margin_db = 2.0;
+  double min_cell_bank_gain_margin_db = 1.0;
   int jobs = 1;
   std::string shard;
   bool merge = false;
@@ -63,10 +63,18 @@ TuneOptions tune_options(const TuneCommandOptions& c) {
   } else if (c.grid != "full") {
     throw option_error("--grid", c.grid, "full or small");
   }
-  if (!c.sweeps_deg.empty()) o.sweeps_deg = c.sweeps_deg;
-  if (!c.machs.empty()) o.machs = c.machs;
-  if (!c.altitudes_ft.empty()) o.altitudes_ft = c.altitudes_ft;
-  if (!c.masses_kg.empty()) o.masses_kg = c.masses_kg;
+  if (!c.sweeps_deg.empty()) {
+    o.sweeps_deg = c.sweeps_deg;
+  }
+  if (!c.machs.empty()) {
+    o.machs = c.machs;
+  }
+  if (!c.altitudes_ft.empty()) {
+    o.altitudes_ft = c.altitudes_ft;
+  }
+  if (!c.masses_kg.empty()) {
+    o.masses_kg = c.masses_kg;
+  }
   o.database = c.database;
   o.max_evaluations = c.evaluations;
   o.turbulence_activity_limit = c.activity_limit;
@@ -82,7 +90,9 @@ TuneOptions tune_options(const TuneCommandOptions& c) {
         slash != std::string::npos && std::from_chars(text, text + slash, k).ptr == text + slash &&
         std::from_chars(text + slash + 1, text + c.shard.size(), n).ptr == text + c.shard.size() &&
         n >= 1 && k >= 1 && k <= n;
-    if (!ok) throw option_error("--shard", c.shard, "K/N with 1 <= K <= N, e.g. 2/4");
+    if (!ok) {
+      throw option_error("--shard", c.shard, "K/N with 1 <= K <= N, e.g. 2/4");
+    }
     o.shard_index = k - 1;
     o.shard_count = n;
   }
@@ -101,7 +111,9 @@ double number_from(const json& j) {
 // limit); null for a loop not analysed (NaN).
 constexpr const char* kNoCrossing = "no crossing";
 json margin_json(double x) {
-  if (std::isinf(x)) return kNoCrossing;
+  if (std::isinf(x)) {
+    return kNoCrossing;
+  }
   return number_or_null(x);
 }
 double margin_from(const json& j) {
@@ -190,7 +202,9 @@ ConditionResult condition_from(const json& j) {
     LoopResult out;
     const std::string name = l.at("loop");
     for (const TunedLoop loop : kTunedLoops) {
-      if (name == to_string(loop)) out.loop = loop;
+      if (name == to_string(loop)) {
+        out.loop = loop;
+      }
     }
     const json& rc = l.at("reaction_curve");
     out.reaction.step = rc.at("step");
@@ -233,10 +247,14 @@ json options_json(const TuneOptions& o) {
 // where it did not trim: Table 6 needs the trim's dynamic pressure.
 std::array<double, kScheduledGainCount> table6_gains_at(const ConditionResult& r) {
   std::array<double, kScheduledGainCount> gains = r.gains;
-  if (!r.trimmed) gains.fill(std::numeric_limits<double>::quiet_NaN());
+  if (!r.trimmed) {
+    gains.fill(std::numeric_limits<double>::quiet_NaN());
+  }
   for (const LoopResult& l : r.loops) {
     const std::array<std::size_t, 3> indices = tuned_gain_indices(l.loop);
-    for (std::size_t k = 0; k < indices.size(); ++k) gains[indices[k]] = l.table6[k];
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      gains[indices[k]] = l.table6[k];
+    }
   }
   return gains;
 }
@@ -245,14 +263,22 @@ std::array<double, kScheduledGainCount> table6_gains_at(const ConditionResult& r
 // what f111sim-plot-gains draws, tuned against Table 6.
 std::string gains_csv(const std::vector<ConditionResult>& results) {
   std::string out = "sweep_deg,mach,altitude_ft,mass_kg,trimmed";
-  for (const std::string_view name : scheduled_gain_names()) out += fmt::format(",{}", name);
-  for (const std::string_view name : scheduled_gain_names()) out += fmt::format(",table6_{}", name);
+  for (const std::string_view name : scheduled_gain_names()) {
+    out += fmt::format(",{}", name);
+  }
+  for (const std::string_view name : scheduled_gain_names()) {
+    out += fmt::format(",table6_{}", name);
+  }
   out += "\n";
   for (const ConditionResult& r : results) {
     out += fmt::format("{:g},{:g},{:g},{:g},{}", r.condition.sweep_deg, r.condition.mach,
                        r.condition.altitude_ft, r.condition.mass_kg, r.trimmed ? 1 : 0);
-    for (const double g : r.gains) out += fmt::format(",{:.9g}", g);
-    for (const double g : table6_gains_at(r)) out += fmt::format(",{:.9g}", g);
+    for (const double g : r.gains) {
+      out += fmt::format(",{:.9g}", g);
+    }
+    for (const double g : table6_gains_at(r)) {
+      out += fmt::format(",{:.9g}", g);
+    }
     out += "\n";
   }
   return out;
@@ -311,14 +337,18 @@ std::vector<ConditionResult> read_shards(const std::filesystem::path& dir,
   std::error_code error;
   for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("shard_", 0) != 0 || entry.path().extension() != ".json") continue;
+    if (name.rfind("shard_", 0) != 0 || entry.path().extension() != ".json") {
+      continue;
+    }
     const json j = json::parse(read_input_file(entry.path(), "a tune shard file", 64U << 20U));
     if (j.at("options") != options_json(options)) {
       throw InputError({entry.path().string(), "options", j.at("options").dump(),
                         "the options of this merge: " + options_json(options).dump(),
                         "a shard of another tuning"});
     }
-    for (const json& c : j.at("conditions")) all.push_back(condition_from(c));
+    for (const json& c : j.at("conditions")) {
+      all.push_back(condition_from(c));
+    }
     ++shards;
   }
   if (shards == 0) {
@@ -343,7 +373,9 @@ TuneSummary tune_grid(const TuneCommandOptions& c, const TuneOptions& options) {
 int write_shard(const TuneSummary& summary, const std::filesystem::path& out) {
   const TuneOptions& options = summary.options;
   json conditions = json::array();
-  for (const ConditionResult& r : summary.conditions) conditions.push_back(condition_json(r));
+  for (const ConditionResult& r : summary.conditions) {
+    conditions.push_back(condition_json(r));
+  }
   const std::filesystem::path file =
       out / fmt::format("shard_{}_of_{}.json", options.shard_index + 1, options.shard_count);
   write_file_atomically(
@@ -362,7 +394,9 @@ int write_outputs(const TuneCommandOptions& c, const TuneSummary& summary) {
                   c.database, c.grid, c.evaluations, c.activity_limit);
   const GainSchedule schedule = fit_gain_schedule(options, summary.conditions);
   json conditions = json::array();
-  for (const ConditionResult& r : summary.conditions) conditions.push_back(condition_json(r));
+  for (const ConditionResult& r : summary.conditions) {
+    conditions.push_back(condition_json(r));
+  }
   const json tuning = {{"command", command}, {"options", options_json(options)}};
   const std::filesystem::path schedule_file =
       out / tuned_gain_schedule_file({}, c.database).filename();
@@ -386,7 +420,9 @@ int run_tune(const TuneCommandOptions& c) {
     summary.conditions = read_shards(c.out_dir, options);
   } else {
     summary = tune_grid(c, options);
-    if (options.shard_count > 1) return write_shard(summary, c.out_dir);
+    if (options.shard_count > 1) {
+      return write_shard(summary, c.out_dir);
+    }
   }
   return write_outputs(c, summary);
 }
@@ -396,7 +432,8 @@ int run_tune(const TuneCommandOptions& c) {
 void add_tune_command(CLI::App& parent, int* exit_status) {
   const auto [cmd, options] = add_command<TuneCommandOptions>(
       parent, exit_status, "tune",
-      "Tune the bank, airspeed and altitude controllers on this database by the report's\n"
+      "Tune the bank, airspeed, altitude, angle-of-attack and climb-angle controllers on this\n"
+      "database by the report's\n"
       "method (§3.3): reaction curves with Ziegler-Nichols estimates, then gains fitted by\n"
       "flying manoeuvres at a grid of conditions; writes the tuned schedule\n"
       "(tuned_<database>.json) and its report into --out.\nSee " +
@@ -424,13 +461,14 @@ void add_tune_command(CLI::App& parent, int* exit_status) {
                   "Gain margin the bank, airspeed and altitude loops must keep, dB (default 6; 0 = "
                   "off)")
       ->check(finite_range(0.0, 40.0));
-  cmd->add_option("--min-phase-margin-deg", options->min_phase_margin_deg,
-                  "Phase margin the bank, airspeed and altitude loops must keep, deg (default 30; 0 "
-                  "= off)")
+  cmd->add_option(
+         "--min-phase-margin-deg", options->min_phase_margin_deg,
+         "Phase margin the bank, airspeed and altitude loops must keep, deg (default 30; 0 "
+         "= off)")
       ->check(finite_range(0.0, 90.0));
   cmd->add_option("--min-cell-bank-gain-margin-db", options->min_cell_bank_gain_margin_db,
                   "Bank loop gain margin half-way to the neighbouring nodes and at mass +-15 %, "
-                  "dB (default 2; 0 = off)")
+                  "dB (default 1; 0 = off)")
       ->check(finite_range(0.0, 40.0));
   cmd->add_option("--jobs", options->jobs, "Conditions tuned in parallel (default 1)")
       ->check(CLI::Range(1, 1024));

@@ -3,7 +3,7 @@
 `f111sim tune --out OUT` writes OUT/gains.csv (one row per condition of its grid: sweep_deg, mach,
 altitude_ft, mass_kg, trimmed, the fifteen scheduled gains as tuned, then the same fifteen as
 Table 6 gives them, prefixed `table6_`; apps/f111sim/tune_command.cc) and then runs
-`f111sim-plot-gains OUT`, which calls plot_gains(OUT). Per tuned loop (bank, velocity, altitude)
+`f111sim-plot-gains OUT`, which calls plot_gains(OUT). Per tuned loop (bank, velocity, altitude, alpha, climb_angle)
 it writes OUT/gains_<loop>.png: one row of panels per gain of the loop, one column per altitude
 (and mass, when the grid has more than one), the gain against Mach with one colour per sweep, the
 tuned gain solid and Table 6's dashed. A condition that did not trim has no gains (the schedule
@@ -49,6 +49,14 @@ LOOPS = (
         ("altitude_proportional_per_m", "Khp", "stick/m"),
         ("altitude_derivative_per_mps", "Khd", "stick/(m/s)"),
         ("altitude_climb_angle_per_deg", "Khγ", "stick/deg"))),
+    ("alpha", "Angle-of-attack loop", (
+        ("alpha_proportional_per_deg", "Kαp", "stick/deg"),
+        ("alpha_integral_per_deg_s", "Kαi", "stick/(deg s)"),
+        ("alpha_alpha_rate_per_degps", "Kα̇", "stick/(deg/s)"))),
+    ("climb_angle", "Climb-angle loop", (
+        ("climb_angle_proportional_per_deg", "Kγp", "stick/deg"),
+        ("climb_angle_integral_per_deg_s", "Kγi", "stick/(deg s)"),
+        ("climb_angle_climb_rate_per_degps", "Kγ̇", "stick/(deg/s)"))),
 )
 DEFAULT_FORMATS = ("png",)
 DEFAULT_DPI = 100

@@ -41,6 +41,8 @@ void apply_structure(const GainScheduleStructure& s, ControllerGains& g) {
   g.altitude.climb_angle_reference = s.climb_angle_reference;
   g.altitude.normal_accel_limit_feedback = s.normal_accel_limit_feedback;
   g.velocity.climb_thrust_feedforward = s.climb_thrust_feedforward;
+  g.velocity.speed_change_thrust_feedforward = s.speed_change_thrust_feedforward;
+  g.velocity.turn_thrust_feedforward = s.turn_thrust_feedforward;
   g.bank.integrate_near_reference_only = s.bank_integrate_near_reference_only;
 }
 

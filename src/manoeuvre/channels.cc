@@ -48,15 +48,23 @@ std::vector<double> valid_lever_samples(double upper_limit) {
   double zone_bottom = kThrottleLeverMin;
   auto add_zone = [&](double bottom, double top) {
     top = std::min(top, upper_limit);
-    for (double lever = bottom; lever < top; lever += kThrustMapLeverStep) levers.push_back(lever);
-    if (top >= bottom) levers.push_back(top);
+    for (double lever = bottom; lever < top; lever += kThrustMapLeverStep) {
+      levers.push_back(lever);
+    }
+    if (top >= bottom) {
+      levers.push_back(top);
+    }
   };
   for (const double gap_bottom : kAfterburnerGapLowerEdges) {
-    if (zone_bottom > upper_limit) break;
+    if (zone_bottom > upper_limit) {
+      break;
+    }
     add_zone(zone_bottom, gap_bottom);
     zone_bottom = gap_bottom + 1.0;
   }
-  if (zone_bottom <= upper_limit) add_zone(zone_bottom, kThrottleLeverMax);
+  if (zone_bottom <= upper_limit) {
+    add_zone(zone_bottom, kThrottleLeverMax);
+  }
   return levers;
 }
 
@@ -69,7 +77,9 @@ ThrustLeverMap::ThrustLeverMap(const ManoeuvreStart& start, double upper_limit) 
     const double thrust_N =
         start.model.database().propulsion(m0.altitude_m, m0.mach, lever, scratch.lookup).thrust_N;
     // A flat stretch has no inverse: its first lever stands for it.
-    if (!thrusts_N_.empty() && !(thrust_N > thrusts_N_.back())) continue;
+    if (!thrusts_N_.empty() && !(thrust_N > thrusts_N_.back())) {
+      continue;
+    }
     levers_.push_back(lever);
     thrusts_N_.push_back(thrust_N);
   }
@@ -79,8 +89,12 @@ ThrustLeverMap::ThrustLeverMap(const ManoeuvreStart& start, double upper_limit) 
 }
 
 double ThrustLeverMap::lever_for_thrust(double thrust_N) const {
-  if (thrusts_N_.size() < 2 || !(thrust_N > thrusts_N_.front())) return levers_.front();
-  if (!(thrust_N < thrusts_N_.back())) return levers_.back();
+  if (thrusts_N_.size() < 2 || !(thrust_N > thrusts_N_.front())) {
+    return levers_.front();
+  }
+  if (!(thrust_N < thrusts_N_.back())) {
+    return levers_.back();
+  }
   const auto upper = std::upper_bound(thrusts_N_.begin(), thrusts_N_.end(), thrust_N);
   const std::size_t i = static_cast<std::size_t>(upper - thrusts_N_.begin());
   const double fraction = (thrust_N - thrusts_N_[i - 1]) / (thrusts_N_[i] - thrusts_N_[i - 1]);
@@ -130,17 +144,23 @@ double ThrottleChannel::step(double time_s, double dt_s, double tas_ref_mps,
         {tas_ref_mps, measured.tas_mps, measured.tas_dot_mps2, tas_ref_rate, lever_feedforward},
         dt_s);
   }
-  if (!profile_) return start_lever_;
+  if (!profile_) {
+    return start_lever_;
+  }
   const double demand = demand_.value(time_s);
   // Until the scripted movement begins the lever stays where the start left
   // it, even inside an afterburner gap the profile would resolve.
-  if (demand == start_lever_ && profile_->output() == start_lever_) return start_lever_;
+  if (demand == start_lever_ && profile_->output() == start_lever_) {
+    return start_lever_;
+  }
   return profile_->step(demand, dt_s);
 }
 
 ClimbThrust::ClimbThrust(const ManoeuvreStart& start, const ThrottleSpec& spec,
                          ThrottleChannel& channel) {
-  if (!start.gains.velocity.climb_thrust_feedforward || !channel.holds_speed()) return;
+  if (!start.gains.velocity.climb_thrust_feedforward || !channel.holds_speed()) {
+    return;
+  }
   channel.add_thrust_feedforward(ThrustLeverMap(start, throttle_upper_limit(spec)));
   active_ = true;
   mass_kg_ = start.state.airframe.mass_kg;
@@ -150,9 +170,29 @@ ClimbThrust::ClimbThrust(const ManoeuvreStart& start, const ThrottleSpec& spec,
 }
 
 double ClimbThrust::increment_N(double sin_gamma_ref, double drag_N) const {
-  if (!active_) return 0.0;
+  if (!active_) {
+    return 0.0;
+  }
   return climb_thrust_increment_N(mass_kg_, sin_gamma_ref, sin_gamma_start_) +
          (drag_N - drag_start_N_);
+}
+
+SpeedChangeThrust::SpeedChangeThrust(const ManoeuvreStart& start, ThrottleChannel& channel,
+                                     bool enabled) {
+  if (!enabled || !channel.holds_speed()) {
+    return;
+  }
+  channel.add_thrust_feedforward(ThrustLeverMap(start, kThrottleLeverMax));
+  active_ = true;
+  mass_kg_ = start.state.airframe.mass_kg;
+  drag_start_N_ = measure(start).drag_N;
+}
+
+double SpeedChangeThrust::increment_N(double tas_ref_rate_mps2, double drag_N) const {
+  if (!active_) {
+    return 0.0;
+  }
+  return mass_kg_ * tas_ref_rate_mps2 + (drag_N - drag_start_N_);
 }
 
 double throttle_upper_limit(const ThrottleSpec& spec) {

@@ -77,6 +77,25 @@ double climb_thrust_increment_N(double mass_kg, double sin_gamma_ref, double sin
 
 class ThrottleChannel;
 
+// The thrust feed-forward of a manoeuvre that holds or changes speed in
+// level flight (VelocityGains::speed_change_thrust_feedforward,
+// turn_thrust_feedforward): the thrust increment the reference's
+// acceleration asks for, m V̇_ref, plus the drag gained since the start (a
+// turn's induced drag); built at the start, it arms the channel with the
+// start condition's thrust map. Inactive unless `enabled` and the channel
+// holds speed.
+class SpeedChangeThrust {
+ public:
+  SpeedChangeThrust() = default;
+  SpeedChangeThrust(const ManoeuvreStart& start, ThrottleChannel& channel, bool enabled);
+  double increment_N(double tas_ref_rate_mps2, double drag_N) const;
+
+ private:
+  bool active_ = false;
+  double mass_kg_ = 0.0;
+  double drag_start_N_ = 0.0;
+};
+
 // A constant-speed climb's thrust feed-forward (VelocityGains::
 // climb_thrust_feedforward): built at the start, it gives the thrust
 // increment a climb needs against the start, the weight's component along

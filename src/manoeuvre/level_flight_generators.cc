@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "channels.h"
+#include "f111/fcs/fcs_config.h"
 #include "f111/manoeuvre/generators.h"
 #include "f111/manoeuvre/reference_filters.h"
 
@@ -81,6 +82,8 @@ class AccelDecel final : public GeneratorBase {
     speed_filter_.reset(v0);
     throttle_.emplace(ThrottleChannel::speed_hold(start.gains.velocity, start.inputs.throttle_lever,
                                                   kThrottleLeverMax));
+    speed_thrust_ = manoeuvre_detail::SpeedChangeThrust(
+        start, *throttle_, start.gains.velocity.speed_change_thrust_feedforward);
     altitude_.emplace(start.gains.altitude);
     altitude_ref_m_ = start_measured().altitude_m;
   }
@@ -92,8 +95,14 @@ class AccelDecel final : public GeneratorBase {
     ManoeuvreCommand command{start_inputs(), {}};
     command.inputs.stick_lon =
         altitude_->step(manoeuvre_detail::altitude_input(altitude_ref_m_, 0.0, 0.0, m), c.dt_s);
+    // V̇_ref an engine lag ahead: eq. 23's V̈_ref = ω (V̇_p − V̇_ref), exact
+    // for the ramp's slope V̇_p.
+    const double ref_accel_mps2 =
+        kSpeedReferenceCorner_radps * (preliminary_.rate(c.time_s) - speed_filter_.rate());
+    const double led_rate_mps2 = speed_filter_.rate() + kEngineTimeConstant_s * ref_accel_mps2;
     command.inputs.throttle_lever =
-        throttle_->step(c.time_s, c.dt_s, tas_ref, speed_filter_.rate(), m);
+        throttle_->step(c.time_s, c.dt_s, tas_ref, speed_filter_.rate(), m,
+                        speed_thrust_.increment_N(led_rate_mps2, m.drag_N));
     command.references.altitude_m = altitude_ref_m_;
     command.references.tas_mps = tas_ref;
     return command;
@@ -107,6 +116,7 @@ class AccelDecel final : public GeneratorBase {
   PiecewiseLinear preliminary_;
   FirstOrderLag speed_filter_;
   std::optional<ThrottleChannel> throttle_;
+  manoeuvre_detail::SpeedChangeThrust speed_thrust_;
   std::optional<AltitudeController> altitude_;
   double altitude_ref_m_ = 0.0;
 };

@@ -39,6 +39,8 @@ class HeldAltitudeTurn : public GeneratorBase {
     manoeuvre_detail::start_bumpless(*bank_, start.inputs.stick_lat, start_measured(), 0.0);
     throttle_.emplace(ThrottleChannel::speed_hold(start.gains.velocity, start.inputs.throttle_lever,
                                                   kThrottleLeverMax));
+    turn_thrust_ = manoeuvre_detail::SpeedChangeThrust(
+        start, *throttle_, start.gains.velocity.turn_thrust_feedforward);
   }
 
   // The start controls with the channels' commands for [t, t + dt), and
@@ -52,7 +54,10 @@ class HeldAltitudeTurn : public GeneratorBase {
                         c.dt_s, turn_stick_bounds(bank_ref_rad, m));
     command.inputs.stick_lat =
         bank_->step(manoeuvre_detail::bank_input(bank_ref_rad, bank_rate_radps, m), c.dt_s);
-    command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m);
+    // The turn's induced drag, fed forward as it builds (the reference
+    // speed is constant: no acceleration term).
+    command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m,
+                                                    turn_thrust_.increment_N(0.0, m.drag_N));
     command.references.altitude_m = m0.altitude_m;
     command.references.phi_rad = bank_ref_rad;
     command.references.tas_mps = m0.tas_mps;
@@ -77,6 +82,7 @@ class HeldAltitudeTurn : public GeneratorBase {
   std::optional<AltitudeController> altitude_;
   std::optional<BankController> bank_;
   std::optional<ThrottleChannel> throttle_;
+  manoeuvre_detail::SpeedChangeThrust turn_thrust_;
 };
 
 // Manoeuvre 5: a level turn at φ_ss, ended by a heading change (with the

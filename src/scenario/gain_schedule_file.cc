@@ -33,11 +33,13 @@ struct StructureKey {
   std::string_view key;
   bool GainScheduleStructure::*member;
 };
-constexpr std::array<StructureKey, 5> kStructureKeys = {
+constexpr std::array<StructureKey, 7> kStructureKeys = {
     {{"turn_stick_feedforward", &GainScheduleStructure::turn_stick_feedforward},
      {"climb_feedforward", &GainScheduleStructure::climb_feedforward},
      {"climb_angle_reference", &GainScheduleStructure::climb_angle_reference},
      {"climb_thrust_feedforward", &GainScheduleStructure::climb_thrust_feedforward},
+     {"speed_change_thrust_feedforward", &GainScheduleStructure::speed_change_thrust_feedforward},
+     {"turn_thrust_feedforward", &GainScheduleStructure::turn_thrust_feedforward},
      {"bank_integrate_near_reference_only",
       &GainScheduleStructure::bank_integrate_near_reference_only}}};
 
@@ -98,6 +100,7 @@ GainScheduleStructure read_structure(const json& metadata, const std::string& so
            "turn_stick_feedforward, turn_feedforward_lead_s, turn_normal_accel_margin_g, "
            "normal_accel_limit_feedback, "
            "climb_feedforward, climb_angle_reference, climb_thrust_feedforward, "
+           "speed_change_thrust_feedforward, turn_thrust_feedforward, "
            "bank_integrate_near_reference_only");
     }
     if (!value.is_boolean()) {

@@ -64,7 +64,9 @@ std::vector<std::size_t> packed_indices(const std::vector<std::string>& names) {
 
 Eigen::Index row_of(const std::vector<std::string>& names, std::string_view name) {
   const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw std::logic_error("loop_margins: a measured state is not kept");
+  if (it == names.end()) {
+    throw std::logic_error("loop_margins: a measured state is not kept");
+  }
   return static_cast<Eigen::Index>(it - names.begin());
 }
 
@@ -107,7 +109,8 @@ Pid loop_pids(const Gains& g, double bank_rad, double tas_mps) {
       compensation * at(TunedLoop::kAltitude, 0);
   pid.ki << per_rad * at(TunedLoop::kBank, 1), at(TunedLoop::kVelocity, 1), 0.0;
   pid.kd << per_rad * at(TunedLoop::kBank, 2), at(TunedLoop::kVelocity, 2),
-      compensation * (at(TunedLoop::kAltitude, 1) - at(TunedLoop::kAltitude, 2) * per_rad / tas_mps);
+      compensation *
+          (at(TunedLoop::kAltitude, 1) - at(TunedLoop::kAltitude, 2) * per_rad / tas_mps);
   return pid;
 }
 
@@ -117,7 +120,9 @@ Pid loop_pids(const Gains& g, double bank_rad, double tas_mps) {
 Eigen::MatrixXd closed_loop(const LoopPlant& p, const Eigen::MatrixXd& b, const Pid& pid) {
   std::vector<Eigen::Index> integrating;
   for (Eigen::Index k = 0; k < 3; ++k) {
-    if (pid.ki[k] != 0.0) integrating.push_back(k);
+    if (pid.ki[k] != 0.0) {
+      integrating.push_back(k);
+    }
   }
   const Eigen::Index n = p.a.rows();
   const auto m = static_cast<Eigen::Index>(integrating.size());
@@ -141,10 +146,14 @@ constexpr double kNeutralTolerance = 1e-6;
 
 double least_stable_real(const Eigen::MatrixXd& acl) {
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(acl, false);
-  if (solver.info() != Eigen::Success) return kInf;
+  if (solver.info() != Eigen::Success) {
+    return kInf;
+  }
   double worst = -kInf;
   for (const Complex& lambda : solver.eigenvalues()) {
-    if (std::abs(lambda) > kNeutralTolerance) worst = std::max(worst, lambda.real());
+    if (std::abs(lambda) > kNeutralTolerance) {
+      worst = std::max(worst, lambda.real());
+    }
   }
   return worst;
 }
@@ -154,12 +163,16 @@ double least_stable_real(const Eigen::MatrixXd& acl) {
 Complex broken_loop(const Eigen::Matrix3cd& g, const Pid& pid, double w_radps, std::size_t i) {
   const Complex s(0.0, w_radps);
   Eigen::Matrix3cd k = Eigen::Matrix3cd::Zero();
-  for (Eigen::Index j = 0; j < 3; ++j) k(j, j) = pid.kp[j] + pid.ki[j] / s + pid.kd[j] * s;
+  for (Eigen::Index j = 0; j < 3; ++j) {
+    k(j, j) = pid.kp[j] + pid.ki[j] / s + pid.kd[j] * s;
+  }
   const Eigen::Matrix3cd m = k * g;
   std::array<Eigen::Index, 2> r{};
   Eigen::Index next = 0;
   for (Eigen::Index j = 0; j < 3; ++j) {
-    if (j != static_cast<Eigen::Index>(i)) r[static_cast<std::size_t>(next++)] = j;
+    if (j != static_cast<Eigen::Index>(i)) {
+      r[static_cast<std::size_t>(next++)] = j;
+    }
   }
   const auto ii = static_cast<Eigen::Index>(i);
   Eigen::Matrix2cd mrr;
@@ -169,7 +182,9 @@ Complex broken_loop(const Eigen::Matrix3cd& g, const Pid& pid, double w_radps, s
     const auto ai = static_cast<Eigen::Index>(a);
     mri[ai] = m(r[a], ii);
     mir[ai] = m(ii, r[a]);
-    for (std::size_t b = 0; b < 2; ++b) mrr(ai, static_cast<Eigen::Index>(b)) = m(r[a], r[b]);
+    for (std::size_t b = 0; b < 2; ++b) {
+      mrr(ai, static_cast<Eigen::Index>(b)) = m(r[a], r[b]);
+    }
   }
   const Complex inner = (mir * (Eigen::Matrix2cd::Identity() + mrr).inverse() * mri)(0, 0);
   return m(ii, ii) - inner;
@@ -184,7 +199,9 @@ LoopMargin margins_of(const std::vector<double>& w, const std::vector<Complex>& 
   m.phase_margin_deg = kInf;
   for (std::size_t k = 0; k < l.size(); ++k) {
     m.peak_sensitivity = std::max(m.peak_sensitivity, 1.0 / std::abs(1.0 + l[k]));
-    if (k == 0) continue;
+    if (k == 0) {
+      continue;
+    }
     const Complex l0 = l[k - 1];
     const Complex l1 = l[k];
     const double lw = std::log(w[k - 1]);
@@ -254,9 +271,9 @@ bool MarginOptions::IsValid(std::string* why) const {
   }
   if (!(throttle_amplitude > 0.0 && throttle_amplitude <= 14.0) ||
       !(stick_lon_amplitude > 0.0 && stick_lon_amplitude <= 1.0)) {
-    *out = fmt::format(
-        "throttle_amplitude = {:g}, stick_lon_amplitude = {:g}: in (0, 14] and (0, 1]",
-        throttle_amplitude, stick_lon_amplitude);
+    *out =
+        fmt::format("throttle_amplitude = {:g}, stick_lon_amplitude = {:g}: in (0, 14] and (0, 1]",
+                    throttle_amplitude, stick_lon_amplitude);
     return false;
   }
   if (!(min_frequency_radps > 0.0 && max_frequency_radps > min_frequency_radps &&
@@ -275,7 +292,9 @@ LoopMargin MarginAnalysis::worst(TunedLoop loop) const {
   w.gain_margin_db = kInf;
   w.phase_margin_deg = kInf;
   for (const LoopMargin& m : margins) {
-    if (m.loop != loop) continue;
+    if (m.loop != loop) {
+      continue;
+    }
     if (m.gain_margin_db < w.gain_margin_db) {
       w.gain_margin_db = m.gain_margin_db;
       w.phase_crossover_radps = m.phase_crossover_radps;
@@ -335,7 +354,8 @@ LoopPlant loop_plant(const AircraftModel& model, const TrimSummary& trim,
   return p;
 }
 
-LoopMargin worst_loop_margin(const LoopPlant& plant, const Gains& gains, TunedLoop loop) {
+LoopMargin worst_loop_margin(const LoopPlant& plant, const Gains& gains, TunedLoop loop,
+                             double max_stick_lat_amplitude) {
   const Pid pid = loop_pids(gains, plant.bank_rad, plant.tas_mps);
   const auto found = std::find(kMarginLoops.begin(), kMarginLoops.end(), loop);
   if (found == kMarginLoops.end()) {
@@ -344,7 +364,11 @@ LoopMargin worst_loop_margin(const LoopPlant& plant, const Gains& gains, TunedLo
   }
   const auto i = static_cast<std::size_t>(found - kMarginLoops.begin());
   MarginAnalysis all;
-  for (std::size_t j = 0; j < plant.b.size(); ++j) all.margins.push_back(loop_margin_at(plant, pid, j, i));
+  for (std::size_t j = 0; j < plant.b.size(); ++j) {
+    if (plant.options.stick_lat_amplitudes[j] <= max_stick_lat_amplitude) {
+      all.margins.push_back(loop_margin_at(plant, pid, j, i));
+    }
+  }
   return all.worst(loop);
 }
 

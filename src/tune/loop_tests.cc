@@ -39,7 +39,7 @@ constexpr double kClimbSpeedErrorScale_mps = 1.5;
 // Its altitude tracking, on a reference that moves 2000 ft in about 30 s.
 constexpr double kClimbAltitudeErrorScale_ft = 60.0;
 // The α loop's tests (§4.3, Table 10; §4.4, Table 11): a push-over/pull-up
-// doublet of ±3° at 3 deg/s held 3 s, and a pull-up to a_n,max (at most 3 g)
+// doublet (pull-up first) of ±3° at 3 deg/s held 3 s, and a pull-up to a_n,max (at most 3 g)
 // at 2 g/s held 3 s.
 constexpr double kAlphaTestChange_deg = 3.0;
 constexpr double kAlphaTestRate_degps = 3.0;
@@ -82,13 +82,22 @@ constexpr double kPitchNormalAccelScale_g = 0.1;
 // directly: a chattering loop is a bad loop even when it tracks).
 constexpr double kStickTravelScale_per_s = 0.15;
 constexpr double kTurbulencePenaltyWeight = 50.0;
-// A margin short of the required by this much costs 1: half the 6 dB
-// gain margin, half the 30° phase margin.
-constexpr double kGainMarginScale_db = 3.0;
-constexpr double kPhaseMarginScale_deg = 15.0;
-// A predicted limit cycle between the nodes costs as much as a held bank
-// swinging by 1°: 2 dB short costs 16.
-constexpr double kCellGainMarginScale_db = 0.5;
+// A margin short of the required by this much costs 1 (a tenth of the
+// required 6 dB and a sixth of 30°): steep enough to act as a constraint
+// wherever the loop can meet it.
+constexpr double kGainMarginScale_db = 1.0;
+constexpr double kPhaseMarginScale_deg = 5.0;
+// The bank loop's margins are required over the lateral stick it holds a
+// bank and flies a capture with (a 30° capture's reaction-curve step is
+// 0.1); at larger amplitudes the quadratic gearing's describing function
+// rises past what a PID with Table 6's form can keep 6 dB from, on Table
+// 6's gains too (docs/tuning.md, "Margins"): there the cell check and the
+// flown limit-cycle test bound it.
+constexpr double kBankMarginMaxStick = 0.2;
+// A predicted limit cycle between the nodes costs like a held bank swinging
+// by 1° (1 dB short costs 100): at a fifth of this weight the search kept
+// the H16 limit cycle (docs/tuning.md, "Margins").
+constexpr double kCellGainMarginScale_db = 0.1;
 
 double sq(double x) { return x * x; }
 
@@ -136,7 +145,8 @@ AltitudeChangeSpec altitude_change(double change_ft, double max_g) {
 // The doublet's Δα: 3°, or less where that would pull past the condition's
 // load factor or push below 0 g (a_n ∝ α − α_zl, eq. 21).
 double alpha_test_change_deg(const TestCondition& c) {
-  const double lift_alpha_deg = rad_to_deg(c.trim.state.airframe.alpha_rad) - kDefaultZeroLiftAlpha_deg;
+  const double lift_alpha_deg =
+      rad_to_deg(c.trim.state.airframe.alpha_rad) - kDefaultZeroLiftAlpha_deg;
   const double headroom_g = std::min(1.0, c.max_turn_g.value_or(1.0) - 1.0);
   return std::min(kAlphaTestChange_deg, std::max(0.0, lift_alpha_deg * headroom_g));
 }
@@ -145,7 +155,9 @@ PushOverPullUpSpec alpha_doublet(double change_deg) {
   PushOverPullUpSpec s;
   s.throttle.mode = ThrottleMode::kConstantSpeed;
   s.specification = PitchSpecification::kAlphaChange;
-  s.alpha_change_deg = change_deg;
+  // Pulled up first (a negative change, §4.3): pushed over first from 400 ft
+  // the doublet meets the ground.
+  s.alpha_change_deg = -change_deg;
   s.alpha_rate_degps = kAlphaTestRate_degps;
   s.hold_s = kPitchTestHold_s;
   s.delay_s = kTestDelay_s;
@@ -193,7 +205,6 @@ AccelDecelSpec speed_change(double pct) {
   return s;
 }
 
-
 double max_abs_error(const std::vector<double>& x, const std::vector<double>& ref, double fallback,
                      std::size_t from = 0) {
   double worst = 0.0;
@@ -205,31 +216,43 @@ double max_abs_error(const std::vector<double>& x, const std::vector<double>& re
 }
 
 double rms_rate(const std::vector<double>& u, double dt_s) {
-  if (u.size() < 2) return 0.0;
+  if (u.size() < 2) {
+    return 0.0;
+  }
   double sum = 0.0;
-  for (std::size_t i = 1; i < u.size(); ++i) sum += sq((u[i] - u[i - 1]) / dt_s);
+  for (std::size_t i = 1; i < u.size(); ++i) {
+    sum += sq((u[i] - u[i - 1]) / dt_s);
+  }
   return std::sqrt(sum / static_cast<double>(u.size() - 1));
 }
 
 double total_variation(const std::vector<double>& u) {
   double tv = 0.0;
-  for (std::size_t i = 1; i < u.size(); ++i) tv += std::abs(u[i] - u[i - 1]);
+  for (std::size_t i = 1; i < u.size(); ++i) {
+    tv += std::abs(u[i] - u[i - 1]);
+  }
   return tv;
 }
 
 double std_dev(const std::vector<double>& x, std::size_t from, std::size_t to) {
-  if (to <= from + 1) return 0.0;
+  if (to <= from + 1) {
+    return 0.0;
+  }
   const double n = static_cast<double>(to - from);
   const double mean = std::accumulate(x.begin() + from, x.begin() + to, 0.0) / n;
   double sum = 0.0;
-  for (std::size_t i = from; i < to; ++i) sum += sq(x[i] - mean);
+  for (std::size_t i = from; i < to; ++i) {
+    sum += sq(x[i] - mean);
+  }
   return std::sqrt(sum / n);
 }
 
 // A test flight that ended early (ground, α off the tables, divergence)
 // costs more than any flown one; false for such a flight.
 bool flew(const TestFlight& f, LoopMetrics& m) {
-  if (f.completed) return true;
+  if (f.completed) {
+    return true;
+  }
   m.failed = true;
   m.cost += kFailedTestCost;
   return false;
@@ -252,7 +275,9 @@ BankScore score_bank_capture(const Trace& t, double bank_deg) {
       ++n;
       s.worst = std::max(s.worst, std::abs(e));
       if (std::abs(t.phi_ref_deg[i] - bank_deg) < 0.01 * bank_deg) {
-        if (hold_end == 0) hold_begin = i;
+        if (hold_end == 0) {
+          hold_begin = i;
+        }
         hold_end = i + 1;
       }
     }
@@ -279,10 +304,14 @@ double bank_cost(const BankScore& s) {
 void score_bank(const TestCondition& c, const std::shared_ptr<const GainSchedule>& gains,
                 LoopMetrics& m) {
   std::vector<double> banks = {bank_test_angle(c, false), bank_test_angle(c, true)};
-  if (c.max_turn_g.value_or(1.0) >= kSteepestBankMinG) banks.push_back(kSteepestBank_deg);
+  if (c.max_turn_g.value_or(1.0) >= kSteepestBankMinG) {
+    banks.push_back(kSteepestBank_deg);
+  }
   for (const double bank : banks) {
     const TestFlight f = fly_test(c.model, c.trim, bank_capture(bank), gains, false);
-    if (!flew(f, m)) continue;
+    if (!flew(f, m)) {
+      continue;
+    }
     const BankScore s = score_bank_capture(f.trace, bank);
     m.overshoot = std::max(m.overshoot, s.overshoot);
     m.tracking_error = std::max(m.tracking_error, s.worst);
@@ -296,12 +325,16 @@ void score_velocity(const TestCondition& c, const std::shared_ptr<const GainSche
   const double v0 = c.trim.state.airframe.tas_mps;
   for (const double pct : {kSpeedChange_pct, -kSpeedChange_pct}) {
     const TestFlight f = fly_test(c.model, c.trim, speed_change(pct), gains, false);
-    if (!flew(f, m)) continue;
+    if (!flew(f, m)) {
+      continue;
+    }
     const Trace& t = f.trace;
     const double target = v0 * (1.0 + pct / 100.0);
     const double error = max_abs_error(t.tas_mps, t.tas_ref_mps, v0);
     double past = 0.0;
-    for (const double v : t.tas_mps) past = std::max(past, pct > 0 ? v - target : target - v);
+    for (const double v : t.tas_mps) {
+      past = std::max(past, pct > 0 ? v - target : target - v);
+    }
     const double duration_s = t.t_s.back() - t.t_s.front();
     m.tracking_error = std::max(m.tracking_error, error);
     m.overshoot = std::max(m.overshoot, past);
@@ -311,13 +344,17 @@ void score_velocity(const TestCondition& c, const std::shared_ptr<const GainSche
   if (c.max_turn_g) {
     const double n = std::min(3.0, *c.max_turn_g);
     const TestFlight f = fly_test(c.model, c.trim, g_turn(n, v0), gains, false);
-    if (!flew(f, m)) return;
+    if (!flew(f, m)) {
+      return;
+    }
     const double error = max_abs_error(f.trace.tas_mps, f.trace.tas_ref_mps, v0);
     m.tracking_error = std::max(m.tracking_error, error);
     m.cost += sq(error / kSpeedErrorScale_mps);
     const TestFlight climb =
         fly_test(c.model, c.trim, altitude_change(kAltitudeChange_ft, *c.max_turn_g), gains, false);
-    if (!flew(climb, m)) return;
+    if (!flew(climb, m)) {
+      return;
+    }
     const double climb_error = max_abs_error(climb.trace.tas_mps, climb.trace.tas_ref_mps, v0);
     m.cost += sq(climb_error / kClimbSpeedErrorScale_mps);
   }
@@ -325,20 +362,28 @@ void score_velocity(const TestCondition& c, const std::shared_ptr<const GainSche
 
 void score_altitude(const TestCondition& c, const std::shared_ptr<const GainSchedule>& gains,
                     LoopMetrics& m) {
-  if (!c.max_turn_g) return;
+  if (!c.max_turn_g) {
+    return;
+  }
   const double v0 = c.trim.state.airframe.tas_mps;
   const double h0 = m_to_ft(c.trim.state.airframe.altitude_m);
   std::vector<double> loads = {std::min(2.0, *c.max_turn_g)};
-  if (*c.max_turn_g >= 2.5) loads.push_back(*c.max_turn_g);
+  if (*c.max_turn_g >= 2.5) {
+    loads.push_back(*c.max_turn_g);
+  }
   for (const double n : loads) {
     const TestFlight f = fly_test(c.model, c.trim, g_turn(n, v0), gains, false);
-    if (!flew(f, m)) continue;
+    if (!flew(f, m)) {
+      continue;
+    }
     const Trace& t = f.trace;
     const double error = max_abs_error(t.h_ft, t.h_ref_ft, h0);
     // Past the turn's own a_n (Appendix E's 3 g turn peaking at 3.90 g is
     // 0.90 g of excess): the peak against the reference's steady value.
     double peak = 0.0;
-    for (const double an : t.an_g) peak = std::max(peak, an);
+    for (const double an : t.an_g) {
+      peak = std::max(peak, an);
+    }
     const double excess = peak - n;
     m.tracking_error = std::max(m.tracking_error, error);
     m.normal_accel_excess_g = std::max(m.normal_accel_excess_g, excess);
@@ -350,16 +395,22 @@ void score_altitude(const TestCondition& c, const std::shared_ptr<const GainSche
   // (issue 26: α diverging at idle), so the loop is scored on them too.
   for (const double pct : {kSpeedChange_pct, -kSpeedChange_pct}) {
     const TestFlight f = fly_test(c.model, c.trim, speed_change(pct), gains, false);
-    if (!flew(f, m)) continue;
+    if (!flew(f, m)) {
+      continue;
+    }
     const double error = max_abs_error(f.trace.h_ft, f.trace.h_ref_ft, h0);
     m.tracking_error = std::max(m.tracking_error, error);
     m.cost += sq(error / kLevelAltitudeErrorScale_ft);
   }
   for (const double change : {kAltitudeChange_ft, -kAltitudeChange_ft}) {
-    if (change < 0.0 && h0 + change < kLowestTestAltitude_ft) continue;
+    if (change < 0.0 && h0 + change < kLowestTestAltitude_ft) {
+      continue;
+    }
     const TestFlight f =
         fly_test(c.model, c.trim, altitude_change(change, *c.max_turn_g), gains, false);
-    if (!flew(f, m)) continue;
+    if (!flew(f, m)) {
+      continue;
+    }
     const double error = max_abs_error(f.trace.h_ft, f.trace.h_ref_ft, h0);
     m.tracking_error = std::max(m.tracking_error, error);
     m.cost += sq(error / kClimbAltitudeErrorScale_ft);
@@ -372,13 +423,15 @@ struct PitchScore {
   double error = 0.0, overshoot = 0.0, an_excess = 0.0, travel_per_s = 0.0;
 };
 
-PitchScore score_pitch(const std::vector<double>& x, const std::vector<double>& ref,
-                       const Trace& t, double limit_g) {
+PitchScore score_pitch(const std::vector<double>& x, const std::vector<double>& ref, const Trace& t,
+                       double limit_g) {
   PitchScore s;
   double ref_max = -std::numeric_limits<double>::infinity();
   double ref_min = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!finite(ref[i])) continue;
+    if (!finite(ref[i])) {
+      continue;
+    }
     s.error = std::max(s.error, std::abs(x[i] - ref[i]));
     ref_max = std::max(ref_max, ref[i]);
     ref_min = std::min(ref_min, ref[i]);
@@ -386,7 +439,9 @@ PitchScore score_pitch(const std::vector<double>& x, const std::vector<double>& 
   for (std::size_t i = 0; i < x.size() && finite(ref_max); ++i) {
     s.overshoot = std::max({s.overshoot, x[i] - ref_max, ref_min - x[i]});
   }
-  for (const double an : t.an_g) s.an_excess = std::max(s.an_excess, an - limit_g);
+  for (const double an : t.an_g) {
+    s.an_excess = std::max(s.an_excess, an - limit_g);
+  }
   const double duration_s = t.t_s.back() - t.t_s.front();
   s.travel_per_s = duration_s > 0.0 ? total_variation(t.stick_lon) / duration_s : 0.0;
   return s;
@@ -403,7 +458,9 @@ void add_pitch(const PitchScore& s, double error_scale, double overshoot_scale, 
 
 void score_alpha(const TestCondition& c, const std::shared_ptr<const GainSchedule>& gains,
                  LoopMetrics& m) {
-  if (!c.max_turn_g) return;
+  if (!c.max_turn_g) {
+    return;
+  }
   const TestFlight doublet =
       fly_test(c.model, c.trim, alpha_doublet(alpha_test_change_deg(c)), gains, false);
   if (flew(doublet, m)) {
@@ -413,7 +470,9 @@ void score_alpha(const TestCondition& c, const std::shared_ptr<const GainSchedul
   }
   const PullUpSpec spec = normal_accel_pullup(*c.max_turn_g);
   const TestFlight pull = fly_test(c.model, c.trim, spec, gains, false);
-  if (!flew(pull, m)) return;
+  if (!flew(pull, m)) {
+    return;
+  }
   const Trace& t = pull.trace;
   add_pitch(score_pitch(t.alpha_deg, t.alpha_ref_deg, t, *spec.normal_accel_limit_g),
             kAlphaErrorScale_deg, kAlphaOvershootScale_deg, m);
@@ -421,13 +480,19 @@ void score_alpha(const TestCondition& c, const std::shared_ptr<const GainSchedul
 
 void score_climb_angle(const TestCondition& c, const std::shared_ptr<const GainSchedule>& gains,
                        LoopMetrics& m) {
-  if (!c.max_turn_g) return;
+  if (!c.max_turn_g) {
+    return;
+  }
   const double h0 = m_to_ft(c.trim.state.airframe.altitude_m);
   for (const bool climb : {true, false}) {
-    if (!climb && h0 - kAltitudeChange_ft < kLowestTestAltitude_ft) continue;
+    if (!climb && h0 - kAltitudeChange_ft < kLowestTestAltitude_ft) {
+      continue;
+    }
     const DiveClimbSpec spec = climb_angle_test(h0, *c.max_turn_g, climb);
     const TestFlight f = fly_test(c.model, c.trim, spec, gains, false);
-    if (!flew(f, m)) continue;
+    if (!flew(f, m)) {
+      continue;
+    }
     const Trace& t = f.trace;
     add_pitch(score_pitch(t.gamma_deg, t.gamma_ref_deg, t, spec.normal_accel_max_g),
               kClimbAngleErrorScale_deg, kClimbAngleOvershootScale_deg, m);
@@ -461,8 +526,8 @@ LoopSignals loop_signals(const Trace& t, TunedLoop loop) {
 // (their tests are flown wings level, and in a turn the altitude stick is
 // bounded by eq. 67's a_n limit).
 void score_margins(const TestCondition& c, TunedLoop loop,
-                   const std::array<double, kScheduledGainCount>& gains,
-                   const TuneOptions& options, LoopMetrics& m) {
+                   const std::array<double, kScheduledGainCount>& gains, const TuneOptions& options,
+                   LoopMetrics& m) {
   if (std::find(kMarginLoops.begin(), kMarginLoops.end(), loop) == kMarginLoops.end()) {
     m.gain_margin_db = kNaN;  // not analysed (loop_margins.h)
     m.phase_margin_deg = kNaN;
@@ -472,7 +537,8 @@ void score_margins(const TestCondition& c, TunedLoop loop,
   m.phase_margin_deg = std::numeric_limits<double>::infinity();
   const std::size_t plants = loop == TunedLoop::kBank ? c.plants.size() : 1;
   for (std::size_t k = 0; k < std::min(plants, c.plants.size()); ++k) {
-    const LoopMargin w = worst_loop_margin(c.plants[k], gains, loop);
+    const LoopMargin w = worst_loop_margin(c.plants[k], gains, loop,
+                                           loop == TunedLoop::kBank ? kBankMarginMaxStick : 1.0);
     m.gain_margin_db = std::min(m.gain_margin_db, w.gain_margin_db);
     m.phase_margin_deg = std::min(m.phase_margin_deg, w.phase_margin_deg);
   }
@@ -482,11 +548,12 @@ void score_margins(const TestCondition& c, TunedLoop loop,
       cell = std::min(cell, worst_loop_margin(p, gains, loop).gain_margin_db);
     }
     m.cell_gain_margin_db = cell;
-    m.cost += sq(std::max(0.0, options.min_cell_bank_gain_margin_db - cell) /
-                 kCellGainMarginScale_db);
+    m.cost +=
+        sq(std::max(0.0, options.min_cell_bank_gain_margin_db - cell) / kCellGainMarginScale_db);
   }
   if (options.min_gain_margin_db > 0.0) {
-    m.cost += sq(std::max(0.0, options.min_gain_margin_db - m.gain_margin_db) / kGainMarginScale_db);
+    m.cost +=
+        sq(std::max(0.0, options.min_gain_margin_db - m.gain_margin_db) / kGainMarginScale_db);
   }
   if (options.min_phase_margin_deg > 0.0) {
     m.cost += sq(std::max(0.0, options.min_phase_margin_deg - m.phase_margin_deg) /
@@ -498,7 +565,9 @@ void score_margins(const TestCondition& c, TunedLoop loop,
 
 double bank_test_angle(const TestCondition& c, bool steep) {
   const double n = c.max_turn_g.value_or(1.0);
-  if (!steep) return n >= 1.2 ? 30.0 : 15.0;
+  if (!steep) {
+    return n >= 1.2 ? 30.0 : 15.0;
+  }
   return n >= 2.0 ? 60.0 : (n >= 1.5 ? 45.0 : 30.0);
 }
 
@@ -512,12 +581,13 @@ double turbulence_activity(const TestCondition& c, TunedLoop loop,
   const TestFlight f =
       loop == TunedLoop::kAlpha
           ? fly_test(c.model, c.trim, alpha_doublet(alpha_test_change_deg(c)), schedule, true)
-          : loop == TunedLoop::kClimbAngle
-                ? fly_test(c.model, c.trim,
-                           climb_angle_test(h0, c.max_turn_g.value_or(1.0), true), schedule, true)
-                : fly_test(c.model, c.trim, bank_capture(bank_test_angle(c, false)), schedule,
-                           true);
-  if (f.trace.t_s.size() < 2) return kNaN;
+      : loop == TunedLoop::kClimbAngle
+          ? fly_test(c.model, c.trim, climb_angle_test(h0, c.max_turn_g.value_or(1.0), true),
+                     schedule, true)
+          : fly_test(c.model, c.trim, bank_capture(bank_test_angle(c, false)), schedule, true);
+  if (f.trace.t_s.size() < 2) {
+    return kNaN;
+  }
   const double dt = f.trace.t_s[1] - f.trace.t_s[0];
   return rms_rate(*loop_signals(f.trace, loop).control, dt);
 }
@@ -591,11 +661,15 @@ ReactionCurve reaction_curve(const TestCondition& c, TunedLoop loop) {
   }
   const TestFlight f = fly_open_loop_step(c.model, c.trim, input, r.step, duration_s);
   const Trace& t = f.trace;
-  if (t.t_s.size() < 3) return r;
+  if (t.t_s.size() < 3) {
+    return r;
+  }
   // The response in the loop's gain units: deg, m/s, m.
   std::vector<double> y = *loop_signals(t, loop).response;
   if (loop == TunedLoop::kAltitude) {
-    for (double& h : y) h = ft_to_m(h);
+    for (double& h : y) {
+      h = ft_to_m(h);
+    }
   }
   const double dt = t.t_s[1] - t.t_s[0];
   const double y0 = y.front();

@@ -64,7 +64,9 @@ constexpr double kInitialStep = 0.1;
 const GainBox& box(std::size_t gain_index) {
   const std::string_view name = scheduled_gain_names()[gain_index];
   for (const GainBox& b : kGainBoxes) {
-    if (name == b.name) return b;
+    if (name == b.name) {
+      return b;
+    }
   }
   throw std::logic_error("no search box for a tuned gain");
 }
@@ -137,7 +139,9 @@ std::vector<LoopPlant> margin_plants(const AircraftModel& model, const TrimCondi
     TrimCondition turn = level;
     turn.bank_rad = deg_to_rad(tune_detail::bank_test_angle(c, true));
     const TrimSummary steady = trim(model, turn);
-    if (steady.converged()) plants.push_back(loop_plant(model, steady));
+    if (steady.converged()) {
+      plants.push_back(loop_plant(model, steady));
+    }
   } catch (const ComputationError&) {
     // the turn (or a perturbation) leaves the model's domain: the margins
     // are judged on the plants that could be built
@@ -149,9 +153,15 @@ std::vector<LoopPlant> margin_plants(const AircraftModel& model, const TrimCondi
 std::vector<double> half_way_points(const std::vector<double>& axis, double x) {
   std::vector<double> out;
   const auto it = std::find(axis.begin(), axis.end(), x);
-  if (it == axis.end()) return out;
-  if (it != axis.begin()) out.push_back(0.5 * (x + *(it - 1)));
-  if (it + 1 != axis.end()) out.push_back(0.5 * (x + *(it + 1)));
+  if (it == axis.end()) {
+    return out;
+  }
+  if (it != axis.begin()) {
+    out.push_back(0.5 * (x + *(it - 1)));
+  }
+  if (it + 1 != axis.end()) {
+    out.push_back(0.5 * (x + *(it + 1)));
+  }
   return out;
 }
 
@@ -191,9 +201,12 @@ std::vector<LoopPlant> cell_plants(const std::shared_ptr<const AircraftDatabase>
     turn.bank_rad = deg_to_rad(bank_deg);
     try {
       const TrimSummary steady = trim(model, turn);
-      if (steady.converged()) plants.push_back(loop_plant(model, steady));
+      if (steady.converged()) {
+        plants.push_back(loop_plant(model, steady));
+      }
     } catch (const std::runtime_error&) {
-      // outside the model's domain (ComputationError) or the mass limits (InputError): not part of the cell
+      // outside the model's domain (ComputationError) or the mass limits (InputError): not part of
+      // the cell
     }
   }
   return plants;
@@ -203,13 +216,17 @@ Gains table6_gains(const TuneCondition& c, double dynamic_pressure_Pa) {
   const ControllerGains g =
       schedule_controller_gains(c.sweep_deg, c.mach, c.altitude_ft, dynamic_pressure_Pa);
   Gains out{};
-  for (std::size_t i = 0; i < kScheduledGainCount; ++i) out[i] = scheduled_gain(g, i);
+  for (std::size_t i = 0; i < kScheduledGainCount; ++i) {
+    out[i] = scheduled_gain(g, i);
+  }
   return out;
 }
 
 void check_axis(const std::vector<double>& values, const char* name, double low, double high,
                 std::string* why, bool& ok) {
-  if (!ok) return;
+  if (!ok) {
+    return;
+  }
   if (values.empty()) {
     ok = false;
     *why = fmt::format("{}: at least one value", name);
@@ -273,7 +290,9 @@ bool TuneOptions::IsValid(std::string* why) const {
   check_axis(machs, "machs", 0.1, 2.5, out, ok);
   check_axis(altitudes_ft, "altitudes_ft", 0.0, 65000.0, out, ok);
   check_axis(masses_kg, "masses_kg", 20000.0, 45000.0, out, ok);
-  if (!ok) return false;
+  if (!ok) {
+    return false;
+  }
   if (max_evaluations < 1 || max_evaluations > 100000) {
     *out = fmt::format("max_evaluations = {}: 1 to 100000", max_evaluations);
     return false;
@@ -317,10 +336,15 @@ bool TuneOptions::IsValid(std::string* why) const {
 
 std::vector<TuneCondition> TuneOptions::conditions() const {
   std::vector<TuneCondition> out;
-  for (const double sweep : sweeps_deg)
-    for (const double mach : machs)
-      for (const double altitude : altitudes_ft)
-        for (const double mass : masses_kg) out.push_back({sweep, mach, altitude, mass});
+  for (const double sweep : sweeps_deg) {
+    for (const double mach : machs) {
+      for (const double altitude : altitudes_ft) {
+        for (const double mass : masses_kg) {
+          out.push_back({sweep, mach, altitude, mass});
+        }
+      }
+    }
+  }
   return out;
 }
 
@@ -351,7 +375,8 @@ ConditionResult tune_condition(std::shared_ptr<const AircraftDatabase> database,
   c.max_turn_g = tune_detail::feasible_turn_load_factor(*model, level);
   c.plants = margin_plants(*model, level, c);
   if (options.min_cell_bank_gain_margin_db > 0.0) {
-    c.cell_plants = cell_plants(database, options, condition, tune_detail::bank_test_angle(c, true));
+    c.cell_plants =
+        cell_plants(database, options, condition, tune_detail::bank_test_angle(c, true));
   }
   Gains gains = table6_gains(condition, result.dynamic_pressure_Pa);
   const Gains table6 = gains;
@@ -359,7 +384,9 @@ ConditionResult tune_condition(std::shared_ptr<const AircraftDatabase> database,
     LoopResult r;
     r.loop = loop;
     const auto indices = tuned_gain_indices(loop);
-    for (std::size_t k = 0; k < 3; ++k) r.table6[k] = table6[indices[k]];
+    for (std::size_t k = 0; k < 3; ++k) {
+      r.table6[k] = table6[indices[k]];
+    }
     r.reaction = tune_detail::reaction_curve(c, loop);
     const double activity =
         options.turbulence_activity_limit > 0.0
@@ -377,7 +404,9 @@ ConditionResult tune_condition(std::shared_ptr<const AircraftDatabase> database,
     } else {
       r.after = r.start;
     }
-    for (std::size_t k = 0; k < 3; ++k) r.tuned[k] = gains[indices[k]];
+    for (std::size_t k = 0; k < 3; ++k) {
+      r.tuned[k] = gains[indices[k]];
+    }
     result.loops.push_back(r);
   }
   result.gains = gains;
@@ -412,13 +441,17 @@ TuneSummary tune_gains(std::shared_ptr<const AircraftDatabase> database, const T
       summary.conditions[i] = tune_condition(database, options, mine[i]);
       const std::lock_guard lock(report);
       ++done;
-      if (progress) progress(done, static_cast<int>(mine.size()), summary.conditions[i]);
+      if (progress) {
+        progress(done, static_cast<int>(mine.size()), summary.conditions[i]);
+      }
     }
   };
   std::vector<std::jthread> threads;
   const int jobs =
       std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(1, mine.size())));
-  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  for (int j = 1; j < jobs; ++j) {
+    threads.emplace_back(worker);
+  }
   worker();
   threads.clear();
   summary.wall_time_s =
@@ -436,7 +469,9 @@ struct GridAxis {
 std::vector<GridAxis> grid_axes(const TuneOptions& o) {
   std::vector<GridAxis> axes;
   const auto add = [&](AxisKind kind, const std::vector<double>& v) {
-    if (v.size() > 1) axes.push_back({kind, v});
+    if (v.size() > 1) {
+      axes.push_back({kind, v});
+    }
   };
   add(AxisKind::kSweepDeg, o.sweeps_deg);
   add(AxisKind::kMach, o.machs);
@@ -461,7 +496,9 @@ double condition_value(const TuneCondition& c, AxisKind kind) {
 // The multi-index of each node, last axis fastest.
 std::vector<std::vector<std::size_t>> node_indices(const std::vector<GridAxis>& axes) {
   std::size_t count = 1;
-  for (const GridAxis& a : axes) count *= a.values.size();
+  for (const GridAxis& a : axes) {
+    count *= a.values.size();
+  }
   std::vector<std::vector<std::size_t>> nodes(count, std::vector<std::size_t>(axes.size()));
   for (std::size_t n = 0; n < count; ++n) {
     std::size_t rest = n;
@@ -482,13 +519,17 @@ GainSchedule fit_gain_schedule(const TuneOptions& options,
   // Each node's tuned gains, where its condition trimmed.
   std::vector<const ConditionResult*> at(nodes.size(), nullptr);
   for (const ConditionResult& r : conditions) {
-    if (!r.trimmed) continue;
+    if (!r.trimmed) {
+      continue;
+    }
     for (std::size_t n = 0; n < nodes.size(); ++n) {
       bool match = true;
       for (std::size_t d = 0; d < axes.size() && match; ++d) {
         match = axes[d].values[nodes[n][d]] == condition_value(r.condition, axes[d].kind);
       }
-      if (match) at[n] = &r;
+      if (match) {
+        at[n] = &r;
+      }
     }
   }
   if (std::none_of(at.begin(), at.end(), [](const ConditionResult* r) { return r != nullptr; })) {
@@ -502,7 +543,9 @@ GainSchedule fit_gain_schedule(const TuneOptions& options,
     std::size_t best = 0;
     double best_distance = std::numeric_limits<double>::max();
     for (std::size_t m = 0; m < nodes.size(); ++m) {
-      if (at[m] == nullptr) continue;
+      if (at[m] == nullptr) {
+        continue;
+      }
       double d2 = 0.0;
       for (std::size_t d = 0; d < axes.size(); ++d) {
         const double diff = static_cast<double>(nodes[n][d]) - static_cast<double>(nodes[m][d]);
@@ -532,11 +575,17 @@ GainSchedule fit_gain_schedule(const TuneOptions& options,
             adjacent = adjacent && std::abs(a - b) == 1;
           }
         }
-        if (differing != 1 || !adjacent) continue;
-        for (std::size_t i = 0; i < kScheduledGainCount; ++i) sum[i] += values[m][i];
+        if (differing != 1 || !adjacent) {
+          continue;
+        }
+        for (std::size_t i = 0; i < kScheduledGainCount; ++i) {
+          sum[i] += values[m][i];
+        }
         ++count;
       }
-      if (count == 0) continue;
+      if (count == 0) {
+        continue;
+      }
       for (std::size_t i = 0; i < kScheduledGainCount; ++i) {
         smoothed[n][i] = (1.0 - options.smoothing) * values[n][i] +
                          options.smoothing * sum[i] / static_cast<double>(count);
@@ -552,10 +601,14 @@ GainSchedule fit_gain_schedule(const TuneOptions& options,
       fmt::format("Tuned by f111sim tune for the {} database over {} conditions (docs/tuning.md)",
                   options.database, nodes.size());
   std::vector<TableAxis> table_axes;
-  for (const GridAxis& a : axes) table_axes.push_back({a.kind, a.values});
+  for (const GridAxis& a : axes) {
+    table_axes.push_back({a.kind, a.values});
+  }
   for (std::size_t i = 0; i < kScheduledGainCount; ++i) {
     std::vector<double> data(nodes.size());
-    for (std::size_t n = 0; n < nodes.size(); ++n) data[n] = smoothed[n][i];
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      data[n] = smoothed[n][i];
+    }
     schedule.gains.emplace_back(std::string(scheduled_gain_names()[i]), "", table_axes,
                                 std::move(data));
   }
@@ -566,7 +619,9 @@ std::string TuneSummary::BriefReport() const {
   int trimmed = 0;
   double before = 0.0, after = 0.0;
   for (const ConditionResult& c : conditions) {
-    if (!c.trimmed) continue;
+    if (!c.trimmed) {
+      continue;
+    }
     ++trimmed;
     for (const LoopResult& l : c.loops) {
       before += l.before.cost;
@@ -598,8 +653,8 @@ std::string TuneSummary::FullReport() const {
           to_string(l.loop), l.table6[0], l.table6[1], l.table6[2], l.before.cost,
           l.reaction.ziegler_nichols[0], l.reaction.ziegler_nichols[1],
           l.reaction.ziegler_nichols[2], l.tuned[0], l.tuned[1], l.tuned[2], l.after.cost,
-          l.evaluations, l.before.gain_margin_db, l.after.gain_margin_db,
-          l.before.phase_margin_deg, l.after.phase_margin_deg);
+          l.evaluations, l.before.gain_margin_db, l.after.gain_margin_db, l.before.phase_margin_deg,
+          l.after.phase_margin_deg);
     }
   }
   return out;

@@ -48,6 +48,7 @@ GainSchedule small_grid() {
   s.form = GainScheduleForm::kGrid;
   s.structure.turn_stick_feedforward = true;
   s.structure.climb_thrust_feedforward = true;
+  s.structure.turn_thrust_feedforward = true;
   s.structure.normal_accel_limit_feedback = 0.75;
   for (std::size_t i = 0; i < kScheduledGainCount; ++i) {
     const std::string name(scheduled_gain_names()[i]);
@@ -107,6 +108,8 @@ TEST_CASE("a grid schedule is written and read back exactly", "[scenario][gain_s
   CHECK(back.structure.turn_stick_feedforward);
   CHECK_FALSE(back.structure.bank_integrate_near_reference_only);
   CHECK(back.structure.climb_thrust_feedforward);
+  CHECK(back.structure.turn_thrust_feedforward);
+  CHECK_FALSE(back.structure.speed_change_thrust_feedforward);
   CHECK_FALSE(back.structure.climb_angle_reference);
   CHECK(back.structure.normal_accel_limit_feedback == 0.75);
   CHECK(back.identity.hash == fnv1a64_hash(text));

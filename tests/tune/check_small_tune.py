@@ -18,7 +18,8 @@ import sys
 
 FAILURES = []
 CONDITIONS = [(26.0, 0.6, 5000.0), (26.0, 0.8, 5000.0)]
-FIGURES = ("gains_bank.png", "gains_velocity.png", "gains_altitude.png")
+FIGURES = ("gains_bank.png", "gains_velocity.png", "gains_altitude.png", "gains_alpha.png",
+           "gains_climb_angle.png")
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 MIN_FIGURE_BYTES = 10000  # a figure with its panels drawn, not an empty canvas
 

@@ -47,13 +47,17 @@ Gains table6_at(const TrimSummary& trim, double sweep_deg, double mach, double a
   inputs.mass_kg = trim.state.airframe.mass_kg;
   const ControllerGains g = evaluate_gain_schedule(report_gain_schedule(), inputs);
   Gains out{};
-  for (std::size_t i = 0; i < kScheduledGainCount; ++i) out[i] = scheduled_gain(g, i);
+  for (std::size_t i = 0; i < kScheduledGainCount; ++i) {
+    out[i] = scheduled_gain(g, i);
+  }
   return out;
 }
 
 void set_loop(Gains& g, TunedLoop loop, const std::array<double, 3>& values) {
   const auto indices = tuned_gain_indices(loop);
-  for (std::size_t k = 0; k < 3; ++k) g[indices[k]] = values[k];
+  for (std::size_t k = 0; k < 3; ++k) {
+    g[indices[k]] = values[k];
+  }
 }
 
 TrimSummary trim_at(const AircraftModel& model, double mass_kg, double mach, double altitude_ft,
@@ -62,7 +66,9 @@ TrimSummary trim_at(const AircraftModel& model, double mass_kg, double mach, dou
   c.mass_kg = mass_kg;
   c.mach = mach;
   c.altitude_ft = altitude_ft;
-  if (bank_deg != 0.0) c.bank_rad = deg_to_rad(bank_deg);
+  if (bank_deg != 0.0) {
+    c.bank_rad = deg_to_rad(bank_deg);
+  }
   const TrimSummary t = trim(model, c);
   REQUIRE(t.converged());
   return t;
@@ -108,13 +114,16 @@ HeldBank fly_held_bank(const std::shared_ptr<const AircraftModel>& model, const 
     }
   }
   REQUIRE(phi.size() > 100);
-  const double mean = std::accumulate(phi.begin(), phi.end(), 0.0) / static_cast<double>(phi.size());
+  const double mean =
+      std::accumulate(phi.begin(), phi.end(), 0.0) / static_cast<double>(phi.size());
   HeldBank h;
   double sum = 0.0;
   std::vector<double> crossings;
   for (std::size_t i = 0; i < phi.size(); ++i) {
     sum += (phi[i] - mean) * (phi[i] - mean);
-    if (i > 0 && (phi[i - 1] < mean) != (phi[i] < mean)) crossings.push_back(t[i]);
+    if (i > 0 && (phi[i - 1] < mean) != (phi[i] < mean)) {
+      crossings.push_back(t[i]);
+    }
   }
   h.std_deg = std::sqrt(sum / static_cast<double>(phi.size()));
   if (crossings.size() >= 3) {
@@ -176,7 +185,9 @@ TEST_CASE("a loop's gain margin is where its closed loop loses stability", "[tun
   CHECK(bank.gain_margin_db > 3.0);
   const auto scaled = [&](double factor) {
     Gains g = table6;
-    for (const std::size_t i : tuned_gain_indices(TunedLoop::kBank)) g[i] *= factor;
+    for (const std::size_t i : tuned_gain_indices(TunedLoop::kBank)) {
+      g[i] *= factor;
+    }
     return loop_margins(plant, g);
   };
   const double critical = std::pow(10.0, bank.gain_margin_db / 20.0);
@@ -192,7 +203,8 @@ TEST_CASE("the describing function predicts the held bank's limit cycle", "[tune
   // lateral stick's amplitudes, must show the loop at the edge at the
   // frequency the flight oscillates at; with the bank gains halved the
   // margin is back and the flown hold is steady.
-  const auto model = std::make_shared<const AircraftModel>(test::make_model("windtunnel", kSweep_deg));
+  const auto model =
+      std::make_shared<const AircraftModel>(test::make_model("windtunnel", kSweep_deg));
   const TrimSummary level = trim_at(*model, kMass_kg, kMach, kAltitude_ft, 0.0);
   const TrimSummary turn = trim_at(*model, kMass_kg, kMach, kAltitude_ft, kBank_deg);
   Gains g = table6_at(level, kSweep_deg, kMach, kAltitude_ft);
@@ -213,7 +225,9 @@ TEST_CASE("the describing function predicts the held bank's limit cycle", "[tune
   CHECK(cycling.frequency_radps == Approx(edge.phase_crossover_radps).epsilon(0.2));
 
   std::array<double, 3> halved = kLimitCyclingBank;
-  for (double& k : halved) k *= 0.5;
+  for (double& k : halved) {
+    k *= 0.5;
+  }
   set_loop(g, TunedLoop::kBank, halved);
   const LoopMargin kept = loop_margins(plant, g).worst(TunedLoop::kBank);
   const HeldBank steady = fly_held_bank(model, level, g);

@@ -104,6 +104,28 @@ TEST_CASE("tuning the Appendix E condition removes Table 6's bank overshoot", "[
   REQUIRE(speed.reaction.valid);
   CHECK(speed.reaction.gain > 0.0);
   CHECK(speed.reaction.ziegler_nichols[0] > 0.0);
+  // Table 6's speed loop keeps under 10° of phase margin here (docs/tuning.md,
+  // "Margins"); the tuned one is held near the options' 30° by the margin
+  // penalty (1 per 5° short), which the search trades against tracking: it
+  // may stop up to one penalty scale short.
+  INFO("velocity loop phase margin: Table 6 " << speed.before.phase_margin_deg << " deg, tuned "
+                                              << speed.after.phase_margin_deg << " deg");
+  CHECK(speed.before.phase_margin_deg < 10.0);
+  CHECK(speed.after.phase_margin_deg >= o.min_phase_margin_deg - 5.0);
+  // All five loops, the α and γ loops on their own step tests: a pull on
+  // the stick raises α (a self-regulating response, negative gain per
+  // stick) and tilts γ (integrating).
+  REQUIRE(r.loops.size() == kTunedLoops.size());
+  const LoopResult& alpha = loop_of(r, TunedLoop::kAlpha);
+  REQUIRE(alpha.reaction.valid);
+  CHECK(alpha.reaction.gain < 0.0);
+  CHECK(alpha.after.tracking_error <= alpha.before.tracking_error);
+  CHECK(std::isnan(alpha.after.gain_margin_db));  // not analysed (loop_margins.h)
+  const LoopResult& climb = loop_of(r, TunedLoop::kClimbAngle);
+  REQUIRE(climb.reaction.valid);
+  CHECK(std::isnan(climb.reaction.gain));
+  CHECK(climb.after.cost < climb.before.cost);
+  CHECK_FALSE(climb.after.failed);
 }
 
 TEST_CASE("the fitted schedule fills untrimmed nodes and smooths across the grid", "[tune]") {

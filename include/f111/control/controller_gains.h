@@ -113,6 +113,17 @@ struct VelocityGains {
   // condition and led by the engine lag (docs/controllers.md, "Climb thrust
   // feed-forward"). The PID then only corrects what the estimate misses.
   bool climb_thrust_feedforward = false;
+  // Not the report's: in a speed change (§4.2) the lever also moves, ahead
+  // of the PID, by the increment that gives the thrust m V̇_ref the
+  // reference's acceleration asks for (led by the engine lag) plus the drag
+  // gained since the start, read from the same thrust map
+  // (docs/controllers.md, "Speed-change thrust feed-forward").
+  bool speed_change_thrust_feedforward = false;
+  // Not the report's: in the turns that hold altitude and speed (§4.5,
+  // §4.10) the lever also moves, ahead of the PID, by the increment for the
+  // drag gained since the start, the turn's induced drag, from the same map
+  // (docs/controllers.md, "Turn thrust feed-forward").
+  bool turn_thrust_feedforward = false;
 };
 
 struct ControllerGains {

@@ -68,6 +68,10 @@ struct GainScheduleStructure {
   double normal_accel_limit_feedback = 0.0;
   // VelocityGains::climb_thrust_feedforward.
   bool climb_thrust_feedforward = false;
+  // VelocityGains::speed_change_thrust_feedforward.
+  bool speed_change_thrust_feedforward = false;
+  // VelocityGains::turn_thrust_feedforward.
+  bool turn_thrust_feedforward = false;
   // BankGains::integrate_near_reference_only.
   bool bank_integrate_near_reference_only = false;
 };

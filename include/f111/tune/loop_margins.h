@@ -114,7 +114,9 @@ MarginAnalysis loop_margins(const LoopPlant& plant,
 // One loop's smallest margins over the amplitudes, without the closed-loop
 // eigenvalues (what the tuner scores each candidate by). Throws InputError
 // for a loop not in kMarginLoops.
+// Only the lateral-stick amplitudes up to `max_stick_lat_amplitude` count.
 LoopMargin worst_loop_margin(const LoopPlant& plant,
-                             const std::array<double, kScheduledGainCount>& gains, TunedLoop loop);
+                             const std::array<double, kScheduledGainCount>& gains, TunedLoop loop,
+                             double max_stick_lat_amplitude = 1.0);
 
 }  // namespace f111

@@ -47,9 +47,9 @@ struct TuneCondition {
 // three longitudinal loops, each flown with the speed loop tuned: altitude
 // (Fig. 8), angle of attack (Fig. 7) and climb angle (Fig. 9).
 enum class TunedLoop { kBank, kVelocity, kAltitude, kAlpha, kClimbAngle };
-inline constexpr std::array<TunedLoop, 5> kTunedLoops = {
-    TunedLoop::kBank, TunedLoop::kVelocity, TunedLoop::kAltitude, TunedLoop::kAlpha,
-    TunedLoop::kClimbAngle};
+inline constexpr std::array<TunedLoop, 5> kTunedLoops = {TunedLoop::kBank, TunedLoop::kVelocity,
+                                                         TunedLoop::kAltitude, TunedLoop::kAlpha,
+                                                         TunedLoop::kClimbAngle};
 // "bank", "velocity", "altitude", "alpha", "climb_angle".
 const char* to_string(TunedLoop loop);
 // The indices (scheduled_gain_names()) of a loop's three gains.
@@ -101,8 +101,8 @@ struct TuneOptions {
   // the describing-function check of the gains between the nodes the
   // manoeuvres are never flown at (a limit cycle there, as at the
   // judge's H16, is predicted by a margin near 0 dB). Short of it the
-  // cost rises by ((required - kept) / 0.5 dB)^2; 0 switches it off.
-  double min_cell_bank_gain_margin_db = 2.0;
+  // cost rises by ((required - kept) / 0.1 dB)^2; 0 switches it off.
+  double min_cell_bank_gain_margin_db = 1.0;
   // The laws that are not the report's, switched on for the tuned schedule
   // (docs/tuning.md says which and why).
   GainScheduleStructure structure{.turn_stick_feedforward = true,
@@ -112,6 +112,8 @@ struct TuneOptions {
                                   .climb_angle_reference = true,
                                   .normal_accel_limit_feedback = kTunedNormalAccelLimitFeedback,
                                   .climb_thrust_feedforward = true,
+                                  .speed_change_thrust_feedforward = true,
+                                  .turn_thrust_feedforward = true,
                                   .bank_integrate_near_reference_only = false};
   // Neighbour smoothing of the schedule across the grid, in the logarithm
   // of each gain's magnitude: 0 keeps each node's optimum, 1 replaces it by
@@ -148,9 +150,9 @@ struct ReactionCurve {
 // What a loop's test manoeuvres measured with one set of gains.
 struct LoopMetrics {
   double cost = 0.0;
-  double overshoot = 0.0;  // bank: deg past φ_ss; speed: m/s past the target; α, γ: deg
+  double overshoot = 0.0;       // bank: deg past φ_ss; speed: m/s past the target; α, γ: deg
   double tracking_error = 0.0;  // bank: max |φ − φ_ref| deg; speed m/s; altitude ft; α, γ deg
-  double held_std = 0.0;               // bank: φ std over the held bank, deg (limit cycle)
+  double held_std = 0.0;        // bank: φ std over the held bank, deg (limit cycle)
   double normal_accel_excess_g = 0.0;  // altitude: max a_n − a_n,ref in the level turns;
                                        // α, γ: past the manoeuvre's a_n limit
   double turbulence_activity = 0.0;    // RMS control rate in moderate turbulence (per s)
@@ -161,7 +163,7 @@ struct LoopMetrics {
   // bank: the smallest over the cell's plants (TuneOptions::
   // min_cell_bank_gain_margin_db); NaN for the other loops.
   double cell_gain_margin_db = std::numeric_limits<double>::quiet_NaN();
-  bool failed = false;                 // a test flight ended early (ground, divergence, ...)
+  bool failed = false;  // a test flight ended early (ground, divergence, ...)
 };
 
 struct LoopResult {
