@@ -78,6 +78,9 @@ constexpr double kAlphaOvershootScale_deg = 0.25;
 constexpr double kClimbAngleErrorScale_deg = 1.0;
 constexpr double kClimbAngleOvershootScale_deg = 0.5;
 constexpr double kPitchNormalAccelScale_g = 0.1;
+// The γ tests' altitude past the level-off, on a 2000 ft climb (Table 15
+// allows 600 ft on 5000).
+constexpr double kClimbAngleAltitudeScale_ft = 60.0;
 // Longitudinal stick travel per second (the α and γ loops fly the stick
 // directly: a chattering loop is a bad loop even when it tracks).
 constexpr double kStickTravelScale_per_s = 0.15;
@@ -496,6 +499,12 @@ void score_climb_angle(const TestCondition& c, const std::shared_ptr<const GainS
     const Trace& t = f.trace;
     add_pitch(score_pitch(t.gamma_deg, t.gamma_ref_deg, t, spec.normal_accel_max_g),
               kClimbAngleErrorScale_deg, kClimbAngleOvershootScale_deg, m);
+    // Past the altitude the push-over levels at (Table 15's "tops 25 000 ±
+    // 600 ft"): eq. 42's reference starts the push-over for it, and a loop
+    // that lags γ_ref carries on climbing.
+    const auto [low, high] = std::minmax_element(t.h_ft.begin(), t.h_ft.end());
+    const double past_ft = climb ? *high - *spec.altitude_max_ft : *spec.altitude_min_ft - *low;
+    m.cost += sq(std::max(0.0, past_ft) / kClimbAngleAltitudeScale_ft);
   }
 }
 
