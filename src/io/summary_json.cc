@@ -164,8 +164,7 @@ nlohmann::json gains_json(const ControllerGains& gains) {
   out["altitude_climb_angle_reference"] = gains.altitude.climb_angle_reference;
   out["altitude_normal_accel_limit_feedback"] = gains.altitude.normal_accel_limit_feedback;
   out["velocity_climb_thrust_feedforward"] = gains.velocity.climb_thrust_feedforward;
-  out["velocity_speed_change_thrust_feedforward"] =
-      gains.velocity.speed_change_thrust_feedforward;
+  out["velocity_speed_change_thrust_feedforward"] = gains.velocity.speed_change_thrust_feedforward;
   out["velocity_turn_thrust_feedforward"] = gains.velocity.turn_thrust_feedforward;
   out["bank_integrate_near_reference_only"] = gains.bank.integrate_near_reference_only;
   return out;
