@@ -156,12 +156,12 @@ double ThrottleChannel::step(double time_s, double dt_s, double tas_ref_mps,
   return profile_->step(demand, dt_s);
 }
 
-ClimbThrust::ClimbThrust(const ManoeuvreStart& start, const ThrottleSpec& spec,
-                         ThrottleChannel& channel) {
-  if (!start.gains.velocity.climb_thrust_feedforward || !channel.holds_speed()) {
+ThrustFeedforward::ThrustFeedforward(const ManoeuvreStart& start, ThrottleChannel& channel,
+                                     bool enabled, double upper_limit) {
+  if (!enabled || !channel.holds_speed()) {
     return;
   }
-  channel.add_thrust_feedforward(ThrustLeverMap(start, throttle_upper_limit(spec)));
+  channel.add_thrust_feedforward(ThrustLeverMap(start, upper_limit));
   active_ = true;
   mass_kg_ = start.state.airframe.mass_kg;
   const Measured m0 = measure(start);
@@ -169,7 +169,7 @@ ClimbThrust::ClimbThrust(const ManoeuvreStart& start, const ThrottleSpec& spec,
   drag_start_N_ = m0.drag_N;
 }
 
-double ClimbThrust::increment_N(double sin_gamma_ref, double drag_N) const {
+double ThrustFeedforward::climb_increment_N(double sin_gamma_ref, double drag_N) const {
   if (!active_) {
     return 0.0;
   }
@@ -177,18 +177,7 @@ double ClimbThrust::increment_N(double sin_gamma_ref, double drag_N) const {
          (drag_N - drag_start_N_);
 }
 
-SpeedChangeThrust::SpeedChangeThrust(const ManoeuvreStart& start, ThrottleChannel& channel,
-                                     bool enabled) {
-  if (!enabled || !channel.holds_speed()) {
-    return;
-  }
-  channel.add_thrust_feedforward(ThrustLeverMap(start, kThrottleLeverMax));
-  active_ = true;
-  mass_kg_ = start.state.airframe.mass_kg;
-  drag_start_N_ = measure(start).drag_N;
-}
-
-double SpeedChangeThrust::increment_N(double tas_ref_rate_mps2, double drag_N) const {
+double ThrustFeedforward::level_increment_N(double tas_ref_rate_mps2, double drag_N) const {
   if (!active_) {
     return 0.0;
   }

@@ -77,38 +77,25 @@ double climb_thrust_increment_N(double mass_kg, double sin_gamma_ref, double sin
 
 class ThrottleChannel;
 
-// The thrust feed-forward of a manoeuvre that holds or changes speed in
-// level flight (VelocityGains::speed_change_thrust_feedforward,
-// turn_thrust_feedforward): the thrust increment the reference's
-// acceleration asks for, m V̇_ref, plus the drag gained since the start (a
-// turn's induced drag); built at the start, it arms the channel with the
-// start condition's thrust map. Inactive unless `enabled` and the channel
-// holds speed.
-class SpeedChangeThrust {
+// The thrust feed-forwards (not the report's; docs/controllers.md): built at
+// a manoeuvre's start, armed only when `enabled` (the gains' option) and the
+// channel holds speed, and then arming the channel with the start
+// condition's thrust map (levers up to `upper_limit`). The increment is the
+// thrust the reference asks for beyond the start's plus the drag the
+// aircraft has gained since the start (A5's D: a pull-up's or a turn's
+// induced drag); inactive, it is 0.
+class ThrustFeedforward {
  public:
-  SpeedChangeThrust() = default;
-  SpeedChangeThrust(const ManoeuvreStart& start, ThrottleChannel& channel, bool enabled);
-  double increment_N(double tas_ref_rate_mps2, double drag_N) const;
-
- private:
-  bool active_ = false;
-  double mass_kg_ = 0.0;
-  double drag_start_N_ = 0.0;
-};
-
-// A constant-speed climb's thrust feed-forward (VelocityGains::
-// climb_thrust_feedforward): built at the start, it gives the thrust
-// increment a climb needs against the start, the weight's component along
-// the reference path (climb_thrust_increment_N) plus the drag the aircraft
-// has gained since the start (the pull-up's induced drag, A5's D), and arms
-// the channel with the start condition's thrust map. Inactive (no
-// increment, nothing armed) unless the gains ask for it and the channel
-// holds speed.
-class ClimbThrust {
- public:
-  ClimbThrust() = default;
-  ClimbThrust(const ManoeuvreStart& start, const ThrottleSpec& spec, ThrottleChannel& channel);
-  double increment_N(double sin_gamma_ref, double drag_N) const;
+  ThrustFeedforward() = default;
+  ThrustFeedforward(const ManoeuvreStart& start, ThrottleChannel& channel, bool enabled,
+                    double upper_limit);
+  // A constant-speed climb or dive (climb_thrust_feedforward): the weight's
+  // component along the reference path against the start's
+  // (climb_thrust_increment_N).
+  double climb_increment_N(double sin_gamma_ref, double drag_N) const;
+  // Level flight (speed_change_thrust_feedforward, turn_thrust_feedforward):
+  // m V̇_ref for the reference's acceleration (0 in a turn).
+  double level_increment_N(double tas_ref_rate_mps2, double drag_N) const;
 
  private:
   bool active_ = false;

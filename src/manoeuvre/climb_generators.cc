@@ -68,7 +68,9 @@ class AltitudeChange final : public GeneratorBase {
     altitude_.emplace(start.gains.altitude);
     throttle_.emplace(manoeuvre_detail::make_throttle_channel(p_.throttle, start.gains.velocity,
                                                               start.inputs.throttle_lever));
-    climb_thrust_ = manoeuvre_detail::ClimbThrust(start, p_.throttle, *throttle_);
+    climb_thrust_ = manoeuvre_detail::ThrustFeedforward(
+        start, *throttle_, start.gains.velocity.climb_thrust_feedforward,
+        manoeuvre_detail::throttle_upper_limit(p_.throttle));
     if (p_.turn) {
       turn_.emplace(p_.turn->reference, m0.bank_rad, m0.track_heading_rad);
       bank_.emplace(start.gains.bank);
@@ -127,7 +129,7 @@ class AltitudeChange final : public GeneratorBase {
         c.dt_s, bounds);
     command.inputs.throttle_lever = throttle_->step(
         c.time_s, c.dt_s, m0.tas_mps, 0.0, m,
-        climb_thrust_.increment_N(led_climb_sine(altitude_ref, preliminary, m0), m.drag_N));
+        climb_thrust_.climb_increment_N(led_climb_sine(altitude_ref, preliminary, m0), m.drag_N));
     command.references.altitude_m = altitude_ref.value;
     if (throttle_->holds_speed()) command.references.tas_mps = m0.tas_mps;
     return command;
@@ -158,7 +160,7 @@ class AltitudeChange final : public GeneratorBase {
   CriticallyDampedFilter altitude_filter_;
   std::optional<AltitudeController> altitude_;
   std::optional<ThrottleChannel> throttle_;
-  manoeuvre_detail::ClimbThrust climb_thrust_;
+  manoeuvre_detail::ThrustFeedforward climb_thrust_;
   std::optional<TurnReference> turn_;
   std::optional<BankController> bank_;
 };
@@ -179,7 +181,9 @@ class DiveClimb final : public GeneratorBase {
     manoeuvre_detail::start_bumpless(*climb_, start.inputs.stick_lon);
     throttle_.emplace(manoeuvre_detail::make_throttle_channel(spec_.throttle, start.gains.velocity,
                                                               start.inputs.throttle_lever));
-    climb_thrust_ = manoeuvre_detail::ClimbThrust(start, spec_.throttle, *throttle_);
+    climb_thrust_ = manoeuvre_detail::ThrustFeedforward(
+        start, *throttle_, start.gains.velocity.climb_thrust_feedforward,
+        manoeuvre_detail::throttle_upper_limit(spec_.throttle));
   }
 
   ManoeuvreCommand step(const ManoeuvreContext& c) override {
@@ -196,8 +200,9 @@ class DiveClimb final : public GeneratorBase {
     // sin γ_ref an engine lag ahead (γ_ref + τ γ̇_ref).
     const double led_climb_sine =
         std::sin(gamma_ref.value + kEngineTimeConstant_s * gamma_ref.rate);
-    command.inputs.throttle_lever = throttle_->step(
-        c.time_s, c.dt_s, m0.tas_mps, 0.0, m, climb_thrust_.increment_N(led_climb_sine, m.drag_N));
+    command.inputs.throttle_lever =
+        throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m,
+                        climb_thrust_.climb_increment_N(led_climb_sine, m.drag_N));
     command.references.gamma_rad = gamma_ref.value;
     if (throttle_->holds_speed()) command.references.tas_mps = m0.tas_mps;
     return command;
@@ -240,7 +245,7 @@ class DiveClimb final : public GeneratorBase {
   std::optional<DiveClimbReference> reference_;
   std::optional<ClimbAngleController> climb_;
   std::optional<ThrottleChannel> throttle_;
-  manoeuvre_detail::ClimbThrust climb_thrust_;
+  manoeuvre_detail::ThrustFeedforward climb_thrust_;
 };
 
 }  // namespace

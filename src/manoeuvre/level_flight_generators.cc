@@ -82,8 +82,8 @@ class AccelDecel final : public GeneratorBase {
     speed_filter_.reset(v0);
     throttle_.emplace(ThrottleChannel::speed_hold(start.gains.velocity, start.inputs.throttle_lever,
                                                   kThrottleLeverMax));
-    speed_thrust_ = manoeuvre_detail::SpeedChangeThrust(
-        start, *throttle_, start.gains.velocity.speed_change_thrust_feedforward);
+    speed_thrust_ = manoeuvre_detail::ThrustFeedforward(
+        start, *throttle_, start.gains.velocity.speed_change_thrust_feedforward, kThrottleLeverMax);
     altitude_.emplace(start.gains.altitude);
     altitude_ref_m_ = start_measured().altitude_m;
   }
@@ -102,7 +102,7 @@ class AccelDecel final : public GeneratorBase {
     const double led_rate_mps2 = speed_filter_.rate() + kEngineTimeConstant_s * ref_accel_mps2;
     command.inputs.throttle_lever =
         throttle_->step(c.time_s, c.dt_s, tas_ref, speed_filter_.rate(), m,
-                        speed_thrust_.increment_N(led_rate_mps2, m.drag_N));
+                        speed_thrust_.level_increment_N(led_rate_mps2, m.drag_N));
     command.references.altitude_m = altitude_ref_m_;
     command.references.tas_mps = tas_ref;
     return command;
@@ -116,7 +116,7 @@ class AccelDecel final : public GeneratorBase {
   PiecewiseLinear preliminary_;
   FirstOrderLag speed_filter_;
   std::optional<ThrottleChannel> throttle_;
-  manoeuvre_detail::SpeedChangeThrust speed_thrust_;
+  manoeuvre_detail::ThrustFeedforward speed_thrust_;
   std::optional<AltitudeController> altitude_;
   double altitude_ref_m_ = 0.0;
 };

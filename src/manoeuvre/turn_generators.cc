@@ -39,8 +39,8 @@ class HeldAltitudeTurn : public GeneratorBase {
     manoeuvre_detail::start_bumpless(*bank_, start.inputs.stick_lat, start_measured(), 0.0);
     throttle_.emplace(ThrottleChannel::speed_hold(start.gains.velocity, start.inputs.throttle_lever,
                                                   kThrottleLeverMax));
-    turn_thrust_ = manoeuvre_detail::SpeedChangeThrust(
-        start, *throttle_, start.gains.velocity.turn_thrust_feedforward);
+    turn_thrust_ = manoeuvre_detail::ThrustFeedforward(
+        start, *throttle_, start.gains.velocity.turn_thrust_feedforward, kThrottleLeverMax);
   }
 
   // The start controls with the channels' commands for [t, t + dt), and
@@ -57,7 +57,7 @@ class HeldAltitudeTurn : public GeneratorBase {
     // The turn's induced drag, fed forward as it builds (the reference
     // speed is constant: no acceleration term).
     command.inputs.throttle_lever = throttle_->step(c.time_s, c.dt_s, m0.tas_mps, 0.0, m,
-                                                    turn_thrust_.increment_N(0.0, m.drag_N));
+                                                    turn_thrust_.level_increment_N(0.0, m.drag_N));
     command.references.altitude_m = m0.altitude_m;
     command.references.phi_rad = bank_ref_rad;
     command.references.tas_mps = m0.tas_mps;
@@ -82,7 +82,7 @@ class HeldAltitudeTurn : public GeneratorBase {
   std::optional<AltitudeController> altitude_;
   std::optional<BankController> bank_;
   std::optional<ThrottleChannel> throttle_;
-  manoeuvre_detail::SpeedChangeThrust turn_thrust_;
+  manoeuvre_detail::ThrustFeedforward turn_thrust_;
 };
 
 // Manoeuvre 5: a level turn at φ_ss, ended by a heading change (with the

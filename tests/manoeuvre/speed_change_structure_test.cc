@@ -16,6 +16,19 @@
 namespace f111 {
 namespace {
 
+// A flight on the wind-tunnel database from a wings-level trim, with Table
+// 6's gains and `structure`.
+Flight table6_flight(double sweep_deg, double mass_kg, double mach, double altitude_ft,
+                     const GainScheduleStructure& structure) {
+  auto model = std::make_shared<const AircraftModel>(test::make_model("windtunnel", sweep_deg));
+  const TrimSummary trim = test::trimmed(*model, mass_kg, mach, altitude_ft);
+  auto schedule = std::make_shared<GainSchedule>(report_gain_schedule());
+  schedule->structure = structure;
+  FlightOptions options = report_flight_options();
+  options.gain_schedule = schedule;
+  return Flight(model, trim, options);
+}
+
 struct SpeedChangeResult {
   double max_speed_error_mps = 0.0;  // max |V − V_ref|
   double first_idle_s = -1.0;        // when the lever first reaches idle (1), from the start
@@ -26,13 +39,9 @@ struct SpeedChangeResult {
 // seconds after the reference starts to fall, and idle held from the start
 // would trail the reference by 1.3 m/s.
 SpeedChangeResult decelerate(bool feedforward) {
-  auto model = std::make_shared<const AircraftModel>(test::make_model("windtunnel", 16.0));
-  const TrimSummary trim = test::trimmed(*model, 25000.0, 0.45, 3000.0);
-  auto schedule = std::make_shared<GainSchedule>(report_gain_schedule());
-  schedule->structure.speed_change_thrust_feedforward = feedforward;
-  FlightOptions options = report_flight_options();
-  options.gain_schedule = schedule;
-  Flight flight(model, trim, options);
+  GainScheduleStructure structure;
+  structure.speed_change_thrust_feedforward = feedforward;
+  Flight flight = table6_flight(16.0, 25000.0, 0.45, 3000.0, structure);
   AccelDecelSpec spec;
   spec.profile = SpeedChangeProfile::kOneWay;
   spec.speed_change_pct = -5.0;
@@ -57,13 +66,9 @@ SpeedChangeResult decelerate(bool feedforward) {
 // Appendix E's 3 g level turn (Λ26, M0.7, 400 ft, 30 t; manoeuvre 1),
 // max |V − V0| through the turn.
 double turn_speed_error_mps(bool feedforward) {
-  auto model = std::make_shared<const AircraftModel>(test::make_model("windtunnel", 26.0));
-  const TrimSummary trim = test::trimmed(*model, 30000.0, 0.7, 400.0);
-  auto schedule = std::make_shared<GainSchedule>(report_gain_schedule());
-  schedule->structure.turn_thrust_feedforward = feedforward;
-  FlightOptions options = report_flight_options();
-  options.gain_schedule = schedule;
-  Flight flight(model, trim, options);
+  GainScheduleStructure structure;
+  structure.turn_thrust_feedforward = feedforward;
+  Flight flight = table6_flight(26.0, 30000.0, 0.7, 400.0, structure);
   LevelTurnSpec spec;
   spec.termination = TurnTermination::kHeadingChange;
   spec.heading_change_deg = 90.0;
